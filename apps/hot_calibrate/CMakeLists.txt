@@ -1,0 +1,1 @@
+# apps/hot_calibrate (being written)

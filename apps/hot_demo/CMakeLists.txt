@@ -1,0 +1,1 @@
+# apps/hot_demo (being written)

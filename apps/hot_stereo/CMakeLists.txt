@@ -1,0 +1,1 @@
+# apps/hot_stereo (being written)

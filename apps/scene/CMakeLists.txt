@@ -1,0 +1,1 @@
+# apps/scene (being written)

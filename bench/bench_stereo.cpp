@@ -1,0 +1,3 @@
+// bench_stereo.cpp - (being written)
+#include <benchmark/benchmark.h>
+BENCHMARK_MAIN();

@@ -1,0 +1,3 @@
+// bench_track.cpp - (being written)
+#include <benchmark/benchmark.h>
+BENCHMARK_MAIN();

@@ -1,0 +1,1 @@
+// test_calib.cpp - (being written)

@@ -1,0 +1,1 @@
+// test_filter.cpp - (being written)

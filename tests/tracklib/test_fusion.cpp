@@ -1,0 +1,1 @@
+// test_fusion.cpp - (being written)

@@ -1,0 +1,1 @@
+// test_stereo.cpp - (being written)

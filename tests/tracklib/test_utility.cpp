@@ -1,0 +1,1 @@
+// test_utility.cpp - (being written)

@@ -1,0 +1,38 @@
+/* tlStereo.h - block-matching disparity, windowed (tracking) or full-frame (localisation). */
+#ifndef TRACKLIB_TLSTEREO_H
+#define TRACKLIB_TLSTEREO_H
+
+#include "tlCommon.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Fills `params` with the defaults (block 15, 64 disparities from 0,
+ * texture and uniqueness rejection on, sub-pixel on). */
+void tlStereoParamsDefault(tlStereoParams *params);
+
+/* Computes disparity d = u_left - u_right for the pixels of `window` of the
+ * rectified grey pair, searching d in [minDisp, maxDisp] (integers, inclusive).
+ * `window` NULL means the whole frame. Pixels of `out` inside the window are
+ * written (sub-pixel when params->subpixel), TL_DISP_INVALID where the block
+ * has too little texture, the best match is not unique, or the block leaves
+ * the image; pixels outside the window are not touched.
+ * `left`, `right`: 1 channel, same size; `out` the same size, caller-owned.
+ * RETURN 0 or TL_EINVAL. */
+int tlStereoCompute(const tlImage *left, const tlImage *right,
+                    const tlWindow *window, int minDisp, int maxDisp,
+                    const tlStereoParams *params, tlDispImage *out);
+
+/* Disparity of the tracker's current pair inside `window` (NULL: full frame)
+ * for d in [minDisp, maxDisp], computed once per frame and cached: a request
+ * that the cache already covers costs nothing. `view` receives the tracker's
+ * full-frame map (valid until the next tlTrackerSetImages); only the
+ * requested window is meaningful. RETURN 0, TL_ENOIMAGES or TL_EINVAL. */
+int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window,
+                       int minDisp, int maxDisp, tlDispImage *view);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* TRACKLIB_TLSTEREO_H */

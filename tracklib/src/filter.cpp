@@ -1,0 +1,1 @@
+/* filter.cpp - (being written) */

@@ -1,0 +1,1 @@
+/* fusion.cpp - (being written) */

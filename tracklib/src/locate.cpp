@@ -1,0 +1,1 @@
+/* locate.cpp - (being written) */
