@@ -24,6 +24,8 @@ endif()
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio highgui)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)          # apps' command lines
+find_package(nlohmann_json 3 CONFIG REQUIRED) # the JSON model stream
 
 include(GNUInstallDirs)
 
