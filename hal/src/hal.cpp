@@ -17,13 +17,15 @@ struct BackendEntry {
     hal::BackendFactory factory;
 };
 
-/* The backends built in, by name. The template is a skeleton for newcomers
- * and is deliberately not listed. */
+/* The backends built in, by name (keep kBackendNames in the same order).
+ * "template" is the skeleton for newcomers; it is listed because its
+ * synthetic pattern lets the apps and tests run without a camera. */
 const BackendEntry kBackends[] = {
     {"replay", hal::makeReplayBackend},
+    {"template", hal::makeTemplateBackend},
 };
 
-const char *const kBackendNames[] = {"replay", nullptr};
+const char *const kBackendNames[] = {"replay", "template", nullptr};
 
 void writeError(char *err, int errLen, const std::string &message)
 {

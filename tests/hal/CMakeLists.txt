@@ -1,2 +1,10 @@
 # tests/hal: the grabber contract and its backends.
+# The hal tests also reach the backends' internal classes (hal/src), to check
+# the code an open failed with and to plug a scripted device behind V4L2.
+set(HAL_INTERNAL_DIR ${PROJECT_SOURCE_DIR}/hal/src)
+
 hot_add_test(test_replay SOURCES test_replay.cpp LIBS hal::hal ${OpenCV_LIBS})
+target_include_directories(test_replay PRIVATE ${HAL_INTERNAL_DIR})
+
+hot_add_test(test_template SOURCES test_template.cpp LIBS hal::hal ${OpenCV_LIBS})
+target_include_directories(test_template PRIVATE ${HAL_INTERNAL_DIR})
