@@ -1,1 +1,182 @@
-// test_filter.cpp - (being written)
+// test_filter.cpp - normalised-colour filter and morphology (tlFilter.h) against exact truth.
+#include "layered_scene.h"
+
+#include <tracklib/trackLib.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+using hot_test::colourFromChromaticity;
+using hot_test::imageView;
+
+namespace {
+
+const tlColorBounds kSkin{TL_SKIN_NR_MIN, TL_SKIN_NR_MAX, TL_SKIN_NG_MIN, TL_SKIN_NG_MAX};
+
+// The definition of tlTypes.h, in doubles: the reference the filter must match.
+bool referencePass(const cv::Vec3b &bgr, const tlColorBounds &bounds)
+{
+    const int sum = bgr[0] + bgr[1] + bgr[2];
+    if (sum < 30)
+        return false;
+    const int nr = static_cast<int>(std::floor(255.0 * bgr[2] / sum));
+    const int ng = static_cast<int>(std::floor(255.0 * bgr[1] / sum));
+    return nr >= bounds.nrMin && nr <= bounds.nrMax && ng >= bounds.ngMin && ng <= bounds.ngMax;
+}
+
+cv::Vec3b toPixel(const cv::Vec3d &colour)
+{
+    return cv::Vec3b(cv::saturate_cast<unsigned char>(colour[0]),
+                     cv::saturate_cast<unsigned char>(colour[1]),
+                     cv::saturate_cast<unsigned char>(colour[2]));
+}
+
+unsigned char filterOne(const cv::Vec3b &pixel, const tlColorBounds &bounds)
+{
+    cv::Mat bgr(1, 1, CV_8UC3, cv::Scalar(pixel[0], pixel[1], pixel[2]));
+    cv::Mat mask(1, 1, CV_8U, cv::Scalar(99));
+    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+    EXPECT_EQ(tlFilterColor(&bgrView, nullptr, &bounds, &maskView), TL_SUCCESS);
+    return mask.at<unsigned char>(0, 0);
+}
+
+} // namespace
+
+// Skin chromaticity does not depend on luminance (seed 4.2.1): the same
+// (nr, ng) from very dark to very light skin must pass.
+TEST(FilterColor, SkinTonesOfOneChromaticityPassFromDarkToLight)
+{
+    for (double nr : {88.0, 97.0, 107.0}) {
+        for (double ng : {72.0, 76.0, 81.0}) {
+            for (double sum : {60.0, 150.0, 300.0, 450.0, 650.0}) {
+                const cv::Vec3b pixel = toPixel(colourFromChromaticity(nr, ng, sum));
+                EXPECT_EQ(filterOne(pixel, kSkin), 255)
+                    << "nr " << nr << " ng " << ng << " sum " << sum;
+            }
+        }
+    }
+}
+
+// Colours just outside the box (one step of nr or ng beyond a bound, with an
+// integer pixel chosen so its exact chromaticity is known) must fail.
+TEST(FilterColor, NearMissColoursFail)
+{
+    // R+G+B = 255 makes nr = R and ng = G exactly.
+    const cv::Vec3b insideCorner(255 - 85 - 70, 70, 85);
+    EXPECT_EQ(filterOne(insideCorner, kSkin), 255);
+    const cv::Vec3b insideOpposite(255 - 110 - 83, 83, 110);
+    EXPECT_EQ(filterOne(insideOpposite, kSkin), 255);
+    EXPECT_EQ(filterOne(cv::Vec3b(255 - 84 - 76, 76, 84), kSkin), 0);   // nr 84
+    EXPECT_EQ(filterOne(cv::Vec3b(255 - 111 - 76, 76, 111), kSkin), 0); // nr 111
+    EXPECT_EQ(filterOne(cv::Vec3b(255 - 97 - 69, 69, 97), kSkin), 0);   // ng 69
+    EXPECT_EQ(filterOne(cv::Vec3b(255 - 97 - 84, 84, 97), kSkin), 0);   // ng 84
+    // grey (nr = ng = 85): the wall colour of most rooms is not skin
+    EXPECT_EQ(filterOne(cv::Vec3b(120, 120, 120), kSkin), 0);
+}
+
+TEST(FilterColor, DarkPixelsNeverPass)
+{
+    // chromaticity (97, 76) but R+G+B = 29: below the dark limit of tlFilter.h
+    const cv::Vec3b dark(9, 9, 11);
+    EXPECT_EQ(filterOne(dark, kSkin), 0);
+    const cv::Vec3b justBright(10, 9, 11); // sum 30, nr 93, ng 76
+    EXPECT_EQ(filterOne(justBright, kSkin), 255);
+}
+
+// Every pixel of a random image must agree exactly with the definition
+// (zero tolerance: the filter is a pure function of integer inputs).
+TEST(FilterColor, MatchesDefinitionOnRandomColours)
+{
+    cv::Mat bgr(300, 300, CV_8UC3);
+    cv::RNG rng(42);
+    rng.fill(bgr, cv::RNG::UNIFORM, 0, 256);
+    // Bias half the rows towards skin so both outcomes are well represented.
+    for (int row = 0; row < 150; ++row)
+        for (int col = 0; col < bgr.cols; ++col) {
+            const double sum = rng.uniform(20.0, 700.0);
+            bgr.at<cv::Vec3b>(row, col) = toPixel(
+                colourFromChromaticity(rng.uniform(80.0, 115.0), rng.uniform(65.0, 88.0), sum));
+        }
+    cv::Mat mask(bgr.size(), CV_8U, cv::Scalar(99));
+    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+    ASSERT_EQ(tlFilterColor(&bgrView, nullptr, &kSkin, &maskView), TL_SUCCESS);
+    int mismatches = 0, passes = 0;
+    for (int row = 0; row < bgr.rows; ++row)
+        for (int col = 0; col < bgr.cols; ++col) {
+            const bool expected = referencePass(bgr.at<cv::Vec3b>(row, col), kSkin);
+            const unsigned char got = mask.at<unsigned char>(row, col);
+            mismatches += got != (expected ? 255 : 0);
+            passes += expected;
+        }
+    EXPECT_EQ(mismatches, 0);
+    EXPECT_GT(passes, 5000); // the skin-biased half really exercised the pass branch
+}
+
+// Only the window is written; a view with a stride larger than its width
+// (a cv::Mat ROI) is read and written correctly.
+TEST(FilterColor, WritesOnlyInsideTheWindowAndHonoursStride)
+{
+    cv::Mat bigBgr(100, 120, CV_8UC3, cv::Scalar(40, 40, 200)); // red: not skin
+    cv::Mat bgr = bigBgr(cv::Rect(10, 5, 80, 60));
+    const cv::Vec3b skin = toPixel(colourFromChromaticity(97, 76, 400));
+    bgr(cv::Rect(20, 10, 30, 30)).setTo(cv::Scalar(skin[0], skin[1], skin[2]));
+    cv::Mat bigMask(100, 120, CV_8U, cv::Scalar(99));
+    cv::Mat mask = bigMask(cv::Rect(3, 7, 80, 60));
+    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+    const tlWindow window{15, 5, 40, 40};
+    ASSERT_EQ(tlFilterColor(&bgrView, &window, &kSkin, &maskView), TL_SUCCESS);
+    for (int row = 0; row < mask.rows; ++row)
+        for (int col = 0; col < mask.cols; ++col) {
+            const bool inWindow = col >= 15 && col < 55 && row >= 5 && row < 45;
+            const bool inSkin = col >= 20 && col < 50 && row >= 10 && row < 40;
+            const int expected = !inWindow ? 99 : (inSkin ? 255 : 0);
+            ASSERT_EQ(mask.at<unsigned char>(row, col), expected) << col << "," << row;
+        }
+    EXPECT_EQ(cv::countNonZero(bigMask != 99), 40 * 40); // nothing outside the view either
+}
+
+TEST(FilterColor, RejectsBadArguments)
+{
+    cv::Mat bgr(10, 10, CV_8UC3), mask(10, 11, CV_8U);
+    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+    EXPECT_EQ(tlFilterColor(&bgrView, nullptr, &kSkin, &maskView), TL_EINVAL);
+    EXPECT_EQ(tlFilterColor(&bgrView, nullptr, nullptr, &maskView), TL_EINVAL);
+    EXPECT_EQ(tlFilterColor(&maskView, nullptr, &kSkin, &bgrView), TL_EINVAL);
+}
+
+// The seed's opening (erode 2, dilate 4) removes speckle and keeps a shape
+// where it was: a clean 21x21 square comes out 23x23 with the same centre
+// (exact: OpenCV's default anchors would have moved it by 1 px).
+TEST(Morph, RemovesSpeckleAndKeepsTheShapeCentred)
+{
+    cv::Mat mask = cv::Mat::zeros(120, 160, CV_8U);
+    mask(cv::Rect(50, 40, 21, 21)).setTo(255); // centre (60, 50)
+    cv::RNG rng(3);
+    for (int speck = 0; speck < 200; ++speck) {
+        const int col = rng.uniform(0, 160), row = rng.uniform(0, 120);
+        if (col >= 45 && col < 76 && row >= 35 && row < 66)
+            continue; // keep speckle off the square so the truth stays exact
+        mask.at<unsigned char>(row, col) = 255;
+    }
+    tlImage view = imageView(mask);
+    ASSERT_EQ(tlMorph(&view, nullptr, 2, 4), TL_SUCCESS);
+    EXPECT_EQ(cv::countNonZero(mask), 23 * 23); // all 200 isolated specks gone
+    const cv::Moments moments = cv::moments(mask, true);
+    EXPECT_NEAR(moments.m10 / moments.m00, 60.0, 1e-9);
+    EXPECT_NEAR(moments.m01 / moments.m00, 50.0, 1e-9);
+}
+
+TEST(Morph, TouchesOnlyTheWindow)
+{
+    cv::Mat mask = cv::Mat::zeros(60, 80, CV_8U);
+    mask(cv::Rect(0, 0, 80, 60)).setTo(255);
+    mask.at<unsigned char>(30, 70) = 0; // a hole outside the window stays
+    mask.at<unsigned char>(30, 20) = 0; // a one-pixel hole inside is closed
+    tlImage view = imageView(mask);
+    const tlWindow window{5, 5, 40, 40};
+    ASSERT_EQ(tlMorph(&view, &window, 0, 3), TL_SUCCESS);
+    EXPECT_EQ(mask.at<unsigned char>(30, 70), 0);
+    EXPECT_EQ(mask.at<unsigned char>(30, 20), 255);
+    EXPECT_EQ(tlMorph(&view, &window, -1, 3), TL_EINVAL);
+}

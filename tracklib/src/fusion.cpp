@@ -1,1 +1,159 @@
-/* fusion.cpp - (being written) */
+/* fusion.cpp - colour/disparity fusion: the histogram of filtered pixels against disparity, plane extraction and the blob search. */
+#include "tracker_internal.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+static bool _tlSameSize(const tlImage *mask, const tlDispImage *disp)
+{
+    return mask->width == disp->width && mask->height == disp->height;
+}
+
+static inline const float *_tlDispRow(const tlDispImage *disp, int row)
+{
+    return reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp->data) +
+                                           static_cast<size_t>(row) * disp->stride);
+}
+
+int tlBuildHistogram(const tlImage *mask, const tlDispImage *disp, const tlWindow *window,
+                     double binWidthPx, int *histogram, int bins)
+{
+    if (!_tlValidImage(mask, 1) || !_tlValidDisp(disp) || !histogram || bins <= 0 ||
+        !(binWidthPx > 0.0) || !_tlSameSize(mask, disp))
+        return TL_EINVAL;
+    std::fill(histogram, histogram + bins, 0);
+    const tlWindow roi = _tlClipWindow(window, mask->width, mask->height);
+    const float binScale = static_cast<float>(1.0 / binWidthPx);
+    int counted = 0;
+    for (int row = roi.y; row < roi.y + roi.height; ++row) {
+        const unsigned char *maskRow = mask->data + static_cast<size_t>(row) * mask->stride;
+        const float *dispRow = _tlDispRow(disp, row);
+        for (int col = roi.x; col < roi.x + roi.width; ++col) {
+            const float d = dispRow[col];
+            /* invalid disparities are negative (TL_DISP_INVALID) */
+            if (!maskRow[col] || !(d >= 0.0f))
+                continue;
+            const int bin = static_cast<int>(d * binScale);
+            if (bin < bins) {
+                ++histogram[bin];
+                ++counted;
+            }
+        }
+    }
+    if (counted == 0)
+        return TL_ENOTFOUND;
+    return static_cast<int>(std::max_element(histogram, histogram + bins) - histogram);
+}
+
+int tlExtractPlane(const tlDispImage *disp, const tlImage *mask, double minDisp, double maxDisp,
+                   const tlWindow *window, tlImage *plane)
+{
+    if (!_tlValidImage(mask, 1) || !_tlValidDisp(disp) || !_tlValidImage(plane, 1) ||
+        !_tlSameSize(mask, disp) || plane->width != mask->width || plane->height != mask->height)
+        return TL_EINVAL;
+    const tlWindow roi = _tlClipWindow(window, mask->width, mask->height);
+    const float low = static_cast<float>(minDisp), high = static_cast<float>(maxDisp);
+    int count = 0;
+    for (int row = roi.y; row < roi.y + roi.height; ++row) {
+        const unsigned char *maskRow = mask->data + static_cast<size_t>(row) * mask->stride;
+        unsigned char *planeRow = plane->data + static_cast<size_t>(row) * plane->stride;
+        const float *dispRow = _tlDispRow(disp, row);
+        for (int col = roi.x; col < roi.x + roi.width; ++col) {
+            const float d = dispRow[col];
+            const bool inside = maskRow[col] && d >= 0.0f && d >= low && d <= high;
+            planeRow[col] = inside ? 255 : 0;
+            count += inside;
+        }
+    }
+    return count;
+}
+
+int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int blobHeight,
+               double dispCenter, double tolerance, double threshold, const tlWindow *window,
+               tlPoint *location, double *confidence)
+{
+    if (!_tlValidImage(mask, 1) || !_tlValidDisp(disp) || !_tlSameSize(mask, disp) || !location ||
+        blobWidth <= 0 || blobHeight <= 0 || tolerance < 0.0)
+        return TL_EINVAL;
+    const tlWindow roi = _tlClipWindow(window, mask->width, mask->height);
+    if (roi.width == 0 || roi.height == 0)
+        return TL_ENOTFOUND;
+    /* An object partly outside the window (or the image) is still searched:
+     * the blob shrinks to the window rather than failing outright. */
+    const int blobW = std::min(blobWidth, roi.width);
+    const int blobH = std::min(blobHeight, roi.height);
+
+    /* The plane: mask pixels at dispCenter +- tolerance, as 0/1 in the window. */
+    const float low = static_cast<float>(dispCenter - tolerance);
+    const float high = static_cast<float>(dispCenter + tolerance);
+    cv::Mat plane(roi.height, roi.width, CV_8U);
+    for (int row = 0; row < roi.height; ++row) {
+        const unsigned char *maskRow =
+            mask->data + static_cast<size_t>(roi.y + row) * mask->stride + roi.x;
+        const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
+        unsigned char *planeRow = plane.ptr<unsigned char>(row);
+        for (int col = 0; col < roi.width; ++col) {
+            const float d = dispRow[col];
+            planeRow[col] = (maskRow[col] && d >= low && d <= high) ? 1 : 0;
+        }
+    }
+
+    /* Every placement's count from the integral image (4 reads each): the
+     * exhaustive search the seed skipped for speed costs O(window area). */
+    cv::Mat sums;
+    cv::integral(plane, sums, CV_32S);
+    const int placementsX = roi.width - blobW + 1, placementsY = roi.height - blobH + 1;
+    /* Ties go to the placement nearest the window centre, which is the
+     * prediction when tracking (twice the offsets keeps it in integers). */
+    const int centreX2 = roi.width - blobW, centreY2 = roi.height - blobH;
+    int bestCount = -1, bestX = 0, bestY = 0;
+    long bestDistance = 0;
+    for (int y = 0; y < placementsY; ++y) {
+        const int *top = sums.ptr<int>(y);
+        const int *bottom = sums.ptr<int>(y + blobH);
+        for (int x = 0; x < placementsX; ++x) {
+            const int count = bottom[x + blobW] - bottom[x] - top[x + blobW] + top[x];
+            if (count < bestCount)
+                continue;
+            const long dx = 2L * x - centreX2, dy = 2L * y - centreY2;
+            const long distance = dx * dx + dy * dy;
+            if (count > bestCount || distance < bestDistance) {
+                bestCount = count;
+                bestX = x;
+                bestY = y;
+                bestDistance = distance;
+            }
+        }
+    }
+    const double fill = 100.0 * bestCount / (static_cast<double>(blobW) * blobH);
+    if (bestCount <= 0 || fill < threshold)
+        return TL_ENOTFOUND;
+
+    /* Centroid and median disparity of the plane pixels in the best placement. */
+    double sumU = 0.0, sumV = 0.0;
+    std::vector<float> disparities;
+    disparities.reserve(static_cast<size_t>(bestCount));
+    for (int row = bestY; row < bestY + blobH; ++row) {
+        const unsigned char *planeRow = plane.ptr<unsigned char>(row);
+        const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
+        for (int col = bestX; col < bestX + blobW; ++col) {
+            if (!planeRow[col])
+                continue;
+            sumU += col;
+            sumV += row;
+            disparities.push_back(dispRow[col]);
+        }
+    }
+    const size_t middle = disparities.size() / 2;
+    std::nth_element(disparities.begin(), disparities.begin() + static_cast<long>(middle),
+                     disparities.end());
+    location->ix = roi.x + sumU / bestCount;
+    location->iy = roi.y + sumV / bestCount;
+    location->id = disparities[middle];
+    if (confidence)
+        *confidence = fill;
+    return TL_SUCCESS;
+}
