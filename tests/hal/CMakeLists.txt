@@ -8,3 +8,6 @@ target_include_directories(test_replay PRIVATE ${HAL_INTERNAL_DIR})
 
 hot_add_test(test_template SOURCES test_template.cpp LIBS hal::hal ${OpenCV_LIBS})
 target_include_directories(test_template PRIVATE ${HAL_INTERNAL_DIR})
+
+hot_add_test(test_frame_pairer SOURCES test_frame_pairer.cpp LIBS hal::hal)
+target_include_directories(test_frame_pairer PRIVATE ${HAL_INTERNAL_DIR})
