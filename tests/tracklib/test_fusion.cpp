@@ -183,3 +183,20 @@ TEST(FindBlob, BlobLargerThanWindowIsClipped)
                          &location, nullptr),
               TL_EINVAL);
 }
+
+// An object larger than the blob gives many equally full placements; the
+// location must be the object's centroid, not the corner nearest the window
+// centre (the tie-break) - exact on a clean mask.
+TEST(FindBlob, ObjectLargerThanTheBlobIsMeasuredWhole)
+{
+    Maps maps = makeMaps();
+    paintBlob(maps, cv::Rect(100, 70, 30, 36), 22.0f); // centre (114.5, 87.5)
+    tlPoint location{};
+    double confidence = 0.0;
+    ASSERT_EQ(tlFindBlob(&maps.dispView, &maps.maskView, 20, 24, 22.0, 2.0, 80.0, nullptr,
+                         &location, &confidence),
+              TL_SUCCESS);
+    EXPECT_NEAR(location.ix, 114.5, 1e-9);
+    EXPECT_NEAR(location.iy, 87.5, 1e-9);
+    EXPECT_NEAR(confidence, 100.0, 1e-9);
+}

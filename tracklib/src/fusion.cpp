@@ -132,14 +132,35 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
     if (bestCount <= 0 || fill < threshold)
         return TL_ENOTFOUND;
 
-    /* Centroid and median disparity of the plane pixels in the best placement. */
+    /* An object larger than the blob has a plateau of (nearly) equally full
+     * placements, and the tie-break would bias the centroid towards the
+     * window centre. The region measured is the union of the placements
+     * along the best one's row and column within 2 % of the best count: the
+     * whole object, not one corner of it. */
+    auto countAt = [&](int x, int y) {
+        const int *top = sums.ptr<int>(y);
+        const int *bottom = sums.ptr<int>(y + blobH);
+        return bottom[x + blobW] - bottom[x] - top[x + blobW] + top[x];
+    };
+    const double nearBest = bestCount - 0.02 * blobW * blobH;
+    int firstX = bestX, lastX = bestX, firstY = bestY, lastY = bestY;
+    while (firstX > 0 && countAt(firstX - 1, bestY) >= nearBest)
+        --firstX;
+    while (lastX + 1 < placementsX && countAt(lastX + 1, bestY) >= nearBest)
+        ++lastX;
+    while (firstY > 0 && countAt(bestX, firstY - 1) >= nearBest)
+        --firstY;
+    while (lastY + 1 < placementsY && countAt(bestX, lastY + 1) >= nearBest)
+        ++lastY;
+
+    /* Centroid and median disparity of the plane pixels in that region. */
     double sumU = 0.0, sumV = 0.0;
     std::vector<float> disparities;
     disparities.reserve(static_cast<size_t>(bestCount));
-    for (int row = bestY; row < bestY + blobH; ++row) {
+    for (int row = firstY; row < lastY + blobH; ++row) {
         const unsigned char *planeRow = plane.ptr<unsigned char>(row);
         const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
-        for (int col = bestX; col < bestX + blobW; ++col) {
+        for (int col = firstX; col < lastX + blobW; ++col) {
             if (!planeRow[col])
                 continue;
             sumU += col;
@@ -147,11 +168,12 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
             disparities.push_back(dispRow[col]);
         }
     }
+    const double regionCount = static_cast<double>(disparities.size());
     const size_t middle = disparities.size() / 2;
     std::nth_element(disparities.begin(), disparities.begin() + static_cast<long>(middle),
                      disparities.end());
-    location->ix = roi.x + sumU / bestCount;
-    location->iy = roi.y + sumV / bestCount;
+    location->ix = roi.x + sumU / regionCount;
+    location->iy = roi.y + sumV / regionCount;
     location->id = disparities[middle];
     if (confidence)
         *confidence = fill;

@@ -1,1 +1,158 @@
-/* locate.cpp - (being written) */
+/* locate.cpp - standard localisation (the seed's figure 5.2): colour + disparity histogram, nearest qualifying blob. */
+#include "tracker_internal.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+/* Histogram resolution [px of disparity]: finer than the locate tolerance
+ * (4 px) so that two surfaces a few pixels apart make separate peaks. */
+static const double kLocateBinPx = 1.0;
+
+/* Smallest blob side worth searching [px]. Noise on dark pixels lets
+ * scattered pixels of a grey wall pass the skin filter; a 2x2 clump that
+ * survives the erosion comes out of the 4 px dilation as a 5x5 square, so a
+ * blob of a few pixels cannot be told from speckle (a 10 cm object at 5 m
+ * with a 10 cm baseline and f = 300 px is 6 px wide). */
+static const int kMinBlobSidePx = 8;
+
+/* The image window of `box` (NULL: the whole frame), clipped. */
+static tlWindow _tlBoxWindow(const tlBox *box, int width, int height)
+{
+    if (!box)
+        return tlWindow{0, 0, width, height};
+    const int x0 = static_cast<int>(std::floor(box->ix - box->iwidth / 2.0));
+    const int y0 = static_cast<int>(std::floor(box->iy - box->iheight / 2.0));
+    const int x1 = static_cast<int>(std::ceil(box->ix + box->iwidth / 2.0));
+    const int y1 = static_cast<int>(std::ceil(box->iy + box->iheight / 2.0));
+    const tlWindow window{x0, y0, x1 - x0, y1 - y0};
+    return _tlClipWindow(&window, width, height);
+}
+
+/* One candidate surface: a local maximum of the histogram. */
+struct _tlPeak {
+    double disparity; /* count-weighted centre of the peak and its neighbours [px] */
+    int count;        /* pixels within the locate tolerance of it             */
+};
+
+/* The histogram's local maxima, nearest (largest disparity) first. */
+static std::vector<_tlPeak> _tlPeaksNearestFirst(const std::vector<int> &histogram,
+                                                 double tolerance)
+{
+    std::vector<_tlPeak> peaks;
+    const int bins = static_cast<int>(histogram.size());
+    const int reach = static_cast<int>(std::ceil(tolerance / kLocateBinPx));
+    for (int bin = bins - 1; bin >= 0; --bin) {
+        const int here = histogram[bin];
+        const int above = bin + 1 < bins ? histogram[bin + 1] : 0;
+        const int below = bin > 0 ? histogram[bin - 1] : 0;
+        /* >= on the near side only, so a plateau yields one peak */
+        if (here == 0 || here < above || here <= below)
+            continue;
+        double weighted = 0.0, weight = 0.0;
+        for (int k = std::max(0, bin - 1); k <= std::min(bins - 1, bin + 1); ++k) {
+            weighted += histogram[k] * (k + 0.5) * kLocateBinPx;
+            weight += histogram[k];
+        }
+        int count = 0;
+        for (int k = std::max(0, bin - reach); k <= std::min(bins - 1, bin + reach); ++k)
+            count += histogram[k];
+        peaks.push_back(_tlPeak{weighted / weight, count});
+    }
+    return peaks;
+}
+
+int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject *object)
+{
+    if (!tracker)
+        return TL_EINVAL;
+    if (!location || !object)
+        return _tlFail(tracker, TL_EINVAL, "tlLocateStdObject: NULL location or object");
+    if (!tracker->hasCalib)
+        return _tlFail(tracker, TL_ENOCALIB, "tlLocateStdObject: no calibration");
+    if (!tracker->hasImages)
+        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
+    if (!(object->widthCm > 0.0) || !(object->heightCm > 0.0))
+        return _tlFail(tracker, TL_EINVAL, "tlLocateStdObject: object size %gx%g cm is not positive",
+                       object->widthCm, object->heightCm);
+
+    const tlParams &params = tracker->params;
+    const tlRectified &geometry = tracker->geometry;
+    const tlWindow window = _tlBoxWindow(box, geometry.width, geometry.height);
+    const int fullMin = params.stereo.minDisparity;
+    const int fullMax = params.stereo.minDisparity + params.stereo.numDisparities - 1;
+    int minDisp = fullMin, maxDisp = fullMax;
+    if (box && box->idisp > 0.0) {
+        minDisp = std::max(fullMin, static_cast<int>(std::floor(box->id - box->idisp / 2.0)));
+        maxDisp = std::min(fullMax, static_cast<int>(std::ceil(box->id + box->idisp / 2.0)));
+    }
+    object->window = window;
+    if (window.width == 0 || window.height == 0 || minDisp > maxDisp) {
+        object->status = TL_LOST;
+        return TL_LOST;
+    }
+
+    /* colour, then the opening that removes speckle */
+    tracker->scratchColor.create(geometry.height, geometry.width, CV_8U);
+    tracker->scratchBinary.create(geometry.height, geometry.width, CV_8U);
+    tlImage left = _tlView(tracker->left);
+    tlImage colorMask = _tlView(tracker->scratchColor);
+    tlImage binaryMask = _tlView(tracker->scratchBinary);
+    tlFilterColor(&left, &window, &object->color, &colorMask);
+    const cv::Rect rect(window.x, window.y, window.width, window.height);
+    tracker->scratchColor(rect).copyTo(tracker->scratchBinary(rect));
+    tlMorph(&binaryMask, &window, params.locateErodeCoeff, params.locateDilateCoeff);
+
+    tlDispImage disp;
+    int status = tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp);
+    if (status != TL_SUCCESS)
+        return status;
+
+    std::vector<int> histogram(static_cast<size_t>(std::ceil((maxDisp + 1) / kLocateBinPx)) + 1, 0);
+    status = tlBuildHistogram(&binaryMask, &disp, &window, kLocateBinPx, histogram.data(),
+                              static_cast<int>(histogram.size()));
+    if (status < 0) {
+        object->status = TL_LOST;
+        return TL_LOST;
+    }
+
+    const double tolerance = object->locateDispTolerance;
+    for (const _tlPeak &peak : _tlPeaksNearestFirst(histogram, tolerance)) {
+        const int blobWidth = std::max(1, static_cast<int>(std::lround(
+                                              tlScaleWorld2Image(&geometry, object->widthCm, peak.disparity))));
+        const int blobHeight = std::max(1, static_cast<int>(std::lround(
+                                               tlScaleWorld2Image(&geometry, object->heightCm, peak.disparity))));
+        if (std::min(blobWidth, blobHeight) < kMinBlobSidePx)
+            continue;
+        const int searchedWidth = std::min(blobWidth, window.width);
+        const int searchedHeight = std::min(blobHeight, window.height);
+        /* A surface with fewer pixels than the threshold asks of the blob
+         * cannot hold it: skip it without searching. */
+        if (peak.count < object->locateThreshold / 100.0 * searchedWidth * searchedHeight)
+            continue;
+        tlPoint found = *location;
+        double confidence = 0.0;
+        if (tlFindBlob(&disp, &binaryMask, blobWidth, blobHeight, peak.disparity, tolerance,
+                       object->locateThreshold, &window, &found, &confidence) != TL_SUCCESS)
+            continue;
+        if (tlImage2World(tracker, &found, &found) != TL_SUCCESS)
+            continue; /* d <= 0: not in front of the rig */
+        *location = found;
+        object->status = TL_OK;
+        object->location = found;
+        object->lastLocation = found;
+        object->velocity[0] = object->velocity[1] = object->velocity[2] = 0.0;
+        object->timeMs = tlTrackerTime(tracker);
+        object->confidence = confidence;
+        object->shapeChange = 0.0;
+        object->areaPx = confidence / 100.0 * searchedWidth * searchedHeight;
+        object->sizePx[0] = searchedWidth;
+        object->sizePx[1] = searchedHeight;
+        object->missCount = 0;
+        return TL_OK;
+    }
+    object->status = TL_LOST;
+    return TL_LOST;
+}
