@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -34,8 +35,7 @@ int main(int argc, char **argv)
     app.add_option("--board", boardText, "inner corners per row x per column, e.g. 9x6")
         ->capture_default_str();
     app.add_option("--square-cm", squareCm, "side of a board square [cm]")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->capture_default_str();
     app.add_option("--output", output, "calibration file to write")->capture_default_str();
     app.add_option("--camera-height-cm", cameraHeightCm, "rig height above the floor [cm]")
         ->capture_default_str();
@@ -54,6 +54,8 @@ int main(int argc, char **argv)
     const std::optional<cv::Size> innerCorners = hotcal::parseBoardSize(boardText);
     if (!innerCorners)
         return fail("--board must be COLSxROWS of inner corners (e.g. 9x6), got '" + boardText + "'");
+    if (!(squareCm > 0) || !std::isfinite(squareCm))
+        return fail("--square-cm must be a positive length in cm");
     std::error_code code;
     if (!std::filesystem::is_directory(directory, code))
         return fail("no such directory: " + directory);

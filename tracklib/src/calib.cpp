@@ -27,6 +27,32 @@ bool allFinite(const double *values, int count)
     return true;
 }
 
+/* An !!opencv-matrix node, or a plain sequence of numbers (what a person
+ * writes by hand) as a 1xN row; empty when the node is neither. */
+cv::Mat nodeToMatrix(const cv::FileNode &node)
+{
+    cv::Mat mat;
+    if (node.isSeq()) {
+        mat.create(1, static_cast<int>(node.size()), CV_64F);
+        int i = 0;
+        for (cv::FileNodeIterator it = node.begin(); it != node.end(); ++it, ++i) {
+            const cv::FileNode value = *it;
+            if (!value.isInt() && !value.isReal())
+                return cv::Mat();
+            mat.at<double>(i) = static_cast<double>(value);
+        }
+        return mat;
+    }
+    try {
+        node >> mat;
+    } catch (const cv::Exception &) {
+        mat.release();
+    }
+    if (!mat.empty())
+        mat.convertTo(mat, CV_64F);
+    return mat;
+}
+
 /* Reads a matrix node into `out` (row-major). Accepts rows x cols exactly, or,
  * when `anyVectorLength` is set, any 1xN / Nx1 vector whose length passes the
  * distortion check (then the rest of `out` up to `capacity` is zeroed).
@@ -37,15 +63,9 @@ std::string readMatrix(const cv::FileStorage &fs, const char *key, int rows, int
     cv::FileNode node = fs[key];
     if (node.empty())
         return std::string("missing key '") + key + "'";
-    cv::Mat mat;
-    try {
-        node >> mat;
-    } catch (const cv::Exception &) {
-        mat.release();
-    }
+    cv::Mat mat = nodeToMatrix(node);
     if (mat.empty())
         return std::string("key '") + key + "' is not a matrix";
-    mat.convertTo(mat, CV_64F);
     if (anyVectorLength) {
         const int length = static_cast<int>(mat.total());
         if ((mat.rows != 1 && mat.cols != 1) || !validDistortionLength(length))
@@ -170,12 +190,8 @@ int tlCalibLoad(const char *path, tlCalib *calib, char *err, int errLen)
     if (problem.empty()) {
         /* R is the 3x3 rotation; a 3-vector is accepted as a Rodrigues vector,
          * the other form cv::stereoCalibrate users meet. */
-        cv::FileNode node = fs["R"];
-        cv::Mat rotation;
-        if (!node.empty())
-            node >> rotation;
-        if (!rotation.empty() && rotation.total() == 3) {
-            rotation.convertTo(rotation, CV_64F);
+        const cv::Mat rotation = nodeToMatrix(fs["R"]);
+        if (rotation.total() == 3) {
             cv::Mat matrix;
             cv::Rodrigues(rotation.reshape(1, 3), matrix);
             for (int i = 0; i < 9; ++i)

@@ -4,6 +4,8 @@
 #include <opencv2/core/persistence.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -97,11 +99,22 @@ int tlParamsLoad(const char *path, tlParams *params, char *err, int errLen)
         _tlWriteError(err, errLen, "tlParamsLoad: NULL argument");
         return TL_EINVAL;
     }
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        _tlWriteError(err, errLen, "%s: cannot open config file", path);
+        return TL_EIO;
+    }
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    /* OpenCV's YAML reader insists on its "%YAML:1.0" directive, which a
+     * hand-written config rarely has: supply it when it is missing. */
+    if (text.compare(0, 5, "%YAML") != 0)
+        text = "%YAML:1.0\n" + text;
     cv::FileStorage fs;
     try {
-        if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML)) {
-            _tlWriteError(err, errLen, "%s: cannot open config file", path);
-            return TL_EIO;
+        if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY |
+                               cv::FileStorage::FORMAT_YAML)) {
+            _tlWriteError(err, errLen, "%s: not a YAML config", path);
+            return TL_EFORMAT;
         }
     } catch (const cv::Exception &e) {
         _tlWriteError(err, errLen, "%s: not a YAML config (%s)", path, e.err.c_str());
