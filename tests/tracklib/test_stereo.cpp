@@ -1,1 +1,443 @@
-// test_stereo.cpp - (being written)
+// test_stereo.cpp - block-matching disparity against exact synthetic truth, Middlebury Aloe beside cv::StereoBM, and the tracker's cache.
+#include <tracklib/trackLib.h>
+
+#include <gtest/gtest.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+tlImage viewOf(cv::Mat &mat)
+{
+    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.channels(), mat.data};
+}
+
+tlDispImage dispViewOf(cv::Mat &mat)
+{
+    return tlDispImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.ptr<float>()};
+}
+
+tlStereoParams defaultParams()
+{
+    tlStereoParams params;
+    tlStereoParamsDefault(&params);
+    return params;
+}
+
+/* Full-frame disparity of a grey pair with our matcher. */
+cv::Mat ourDisparity(cv::Mat left, cv::Mat right, int minDisp, int maxDisp,
+                     const tlStereoParams &params, const tlWindow *window = nullptr)
+{
+    cv::Mat disparity(left.size(), CV_32F, cv::Scalar(TL_DISP_INVALID));
+    tlImage l = viewOf(left), r = viewOf(right);
+    tlDispImage d = dispViewOf(disparity);
+    EXPECT_EQ(tlStereoCompute(&l, &r, window, minDisp, maxDisp, &params, &d), TL_SUCCESS);
+    return disparity;
+}
+
+/* A synthetic rectified pair with exact truth: a fronto-parallel background
+ * plane at `backgroundDisp` and a nearer rectangle at `rectDisp` (both may be
+ * fractional), each with its own band-limited random texture. */
+struct SyntheticPair {
+    cv::Mat left, right; /* CV_8U */
+    cv::Mat truth;       /* CV_32F disparity of each left pixel   */
+    cv::Mat scored;      /* CV_8U, 255 where the truth is unambiguous: not
+                            occluded and at least a block from a depth edge */
+};
+
+cv::Mat randomTexture(cv::Size size, uint64_t seed)
+{
+    cv::RNG rng(seed);
+    cv::Mat texture(size, CV_32F);
+    rng.fill(texture, cv::RNG::UNIFORM, 0.0, 255.0);
+    /* Blur so the texture is band-limited: a cubic resampling at a fractional
+     * shift then reproduces it, and the shift is the only difference. */
+    cv::GaussianBlur(texture, texture, cv::Size(0, 0), 1.2);
+    cv::normalize(texture, texture, 20.0, 235.0, cv::NORM_MINMAX);
+    return texture;
+}
+
+SyntheticPair makePair(cv::Size size, double backgroundDisp, double rectDisp, cv::Rect rect,
+                       double noiseSigma, uint64_t seed, int blockSize = 15)
+{
+    const cv::Mat background = randomTexture(size, seed);
+    const cv::Mat foreground = randomTexture(size, seed + 1);
+    cv::Mat left(size, CV_32F), right(size, CV_32F);
+    cv::Mat truth(size, CV_32F);
+    /* Right pixel x_r sees the surface point that the left image shows at
+     * x_r + d; the rectangle (nearer) wins where both project. */
+    cv::Mat fgMap(size, CV_32FC2), bgMap(size, CV_32FC2);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            fgMap.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(x + rectDisp), static_cast<float>(y));
+            bgMap.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(x + backgroundDisp), static_cast<float>(y));
+        }
+    cv::Mat rightFg, rightBg;
+    cv::remap(foreground, rightFg, fgMap, cv::noArray(), cv::INTER_CUBIC, cv::BORDER_REFLECT_101);
+    cv::remap(background, rightBg, bgMap, cv::noArray(), cv::INTER_CUBIC, cv::BORDER_REFLECT_101);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            const bool leftInRect = rect.contains(cv::Point(x, y));
+            left.at<float>(y, x) = leftInRect ? foreground.at<float>(y, x) : background.at<float>(y, x);
+            truth.at<float>(y, x) = static_cast<float>(leftInRect ? rectDisp : backgroundDisp);
+            const double seenAt = x + rectDisp;
+            const bool rightInRect = y >= rect.y && y < rect.y + rect.height &&
+                                     seenAt >= rect.x && seenAt < rect.x + rect.width;
+            right.at<float>(y, x) = rightInRect ? rightFg.at<float>(y, x) : rightBg.at<float>(y, x);
+        }
+    cv::RNG rng(seed + 2);
+    cv::Mat noise(size, CV_32F);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, noiseSigma);
+    left += noise;
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, noiseSigma);
+    right += noise;
+
+    SyntheticPair pair;
+    left.convertTo(pair.left, CV_8U);
+    right.convertTo(pair.right, CV_8U);
+    pair.truth = truth;
+    /* Not scored: a block radius plus the occlusion width around the
+     * rectangle's edges, the image border, and the left band where the block
+     * for the true disparity leaves the image. */
+    const int radius = blockSize / 2;
+    const int occlusion = static_cast<int>(std::ceil(rectDisp - backgroundDisp));
+    pair.scored = cv::Mat(size, CV_8U, cv::Scalar(0));
+    const int leftBand = radius + static_cast<int>(std::ceil(std::max(rectDisp, backgroundDisp))) + 1;
+    pair.scored(cv::Rect(leftBand, radius, size.width - leftBand - radius, size.height - 2 * radius))
+        .setTo(255);
+    cv::Rect edge(rect.x - radius - occlusion - 1, rect.y - radius - 1,
+                  rect.width + 2 * radius + occlusion + 2, rect.height + 2 * radius + 2);
+    cv::Rect inner(rect.x + radius + 1, rect.y + radius + 1, rect.width - 2 * radius - 2,
+                   rect.height - 2 * radius - 2);
+    cv::Mat edgeMask(size, CV_8U, cv::Scalar(0));
+    edgeMask(edge & cv::Rect(cv::Point(0, 0), size)).setTo(255);
+    if (inner.width > 0 && inner.height > 0)
+        edgeMask(inner).setTo(0);
+    pair.scored.setTo(0, edgeMask);
+    return pair;
+}
+
+struct ErrorStats {
+    double medianError = 0; /* over the valid scored pixels [px]               */
+    double badRate = 0;     /* invalid or |error| > badThreshold, over scored  */
+    double validRate = 0;   /* valid over scored                               */
+    double meanSigned = 0;  /* mean (estimate - truth) over valid scored [px]  */
+};
+
+ErrorStats measure(const cv::Mat &disparity, const cv::Mat &truth, const cv::Mat &scored,
+                   double badThreshold)
+{
+    std::vector<double> errors;
+    double signedSum = 0;
+    int total = 0, bad = 0;
+    for (int y = 0; y < disparity.rows; ++y)
+        for (int x = 0; x < disparity.cols; ++x) {
+            if (!scored.at<uint8_t>(y, x))
+                continue;
+            ++total;
+            const float d = disparity.at<float>(y, x);
+            if (d == TL_DISP_INVALID) {
+                ++bad;
+                continue;
+            }
+            const double error = d - truth.at<float>(y, x);
+            errors.push_back(std::abs(error));
+            signedSum += error;
+            if (std::abs(error) > badThreshold)
+                ++bad;
+        }
+    ErrorStats stats;
+    if (!errors.empty()) {
+        std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+        stats.medianError = errors[errors.size() / 2];
+        stats.meanSigned = signedSum / errors.size();
+    }
+    stats.badRate = total ? static_cast<double>(bad) / total : 1.0;
+    stats.validRate = total ? static_cast<double>(errors.size()) / total : 0.0;
+    return stats;
+}
+
+const cv::Size kSize(320, 240);
+const cv::Rect kRect(120, 70, 110, 100);
+
+} // namespace
+
+TEST(Stereo, DefaultsAreTheDocumentedOnes)
+{
+    const tlStereoParams params = defaultParams();
+    EXPECT_EQ(params.blockSize, 15);
+    EXPECT_EQ(params.numDisparities, 64);
+    EXPECT_EQ(params.minDisparity, 0);
+    EXPECT_GT(params.textureThreshold, 0);
+    EXPECT_GT(params.uniquenessRatio, 0);
+    EXPECT_EQ(params.subpixel, 1);
+}
+
+TEST(Stereo, RejectsBadArguments)
+{
+    cv::Mat left(40, 60, CV_8U, cv::Scalar(0)), right(40, 60, CV_8U, cv::Scalar(0));
+    cv::Mat narrow(40, 50, CV_8U, cv::Scalar(0)), colour(40, 60, CV_8UC3, cv::Scalar(0));
+    cv::Mat disparity(40, 60, CV_32F);
+    tlImage l = viewOf(left), r = viewOf(right), n = viewOf(narrow), c = viewOf(colour);
+    tlDispImage d = dispViewOf(disparity);
+    tlStereoParams params = defaultParams();
+    EXPECT_EQ(tlStereoCompute(nullptr, &r, nullptr, 0, 16, &params, &d), TL_EINVAL);
+    EXPECT_EQ(tlStereoCompute(&l, &r, nullptr, 0, 16, nullptr, &d), TL_EINVAL);
+    EXPECT_EQ(tlStereoCompute(&l, &n, nullptr, 0, 16, &params, &d), TL_EINVAL);
+    EXPECT_EQ(tlStereoCompute(&c, &r, nullptr, 0, 16, &params, &d), TL_EINVAL);
+    EXPECT_EQ(tlStereoCompute(&l, &r, nullptr, 10, 9, &params, &d), TL_EINVAL);
+    EXPECT_EQ(tlStereoCompute(&l, &r, nullptr, -1, 9, &params, &d), TL_EINVAL);
+    params.blockSize = 14;
+    EXPECT_EQ(tlStereoCompute(&l, &r, nullptr, 0, 16, &params, &d), TL_EINVAL);
+    params.blockSize = 23; /* its block sums could overflow the int16 costs */
+    EXPECT_EQ(tlStereoCompute(&l, &r, nullptr, 0, 16, &params, &d), TL_EINVAL);
+}
+
+/* Integer disparities, noise sigma 2 grey levels: nearly every scored pixel
+ * must be exact to well under a pixel. */
+TEST(Stereo, IntegerPlaneAndRectangleWithNoise)
+{
+    const SyntheticPair pair = makePair(kSize, 9.0, 23.0, kRect, 2.0, 11);
+    const cv::Mat disparity = ourDisparity(pair.left, pair.right, 0, 63, defaultParams());
+    const ErrorStats stats = measure(disparity, pair.truth, pair.scored, 1.0);
+    /* Measured: median 0.012 px, bad 0.0%, valid 100%. Tolerances leave room
+     * for other noise draws, not for a wrong matcher (which is off by >= 1). */
+    EXPECT_LT(stats.medianError, 0.15);
+    EXPECT_LT(stats.badRate, 0.01);
+    EXPECT_GT(stats.validRate, 0.98);
+}
+
+/* Fractional shifts: the parabola must recover the fraction. Rounding to an
+ * integer would leave a median error of 0.25 (fractions .25/.5/.75). */
+TEST(Stereo, SubpixelOnFractionalShifts)
+{
+    for (double fraction : {0.25, 0.5, 0.75}) {
+        const SyntheticPair pair = makePair(kSize, 12.0 + fraction, 30.0 + fraction, kRect, 1.0, 21);
+        const cv::Mat disparity = ourDisparity(pair.left, pair.right, 0, 63, defaultParams());
+        const ErrorStats stats = measure(disparity, pair.truth, pair.scored, 1.0);
+        SCOPED_TRACE("fraction " + std::to_string(fraction));
+        /* Parabolic fits on SAD pull towards the integer (pixel locking);
+         * measured median 0.07 / 0.05 / 0.07 px and mean signed error
+         * -0.07 / 0.00 / +0.07 px for .25 / .5 / .75; 0.2 px still proves sub-pixel. */
+        EXPECT_LT(stats.medianError, 0.2);
+        EXPECT_LT(std::abs(stats.meanSigned), 0.2);
+        EXPECT_LT(stats.badRate, 0.01);
+    }
+}
+
+/* Hard case: JPEG compression (quality 60) on top of noise sigma 3. */
+TEST(Stereo, JpegAndNoise)
+{
+    SyntheticPair pair = makePair(kSize, 7.5, 19.0, kRect, 3.0, 31);
+    for (cv::Mat *image : {&pair.left, &pair.right}) {
+        std::vector<uchar> bytes;
+        cv::imencode(".jpg", *image, bytes, {cv::IMWRITE_JPEG_QUALITY, 60});
+        *image = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+    }
+    const cv::Mat disparity = ourDisparity(pair.left, pair.right, 0, 63, defaultParams());
+    const ErrorStats stats = measure(disparity, pair.truth, pair.scored, 1.0);
+    /* Measured: median 0.067 px, bad 0.0%; the tolerances allow for
+     * heavier JPEG artefacts than this draw produced. */
+    EXPECT_LT(stats.medianError, 0.3);
+    EXPECT_LT(stats.badRate, 0.03);
+}
+
+/* A flat patch (uniform grey in both images) has nothing to match: invalid. */
+TEST(Stereo, TexturelessAreaIsInvalid)
+{
+    SyntheticPair pair = makePair(kSize, 10.0, 10.0, kRect, 0.0, 41);
+    const cv::Rect flat(40, 60, 80, 80);
+    /* The same surface point in both images: the patch at disparity 10. */
+    pair.left(flat).setTo(128);
+    pair.right(flat - cv::Point(10, 0)).setTo(128);
+    const cv::Mat disparity = ourDisparity(pair.left, pair.right, 0, 63, defaultParams());
+    const int radius = defaultParams().blockSize / 2;
+    /* Inside the patch by more than a block radius, no block sees texture. */
+    const cv::Rect inner(flat.x + radius + 1, flat.y + radius + 1, flat.width - 2 * radius - 2,
+                         flat.height - 2 * radius - 2);
+    const int valid = cv::countNonZero(disparity(inner) != TL_DISP_INVALID);
+    EXPECT_EQ(valid, 0);
+    /* while the textured rest is matched */
+    cv::Mat scored = pair.scored.clone();
+    scored(cv::Rect(flat.x - radius - 1, flat.y - radius - 1, flat.width + 2 * radius + 2,
+                    flat.height + 2 * radius + 2))
+        .setTo(0);
+    EXPECT_LT(measure(disparity, pair.truth, scored, 1.0).badRate, 0.01);
+}
+
+/* No result may use a right block outside the image: d <= x - radius. */
+TEST(Stereo, LeftBorderNeverReadsOutsideTheImage)
+{
+    const SyntheticPair pair = makePair(kSize, 20.0, 30.0, kRect, 1.0, 51);
+    const cv::Mat disparity = ourDisparity(pair.left, pair.right, 0, 63, defaultParams());
+    const int radius = defaultParams().blockSize / 2;
+    int written = 0;
+    for (int y = 0; y < disparity.rows; ++y)
+        for (int x = 0; x < disparity.cols; ++x) {
+            const float d = disparity.at<float>(y, x);
+            if (d == TL_DISP_INVALID)
+                continue;
+            ++written;
+            ASSERT_LE(d, x - radius + 0.5f) << "at x " << x; /* +0.5: sub-pixel around an integer */
+            ASSERT_GE(x, radius);
+            ASSERT_LT(x, disparity.cols - radius);
+            ASSERT_GE(y, radius);
+            ASSERT_LT(y, disparity.rows - radius);
+        }
+    EXPECT_GT(written, 0);
+    /* Unlike StereoBM, the band x < radius + numDisparities is still matched
+     * where the true disparity fits: columns [radius + 21, radius + 63). */
+    const cv::Rect band(radius + 22, radius, 40, kRect.y - 2 * radius);
+    const double bandValid = cv::countNonZero(disparity(band) != TL_DISP_INVALID) / double(band.area());
+    EXPECT_GT(bandValid, 0.95);
+}
+
+/* The windowed call (tracking) writes only its window and, when its range
+ * holds the truth, agrees with the full-frame call (localisation). */
+TEST(Stereo, WindowMatchesFullFrameAndTouchesNothingElse)
+{
+    const SyntheticPair pair = makePair(kSize, 9.0, 26.4, kRect, 2.0, 61);
+    const tlStereoParams params = defaultParams();
+    const cv::Mat full = ourDisparity(pair.left, pair.right, 0, 63, params);
+
+    const float sentinel = 1234.5f;
+    cv::Mat windowed(kSize, CV_32F, cv::Scalar(sentinel));
+    const tlWindow window{125, 70, 100, 100};
+    tlImage l = viewOf(const_cast<cv::Mat &>(pair.left)), r = viewOf(const_cast<cv::Mat &>(pair.right));
+    tlDispImage d = dispViewOf(windowed);
+    ASSERT_EQ(tlStereoCompute(&l, &r, &window, 26 - 8, 26 + 8, &params, &d), TL_SUCCESS);
+
+    const cv::Rect rect(window.x, window.y, window.width, window.height);
+    cv::Mat outside = cv::Mat(kSize, CV_8U, cv::Scalar(255));
+    outside(rect).setTo(0);
+    EXPECT_EQ(cv::countNonZero((windowed != sentinel) & outside), 0);
+    EXPECT_EQ(cv::countNonZero(windowed(rect) == sentinel), 0);
+
+    int both = 0, fullValid = 0, disagree = 0;
+    for (int y = rect.y; y < rect.y + rect.height; ++y)
+        for (int x = rect.x; x < rect.x + rect.width; ++x) {
+            const float a = full.at<float>(y, x), b = windowed.at<float>(y, x);
+            if (a == TL_DISP_INVALID || std::abs(a - 26.4f) > 8.0f)
+                continue;
+            ++fullValid;
+            if (b == TL_DISP_INVALID)
+                continue;
+            ++both;
+            /* Same costs, same arithmetic: equal to float rounding. */
+            if (std::abs(a - b) > 1e-4f)
+                ++disagree;
+        }
+    ASSERT_GT(fullValid, 5000);
+    EXPECT_EQ(disagree, 0);
+    /* The narrower range can only make fewer matches ambiguous. */
+    EXPECT_EQ(both, fullValid);
+}
+
+/* Middlebury Aloe at half size, 128 disparities, bad = invalid or off by more
+ * than 2 px over the pixels with known truth; cv::StereoBM (block 15, its
+ * default pre-filter, texture and uniqueness settings) on the same pair. */
+TEST(Stereo, AloeNoWorseThanStereoBM)
+{
+    cv::Mat leftColour = cv::imread(std::string(HOT_DATA_DIR) + "/real/aloeL.jpg");
+    cv::Mat rightColour = cv::imread(std::string(HOT_DATA_DIR) + "/real/aloeR.jpg");
+    cv::Mat truthFull = cv::imread(std::string(HOT_DATA_DIR) + "/real/aloeGT.png", cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(leftColour.empty());
+    ASSERT_FALSE(rightColour.empty());
+    ASSERT_FALSE(truthFull.empty());
+    const cv::Size half(leftColour.cols / 2, leftColour.rows / 2);
+    cv::Mat left, right, truth8;
+    cv::cvtColor(leftColour, left, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(rightColour, right, cv::COLOR_BGR2GRAY);
+    cv::resize(left, left, half, 0, 0, cv::INTER_AREA);
+    cv::resize(right, right, half, 0, 0, cv::INTER_AREA);
+    cv::resize(truthFull, truth8, half, 0, 0, cv::INTER_NEAREST);
+    cv::Mat truth;
+    truth8.convertTo(truth, CV_32F, 0.5); /* disparities halve with the image */
+    const cv::Mat known = truth8 > 0;
+
+    const cv::Mat ours = ourDisparity(left, right, 0, 127, defaultParams());
+
+    cv::Ptr<cv::StereoBM> stereoBM = cv::StereoBM::create(128, 15);
+    cv::Mat bm16, bm;
+    stereoBM->compute(left, right, bm16);
+    bm16.convertTo(bm, CV_32F, 1.0 / 16.0);
+    bm.setTo(TL_DISP_INVALID, bm16 < 0);
+
+    const ErrorStats oursStats = measure(ours, truth, known, 2.0);
+    const ErrorStats bmStats = measure(bm, truth, known, 2.0);
+    std::printf("Aloe half: ours bad %.4f valid %.4f, StereoBM bad %.4f valid %.4f\n",
+                oursStats.badRate, oursStats.validRate, bmStats.badRate, bmStats.validRate);
+    /* Measured (block 15, texture 10, uniqueness 10): ours 25.6% bad (79.9%
+     * valid), StereoBM 41.3% bad (61.7% valid). Most of the gap is StereoBM's
+     * invalid left band (numDisparities wide); ours matches there with the
+     * disparities whose block stays in the image. */
+    EXPECT_LE(oursStats.badRate, bmStats.badRate);
+}
+
+/* The tracker's cache over the pair tlTrackerSetImages rectified. */
+TEST(Stereo, TrackerDisparityIsComputedOncePerFrame)
+{
+    const SyntheticPair pair = makePair(kSize, 9.0, 23.0, kRect, 2.0, 71);
+    tlTracker *tracker = tlTrackerCreate(nullptr);
+    ASSERT_NE(tracker, nullptr);
+    tlDispImage view;
+    EXPECT_EQ(tlTrackerDisparity(tracker, nullptr, 0, 63, &view), TL_ENOIMAGES);
+
+    tlCalib calib;
+    tlCalibRectifiedPair(&calib, kSize.width, kSize.height, 400.0, 12.0, 120.0, 0.0);
+    ASSERT_EQ(tlTrackerSetCalib(tracker, &calib), TL_SUCCESS) << tlTrackerError(tracker);
+    cv::Mat leftBgr, rightBgr;
+    cv::cvtColor(pair.left, leftBgr, cv::COLOR_GRAY2BGR);
+    cv::cvtColor(pair.right, rightBgr, cv::COLOR_GRAY2BGR);
+    tlImage l = viewOf(leftBgr), r = viewOf(rightBgr);
+    ASSERT_EQ(tlTrackerSetImages(tracker, &l, &r, 0.0), TL_SUCCESS) << tlTrackerError(tracker);
+
+    ASSERT_EQ(tlTrackerDisparity(tracker, nullptr, 0, 63, &view), TL_SUCCESS);
+    ASSERT_EQ(view.width, kSize.width);
+    ASSERT_EQ(view.height, kSize.height);
+    cv::Mat cached(view.height, view.width, CV_32F, view.data, static_cast<size_t>(view.stride));
+
+    /* It is the matcher's result on the tracker's own rectified grey pair. */
+    tlImage leftView, rightView;
+    ASSERT_EQ(tlTrackerLeftImage(tracker, &leftView), TL_SUCCESS);
+    ASSERT_EQ(tlTrackerRightImage(tracker, &rightView), TL_SUCCESS);
+    cv::Mat leftGray, rightGray;
+    cv::cvtColor(cv::Mat(leftView.height, leftView.width, CV_8UC3, leftView.data, leftView.stride), leftGray,
+                 cv::COLOR_BGR2GRAY);
+    cv::cvtColor(cv::Mat(rightView.height, rightView.width, CV_8UC3, rightView.data, rightView.stride),
+                 rightGray, cv::COLOR_BGR2GRAY);
+    const cv::Mat direct = ourDisparity(leftGray, rightGray, 0, 63, tlTrackerParams(tracker)->stereo);
+    EXPECT_EQ(cv::norm(cached, direct, cv::NORM_INF), 0.0);
+    EXPECT_LT(measure(cached, pair.truth, pair.scored, 1.0).badRate, 0.01);
+
+    /* Mark a pixel through the view: a covered request must not recompute it. */
+    const cv::Point probe(170, 120);
+    cached.at<float>(probe) = 777.0f;
+    ASSERT_EQ(tlTrackerDisparity(tracker, nullptr, 0, 63, &view), TL_SUCCESS);
+    EXPECT_EQ(cached.at<float>(probe), 777.0f) << "identical request recomputed";
+    const tlWindow window{probe.x - 50, probe.y - 50, 100, 100};
+    ASSERT_EQ(tlTrackerDisparity(tracker, &window, 15, 31, &view), TL_SUCCESS);
+    EXPECT_EQ(cached.at<float>(probe), 777.0f) << "window inside a wider request recomputed";
+
+    /* A range the cache does not cover is computed. */
+    ASSERT_EQ(tlTrackerDisparity(tracker, &window, 0, 80, &view), TL_SUCCESS);
+    EXPECT_NEAR(cached.at<float>(probe), 23.0f, 0.5f);
+
+    /* The next pair empties the cache: a window request then fills only itself. */
+    ASSERT_EQ(tlTrackerSetImages(tracker, &l, &r, 66.7), TL_SUCCESS);
+    ASSERT_EQ(tlTrackerDisparity(tracker, &window, 15, 31, &view), TL_SUCCESS);
+    cv::Mat fresh(view.height, view.width, CV_32F, view.data, static_cast<size_t>(view.stride));
+    EXPECT_NEAR(fresh.at<float>(probe), 23.0f, 0.5f);
+    cv::Mat outside(kSize, CV_8U, cv::Scalar(255));
+    outside(cv::Rect(window.x, window.y, window.width, window.height)).setTo(0);
+    EXPECT_EQ(cv::countNonZero((fresh != TL_DISP_INVALID) & outside), 0);
+    tlTrackerDestroy(tracker);
+}

@@ -1,1 +1,424 @@
-/* stereo.cpp - (being written) */
+/* stereo.cpp - block-matching disparity (SAD on an x-Sobel prefilter), windowed or full-frame, and the tracker's per-frame cache. */
+#include "tracker_internal.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+/* Why a hand-written matcher rather than cv::StereoBM: tracking asks for a
+ * ~100x100 window with a range of ~17 disparities starting anywhere, and
+ * StereoBM only does full rows with numDisparities a multiple of 16 and
+ * invalidates a left band numDisparities wide. The algorithm is StereoBM's
+ * (x-Sobel prefilter clipped to +-cap, SAD over a square block with running
+ * sums along columns then rows, texture and uniqueness rejection, parabolic
+ * sub-pixel), restricted to the window and the range asked for. */
+
+namespace {
+
+/* The prefilter clips the x-Sobel response to [-cap, cap] (StereoBM's
+ * preFilterCap default), so one absolute difference is at most 2 * cap. */
+constexpr int kPrefilterCap = 31;
+/* Block sums live in int16 (SSE2 has signed 16-bit min/compare only):
+ * blockSize^2 * 2 * cap must stay below 32767, so at most 21. */
+constexpr int kMaxBlockSize = 21;
+constexpr int kMinBlockSize = 3;
+/* Disparity lanes are padded to a multiple of this (one SSE2 register of int16). */
+constexpr int kLanes = 8;
+constexpr int kMaxDisparities = 1024;
+/* A lane that may not win: above any real block cost. */
+constexpr int16_t kCostExcluded = 0x7FFF;
+
+/* x-Sobel of `gray` over `roi`, clipped to [-cap, cap] and shifted by cap
+ * (so 0..2cap in a uint8). The ROI reads real neighbours outside itself
+ * (OpenCV filters look into the parent image), so a window gives exactly
+ * the full-frame values. */
+cv::Mat prefilter(const cv::Mat &gray, const cv::Rect &roi)
+{
+    cv::Mat sobel;
+    cv::Sobel(gray(roi), sobel, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REFLECT_101);
+    cv::Mat clipped(roi.size(), CV_8U);
+    for (int y = 0; y < roi.height; ++y) {
+        const int16_t *in = sobel.ptr<int16_t>(y);
+        uint8_t *out = clipped.ptr<uint8_t>(y);
+        for (int x = 0; x < roi.width; ++x)
+            out[x] = static_cast<uint8_t>(std::min(std::max<int>(in[x], -kPrefilterCap), kPrefilterCap) + kPrefilterCap);
+    }
+    return clipped;
+}
+
+/* Slides the column costs down one row: adds the absolute differences of
+ * the row entering the block and removes those of the row leaving it (or,
+ * with `leaveLeft` NULL, only adds). `*Left` hold the left prefiltered values
+ * of columns xa .. xa+columns-1; `*Right` the right row reversed so that lane
+ * k of column c is right[(columns-1 - c) + k]. uint16 wrap-around in the
+ * intermediate is harmless: the true sums fit. */
+void slideColumns(int16_t *__restrict columnCost, const uint8_t *__restrict enterLeft,
+                  const uint8_t *__restrict enterRight, const uint8_t *__restrict leaveLeft,
+                  const uint8_t *__restrict leaveRight, int columns, int lanes)
+{
+    for (int c = 0; c < columns; ++c) {
+        int16_t *__restrict cost = columnCost + static_cast<size_t>(c) * lanes;
+        const uint8_t *in = enterRight + (columns - 1 - c);
+#if defined(__SSE2__)
+        const __m128i zero = _mm_setzero_si128();
+        const __m128i lIn = _mm_set1_epi8(static_cast<char>(enterLeft[c]));
+        if (leaveLeft) {
+            const uint8_t *out = leaveRight + (columns - 1 - c);
+            const __m128i lOut = _mm_set1_epi8(static_cast<char>(leaveLeft[c]));
+            for (int k = 0; k < lanes; k += kLanes) {
+                const __m128i rIn = _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k));
+                const __m128i rOut = _mm_loadl_epi64(reinterpret_cast<const __m128i *>(out + k));
+                const __m128i adIn = _mm_or_si128(_mm_subs_epu8(lIn, rIn), _mm_subs_epu8(rIn, lIn));
+                const __m128i adOut = _mm_or_si128(_mm_subs_epu8(lOut, rOut), _mm_subs_epu8(rOut, lOut));
+                __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k));
+                v = _mm_add_epi16(v, _mm_unpacklo_epi8(adIn, zero));
+                v = _mm_sub_epi16(v, _mm_unpacklo_epi8(adOut, zero));
+                _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k), v);
+            }
+        } else {
+            for (int k = 0; k < lanes; k += kLanes) {
+                const __m128i rIn = _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k));
+                const __m128i adIn = _mm_or_si128(_mm_subs_epu8(lIn, rIn), _mm_subs_epu8(rIn, lIn));
+                __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k));
+                _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k),
+                                 _mm_add_epi16(v, _mm_unpacklo_epi8(adIn, zero)));
+            }
+        }
+#else
+        const int lIn = enterLeft[c];
+        if (leaveLeft) {
+            const uint8_t *out = leaveRight + (columns - 1 - c);
+            const int lOut = leaveLeft[c];
+            for (int k = 0; k < lanes; ++k)
+                cost[k] = static_cast<int16_t>(cost[k] + std::abs(lIn - in[k]) - std::abs(lOut - out[k]));
+        } else {
+            for (int k = 0; k < lanes; ++k)
+                cost[k] = static_cast<int16_t>(cost[k] + std::abs(lIn - in[k]));
+        }
+#endif
+    }
+}
+
+/* Result of the winner-take-all search over one pixel's cost lanes. */
+struct Winner {
+    int lane;     /* best lane (the smallest among equal costs), -1 when rejected */
+    int cost;     /* its cost                                                     */
+};
+
+/* Slides the block costs one column right (block += enter - leave; with
+ * `enter` NULL the block is taken as it is), then returns the lowest-cost lane, lanes
+ * where exclude[k] is kCostExcluded never winning, rejected when another
+ * lane more than one away costs within uniquenessRatio % of it. With
+ * `search` false only the slide is done. */
+Winner slideAndSearch(int16_t *__restrict block, const int16_t *__restrict enter,
+                      const int16_t *__restrict leave, const int16_t *__restrict exclude,
+                      int lanes, int uniquenessRatio, bool search)
+{
+#if defined(__SSE2__)
+    __m128i minCost = _mm_set1_epi16(kCostExcluded);
+    __m128i minLane = _mm_setzero_si128();
+    __m128i lane = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m128i step = _mm_set1_epi16(kLanes);
+    for (int k = 0; k < lanes; k += kLanes) {
+        __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k));
+        if (enter) {
+            v = _mm_add_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(enter + k)));
+            v = _mm_sub_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(leave + k)));
+            _mm_storeu_si128(reinterpret_cast<__m128i *>(block + k), v);
+        }
+        if (search) {
+            v = _mm_max_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k)));
+            const __m128i lower = _mm_cmplt_epi16(v, minCost);
+            minCost = _mm_min_epi16(minCost, v);
+            minLane = _mm_or_si128(_mm_andnot_si128(lower, minLane), _mm_and_si128(lower, lane));
+            lane = _mm_add_epi16(lane, step);
+        }
+    }
+    if (!search)
+        return {-1, 0};
+    /* Horizontal: the global minimum, then the smallest lane holding it. */
+    __m128i m = minCost;
+    m = _mm_min_epi16(m, _mm_shuffle_epi32(m, _MM_SHUFFLE(1, 0, 3, 2)));
+    m = _mm_min_epi16(m, _mm_shufflelo_epi16(_mm_shufflehi_epi16(m, _MM_SHUFFLE(1, 0, 3, 2)), _MM_SHUFFLE(1, 0, 3, 2)));
+    m = _mm_min_epi16(m, _mm_shufflelo_epi16(_mm_shufflehi_epi16(m, _MM_SHUFFLE(2, 3, 0, 1)), _MM_SHUFFLE(2, 3, 0, 1)));
+    const int best = static_cast<int16_t>(_mm_cvtsi128_si32(m));
+    if (best >= kCostExcluded)
+        return {-1, best};
+    const __m128i isBest = _mm_cmpeq_epi16(minCost, m);
+    __m128i l = _mm_or_si128(_mm_and_si128(isBest, minLane), _mm_andnot_si128(isBest, _mm_set1_epi16(kCostExcluded)));
+    l = _mm_min_epi16(l, _mm_shuffle_epi32(l, _MM_SHUFFLE(1, 0, 3, 2)));
+    l = _mm_min_epi16(l, _mm_shufflelo_epi16(_mm_shufflehi_epi16(l, _MM_SHUFFLE(1, 0, 3, 2)), _MM_SHUFFLE(1, 0, 3, 2)));
+    l = _mm_min_epi16(l, _mm_shufflelo_epi16(_mm_shufflehi_epi16(l, _MM_SHUFFLE(2, 3, 0, 1)), _MM_SHUFFLE(2, 3, 0, 1)));
+    const int bestLane = static_cast<int16_t>(_mm_cvtsi128_si32(l));
+    if (uniquenessRatio > 0) {
+        const int threshold = std::min(best + best * uniquenessRatio / 100, kCostExcluded - 1);
+        /* lanes with cost <= threshold: cost < threshold + 1 */
+        const __m128i limit = _mm_set1_epi16(static_cast<short>(threshold + 1));
+        for (int k = 0; k < lanes; k += kLanes) {
+            __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k));
+            v = _mm_max_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k)));
+            int mask = _mm_movemask_epi8(_mm_cmplt_epi16(v, limit));
+            if (!mask)
+                continue;
+            /* the winner and its two neighbours may be as low */
+            for (int near = bestLane - 1; near <= bestLane + 1; ++near)
+                if (near >= k && near < k + kLanes)
+                    mask &= ~(3 << (2 * (near - k)));
+            if (mask)
+                return {-1, best};
+        }
+    }
+    return {bestLane, best};
+#else
+    if (enter)
+        for (int k = 0; k < lanes; ++k)
+            block[k] = static_cast<int16_t>(block[k] + enter[k] - leave[k]);
+    if (!search)
+        return {-1, 0};
+    int best = kCostExcluded, bestLane = -1;
+    for (int k = 0; k < lanes; ++k) {
+        const int v = std::max(block[k], exclude[k]);
+        if (v < best) {
+            best = v;
+            bestLane = k;
+        }
+    }
+    if (bestLane < 0)
+        return {-1, best};
+    if (uniquenessRatio > 0) {
+        const int threshold = std::min(best + best * uniquenessRatio / 100, kCostExcluded - 1);
+        for (int k = 0; k < lanes; ++k)
+            if ((k < bestLane - 1 || k > bestLane + 1) && std::max(block[k], exclude[k]) <= threshold)
+                return {-1, best};
+    }
+    return {bestLane, best};
+#endif
+}
+
+bool validParams(const tlStereoParams &params)
+{
+    return params.blockSize >= kMinBlockSize && params.blockSize <= kMaxBlockSize &&
+           params.blockSize % 2 == 1 && params.textureThreshold >= 0 &&
+           params.uniquenessRatio >= 0 && params.uniquenessRatio <= 1000;
+}
+
+/* The matcher on cv::Mat: left/right CV_8U of one size, out CV_32F of the
+ * same size; writes exactly the pixels of `window` (already clipped). */
+void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow &window,
+                      int minDisp, int maxDisp, const tlStereoParams &params, cv::Mat &out)
+{
+    const int width = left.cols, height = left.rows;
+    const int radius = params.blockSize / 2;
+    for (int y = window.y; y < window.y + window.height; ++y)
+        std::fill_n(out.ptr<float>(y) + window.x, window.width, TL_DISP_INVALID);
+
+    /* Pixels whose left block stays inside the image. */
+    const int outX0 = std::max(window.x, radius);
+    const int outX1 = std::min(window.x + window.width, width - radius);
+    const int outY0 = std::max(window.y, radius);
+    const int outY1 = std::min(window.y + window.height, height - radius);
+    /* d <= x - radius keeps the right block inside the image: nothing to search left of that. */
+    const int firstX = std::max(outX0, radius + minDisp);
+    if (firstX >= outX1 || outY0 >= outY1)
+        return;
+
+    const int numDisp = maxDisp - minDisp + 1;
+    const int lanes = (numDisp + kLanes - 1) / kLanes * kLanes;
+    /* Columns x' in [xa, xb) feed the block sums of pixels [firstX, outX1). */
+    const int xa = firstX - radius, xb = outX1 + radius;
+    const int columns = xb - xa;
+    const int ya = outY0 - radius, yb = outY1 + radius;
+
+    const cv::Mat leftFiltered = prefilter(left, cv::Rect(xa, ya, columns, yb - ya));
+    /* Right columns x' - d for d in [minDisp, minDisp + lanes): lanes past
+     * maxDisp or left of the image read zero and are masked before the search. */
+    const int rightX1 = xb - minDisp;                         /* exclusive */
+    const int rightX0Wanted = xa - minDisp - lanes + 1;
+    const int rightX0 = std::max(rightX0Wanted, 0);
+    const cv::Mat rightFiltered = prefilter(right, cv::Rect(rightX0, ya, rightX1 - rightX0, yb - ya));
+    /* Reversed right rows: reversed[j] = R(rightX1 - 1 - j), so lane k of
+     * column x' (d = minDisp + k) is at j = (xb - 1 - x') + k, contiguous in k. */
+    const int reversedLength = columns + lanes - 1;
+    cv::Mat rightReversed(yb - ya, reversedLength, CV_8U, cv::Scalar(0));
+    for (int row = 0; row < yb - ya; ++row) {
+        const uint8_t *in = rightFiltered.ptr<uint8_t>(row);
+        uint8_t *rev = rightReversed.ptr<uint8_t>(row);
+        const int valid = rightX1 - rightX0;
+        for (int j = 0; j < valid; ++j)
+            rev[j] = in[valid - 1 - j];
+    }
+
+    /* Column costs [c][k]: SAD of lane k down the blockSize rows of column
+     * xa + c; block costs [k] at the current pixel; exclusion masks. */
+    std::vector<int16_t> columnCost(static_cast<size_t>(columns) * lanes, 0);
+    std::vector<int16_t> blockCost(lanes, 0);
+    std::vector<int16_t> padExclude(lanes, 0), borderExclude(lanes, 0);
+    std::fill(padExclude.begin() + numDisp, padExclude.end(), kCostExcluded);
+    std::vector<int> columnTexture(columns, 0); /* sum of |prefiltered - cap| down a column */
+
+    auto textureRow = [&](int row, int sign) {
+        const uint8_t *in = leftFiltered.ptr<uint8_t>(row);
+        for (int c = 0; c < columns; ++c)
+            columnTexture[c] += sign * std::abs(in[c] - kPrefilterCap);
+    };
+    for (int row = 0; row < params.blockSize; ++row) {
+        slideColumns(columnCost.data(), leftFiltered.ptr<uint8_t>(row), rightReversed.ptr<uint8_t>(row),
+                     nullptr, nullptr, columns, lanes);
+        textureRow(row, +1);
+    }
+
+    for (int y = outY0; y < outY1; ++y) {
+        if (y > outY0) {
+            const int enter = y + radius - ya, leave = y - radius - 1 - ya;
+            slideColumns(columnCost.data(), leftFiltered.ptr<uint8_t>(enter), rightReversed.ptr<uint8_t>(enter),
+                         leftFiltered.ptr<uint8_t>(leave), rightReversed.ptr<uint8_t>(leave), columns, lanes);
+            textureRow(enter, +1);
+            textureRow(leave, -1);
+        }
+        float *outRow = out.ptr<float>(y);
+        std::fill(blockCost.begin(), blockCost.end(), 0);
+        int blockTexture = 0;
+        for (int c = 0; c < params.blockSize; ++c) {
+            const int16_t *column = columnCost.data() + static_cast<size_t>(c) * lanes;
+            for (int k = 0; k < lanes; ++k)
+                blockCost[k] = static_cast<int16_t>(blockCost[k] + column[k]);
+            blockTexture += columnTexture[c];
+        }
+        for (int x = firstX; x < outX1; ++x) {
+            const int c = x - xa; /* block columns [c - radius, c + radius] */
+            const int16_t *enter = nullptr, *leave = nullptr;
+            if (x > firstX) {
+                enter = columnCost.data() + static_cast<size_t>(c + radius) * lanes;
+                leave = columnCost.data() + static_cast<size_t>(c - radius - 1) * lanes;
+                blockTexture += columnTexture[c + radius] - columnTexture[c - radius - 1];
+            }
+            /* Lanes a pixel may use: d <= maxDisp and d <= x - radius. */
+            const int usable = std::min(numDisp, x - radius - minDisp + 1);
+            const int16_t *exclude = padExclude.data();
+            if (usable < numDisp) {
+                std::fill(borderExclude.begin(), borderExclude.begin() + usable, 0);
+                std::fill(borderExclude.begin() + usable, borderExclude.end(), kCostExcluded);
+                exclude = borderExclude.data();
+            }
+            const bool textured = blockTexture >= params.textureThreshold;
+            const Winner winner = slideAndSearch(blockCost.data(), enter, leave, exclude, lanes,
+                                                 params.uniquenessRatio, textured);
+            if (winner.lane < 0)
+                continue;
+            /* A minimum on the edge of the searched range is no minimum: the
+             * cost may still fall beyond it. d = 0 is the physical edge. */
+            if (numDisp > 1 && ((winner.lane == 0 && minDisp > 0) || winner.lane == usable - 1))
+                continue;
+            float disparity = static_cast<float>(minDisp + winner.lane);
+            if (params.subpixel && winner.lane > 0) {
+                const int before = blockCost[winner.lane - 1], after = blockCost[winner.lane + 1];
+                const int curvature = before + after - 2 * winner.cost;
+                if (curvature > 0)
+                    disparity += static_cast<float>(before - after) / (2.0f * curvature);
+            }
+            outRow[x] = disparity;
+        }
+    }
+}
+
+} // namespace
+
+extern "C" void tlStereoParamsDefault(tlStereoParams *params)
+{
+    if (!params)
+        return;
+    params->blockSize = 15;
+    params->numDisparities = 64;
+    params->minDisparity = 0;
+    /* Sum over the block of |clipped x-Sobel|: 10 (StereoBM's default) only
+     * rejects blocks that are flat to within a few grey levels. */
+    params->textureThreshold = 10;
+    params->uniquenessRatio = 10;
+    params->subpixel = 1;
+}
+
+extern "C" int tlStereoCompute(const tlImage *left, const tlImage *right, const tlWindow *window,
+                               int minDisp, int maxDisp, const tlStereoParams *params,
+                               tlDispImage *out)
+{
+    if (!_tlValidImage(left, 1) || !_tlValidImage(right, 1) || !_tlValidDisp(out) || !params)
+        return TL_EINVAL;
+    if (left->width != right->width || left->height != right->height ||
+        out->width != left->width || out->height != left->height)
+        return TL_EINVAL;
+    if (!validParams(*params) || minDisp < 0 || maxDisp < minDisp ||
+        maxDisp - minDisp + 1 > kMaxDisparities)
+        return TL_EINVAL;
+    if (window && (window->width < 0 || window->height < 0))
+        return TL_EINVAL;
+    const tlWindow clipped = _tlClipWindow(window, left->width, left->height);
+    if (clipped.width == 0 || clipped.height == 0)
+        return TL_SUCCESS;
+    const cv::Mat leftMat = _tlMat(*left), rightMat = _tlMat(*right);
+    cv::Mat outMat = _tlMat(*out);
+    computeDisparity(leftMat, rightMat, clipped, minDisp, maxDisp, *params, outMat);
+    return TL_SUCCESS;
+}
+
+namespace {
+
+bool contains(const tlWindow &outer, const tlWindow &inner)
+{
+    return inner.x >= outer.x && inner.y >= outer.y &&
+           inner.x + inner.width <= outer.x + outer.width &&
+           inner.y + inner.height <= outer.y + outer.height;
+}
+
+bool overlaps(const tlWindow &a, const tlWindow &b)
+{
+    return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+} // namespace
+
+extern "C" int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window, int minDisp,
+                                  int maxDisp, tlDispImage *view)
+{
+    if (!tracker || !view)
+        return TL_EINVAL;
+    if (!tracker->hasImages)
+        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
+    if (minDisp < 0 || maxDisp < minDisp || maxDisp - minDisp + 1 > kMaxDisparities)
+        return _tlFail(tracker, TL_EINVAL, "disparity range [%d, %d] is invalid (0 <= min <= max, at most %d values)",
+                       minDisp, maxDisp, kMaxDisparities);
+    if (window && (window->width < 0 || window->height < 0))
+        return _tlFail(tracker, TL_EINVAL, "window has a negative size");
+    if (!validParams(tracker->params.stereo))
+        return _tlFail(tracker, TL_EINVAL, "stereo block size %d is not odd in [%d, %d]",
+                       tracker->params.stereo.blockSize, kMinBlockSize, kMaxBlockSize);
+    cv::Mat &disparity = tracker->disparity;
+    const tlWindow clipped = _tlClipWindow(window, disparity.cols, disparity.rows);
+    *view = _tlDispView(disparity);
+    if (clipped.width == 0 || clipped.height == 0)
+        return TL_SUCCESS;
+
+    /* Covered: a region of this frame holds the window, searched over a
+     * range that includes the one asked for. */
+    for (const _tlDispRegion &region : tracker->dispRegions)
+        if (contains(region.window, clipped) && region.minDisp <= minDisp && region.maxDisp >= maxDisp)
+            return TL_SUCCESS;
+
+    computeDisparity(tracker->leftGray, tracker->rightGray, clipped, minDisp, maxDisp,
+                     tracker->params.stereo, disparity);
+    /* The new values overwrite part of any overlapping region, which then no
+     * longer holds what its range promised: forget it. */
+    auto &regions = tracker->dispRegions;
+    regions.erase(std::remove_if(regions.begin(), regions.end(),
+                                 [&](const _tlDispRegion &region) { return overlaps(region.window, clipped); }),
+                  regions.end());
+    regions.push_back(_tlDispRegion{clipped, minDisp, maxDisp});
+    return TL_SUCCESS;
+}
