@@ -1,1 +1,209 @@
-/* track.cpp - (being written) */
+/* track.cpp - standard tracking (the seed's figure 5.4): predict, process a small window in a narrow disparity range, keep the best blob. */
+#include "tracker_internal.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+/* Weight of the newly measured image velocity against the previous estimate:
+ * a light damping that follows a change of motion within two or three
+ * frames but does not amplify one noisy displacement. */
+static const double kVelocityNewWeight = 0.7;
+
+/* Histogram resolution in the tracking window [px of disparity]. */
+static const double kTrackBinPx = 1.0;
+
+/* Below this normalised cross-correlation between the blob in the left image
+ * and the right image at the blob's disparity, the blob is not a surface at
+ * that disparity. A surface whose true disparity lies outside the narrow
+ * tracking range still gets matches inside it (the best of wrong shifts),
+ * which pass the disparity gate; its correlation at the claimed shift is
+ * near 0, a real surface's above 0.8 even with noise and JPEG. */
+static const double kMinPairCorrelation = 0.5;
+
+/* The normalised cross-correlation of the grey patch of `width` x `height`
+ * centred on `found` in the left image with the right image shifted by the
+ * two whole disparities around found.id (the better of the two).
+ * RETURN a value in [-1, 1], or 1 when the patch is too small to judge. */
+static double _tlPairCorrelation(const tlTracker *tracker, const tlPoint &found, int width,
+                                 int height)
+{
+    const int shiftLow = static_cast<int>(std::floor(found.id));
+    const int shiftHigh = shiftLow + 1;
+    const int cols = tracker->leftGray.cols, rows = tracker->leftGray.rows;
+    int x0 = static_cast<int>(std::lround(found.ix - width / 2.0));
+    int y0 = static_cast<int>(std::lround(found.iy - height / 2.0));
+    int x1 = x0 + width, y1 = y0 + height;
+    x0 = std::max(x0, shiftHigh); /* the shifted patch must stay in the right image */
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, cols);
+    y1 = std::min(y1, rows);
+    if (x1 - x0 < 4 || y1 - y0 < 4)
+        return 1.0;
+    const cv::Mat leftPatch = tracker->leftGray(cv::Rect(x0, y0, x1 - x0, y1 - y0));
+    const cv::Mat rightStrip =
+        tracker->rightGray(cv::Rect(x0 - shiftHigh, y0, x1 - x0 + 1, y1 - y0));
+    cv::Mat scores;
+    cv::matchTemplate(rightStrip, leftPatch, scores, cv::TM_CCOEFF_NORMED);
+    double best = 0.0;
+    cv::minMaxLoc(scores, nullptr, &best);
+    return best;
+}
+
+/* The predicted image position (u, v, d) of `object` at `tMs`. */
+static void _tlPredict(const tlObject *object, double tMs, double predicted[3])
+{
+    const double dtSeconds = std::max(0.0, (tMs - object->timeMs) / 1000.0);
+    predicted[0] = object->location.ix + object->velocity[0] * dtSeconds;
+    predicted[1] = object->location.iy + object->velocity[1] * dtSeconds;
+    predicted[2] = object->location.id + object->velocity[2] * dtSeconds;
+}
+
+/* Keeps the predicted disparity inside the searchable range. */
+static double _tlClampDisparity(const tlParams &params, double disparity)
+{
+    const double fullMin = std::max(1, params.stereo.minDisparity);
+    const double fullMax = params.stereo.minDisparity + params.stereo.numDisparities - 1;
+    return std::clamp(disparity, fullMin, fullMax);
+}
+
+int tlTrackWindow(const tlTracker *tracker, const tlObject *object, double tMs, tlWindow *window)
+{
+    if (!tracker || !object || !window)
+        return TL_EINVAL;
+    if (!tracker->hasCalib)
+        return TL_ENOCALIB;
+    if (object->status != TL_OK && object->status != TL_OCCLUDED)
+        return TL_EINVAL;
+    double predicted[3];
+    _tlPredict(object, tMs, predicted);
+    const double disparity = _tlClampDisparity(tracker->params, predicted[2]);
+    const tlRectified &geometry = tracker->geometry;
+    /* the margin lies on each side of the object */
+    double width = tlScaleWorld2Image(&geometry, object->widthCm + 2.0 * object->trackWinExtraCm, disparity);
+    double height = tlScaleWorld2Image(&geometry, object->heightCm + 2.0 * object->trackWinExtraCm, disparity);
+    if (object->status == TL_OCCLUDED) {
+        width *= tracker->params.occludedWinScale;
+        height *= tracker->params.occludedWinScale;
+    }
+    const int x0 = static_cast<int>(std::floor(predicted[0] - width / 2.0));
+    const int y0 = static_cast<int>(std::floor(predicted[1] - height / 2.0));
+    const int x1 = static_cast<int>(std::ceil(predicted[0] + width / 2.0));
+    const int y1 = static_cast<int>(std::ceil(predicted[1] + height / 2.0));
+    const tlWindow unclipped{x0, y0, x1 - x0, y1 - y0};
+    *window = _tlClipWindow(&unclipped, geometry.width, geometry.height);
+    return TL_SUCCESS;
+}
+
+/* Records a failed search: first occluded, then lost. */
+static int _tlTrackMiss(tlObject *object, const tlWindow &window)
+{
+    object->window = window;
+    object->missCount += 1;
+    object->status = object->missCount >= 2 ? TL_LOST : TL_OCCLUDED;
+    object->confidence = 0.0;
+    object->shapeChange = 100.0; /* the apparent area vanished */
+    return object->status;
+}
+
+int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
+{
+    if (!tracker)
+        return TL_EINVAL;
+    if (!location || !object)
+        return _tlFail(tracker, TL_EINVAL, "tlTrackStdObject: NULL location or object");
+    if (object->status == TL_LOST)
+        return _tlFail(tracker, TL_LOST, "tlTrackStdObject: object is lost, locate it again");
+    if (object->status != TL_OK && object->status != TL_OCCLUDED)
+        return _tlFail(tracker, TL_EINVAL, "tlTrackStdObject: object was never located");
+    if (!tracker->hasCalib)
+        return _tlFail(tracker, TL_ENOCALIB, "tlTrackStdObject: no calibration");
+    if (!tracker->hasImages)
+        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
+
+    const tlParams &params = tracker->params;
+    const tlRectified &geometry = tracker->geometry;
+    const double now = tlTrackerTime(tracker);
+    double predicted[3];
+    _tlPredict(object, now, predicted);
+    const double predictedDisp = _tlClampDisparity(params, predicted[2]);
+    tlWindow window;
+    tlTrackWindow(tracker, object, now, &window);
+    if (window.width == 0 || window.height == 0)
+        return _tlTrackMiss(object, window);
+
+    /* a narrow range around the prediction, rounded out to whole pixels */
+    const int fullMin = params.stereo.minDisparity;
+    const int fullMax = params.stereo.minDisparity + params.stereo.numDisparities - 1;
+    const int minDisp = std::max(fullMin, static_cast<int>(std::floor(predictedDisp - object->trackDispRange)));
+    const int maxDisp = std::min(fullMax, static_cast<int>(std::ceil(predictedDisp + object->trackDispRange)));
+
+    tracker->scratchColor.create(geometry.height, geometry.width, CV_8U);
+    tracker->scratchBinary.create(geometry.height, geometry.width, CV_8U);
+    tlImage left = _tlView(tracker->left);
+    tlImage colorMask = _tlView(tracker->scratchColor);
+    tlImage binaryMask = _tlView(tracker->scratchBinary);
+    tlFilterColor(&left, &window, &object->color, &colorMask);
+    const cv::Rect rect(window.x, window.y, window.width, window.height);
+    tracker->scratchColor(rect).copyTo(tracker->scratchBinary(rect));
+    tlMorph(&binaryMask, &window, object->erodeCoeff, object->dilateCoeff);
+
+    tlDispImage disp;
+    const int status = tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp);
+    if (status != TL_SUCCESS)
+        return status;
+
+    /* The histogram's fullest bin in the range gives the plane's centre,
+     * refined with its neighbours; the prediction alone would drift when the
+     * object moves in depth faster than the velocity says. */
+    int histogram[256];
+    const int bins = std::min(256, static_cast<int>(std::ceil((maxDisp + 1) / kTrackBinPx)) + 1);
+    const int peak = tlBuildHistogram(&binaryMask, &disp, &window, kTrackBinPx, histogram, bins);
+    if (peak < 0)
+        return _tlTrackMiss(object, window);
+    double weighted = 0.0, weight = 0.0;
+    for (int k = std::max(0, peak - 1); k <= std::min(bins - 1, peak + 1); ++k) {
+        weighted += histogram[k] * (k + 0.5) * kTrackBinPx;
+        weight += histogram[k];
+    }
+    const double planeDisp = weighted / weight;
+
+    const int blobWidth = std::max(1, static_cast<int>(std::lround(
+                                          tlScaleWorld2Image(&geometry, object->widthCm, planeDisp))));
+    const int blobHeight = std::max(1, static_cast<int>(std::lround(
+                                           tlScaleWorld2Image(&geometry, object->heightCm, planeDisp))));
+    tlPoint found = object->location;
+    double confidence = 0.0;
+    if (tlFindBlob(&disp, &binaryMask, blobWidth, blobHeight, planeDisp, object->trackDispRange,
+                   object->trackThreshold, &window, &found, &confidence) != TL_SUCCESS ||
+        tlImage2World(tracker, &found, &found) != TL_SUCCESS)
+        return _tlTrackMiss(object, window);
+    const int searchedWidth = std::min(blobWidth, window.width);
+    const int searchedHeight = std::min(blobHeight, window.height);
+    if (_tlPairCorrelation(tracker, found, searchedWidth, searchedHeight) < kMinPairCorrelation)
+        return _tlTrackMiss(object, window);
+    const double area = confidence / 100.0 * searchedWidth * searchedHeight;
+    const double dtSeconds = (now - object->timeMs) / 1000.0;
+    if (dtSeconds > 0.0) {
+        const double measured[3] = {(found.ix - object->location.ix) / dtSeconds,
+                                    (found.iy - object->location.iy) / dtSeconds,
+                                    (found.id - object->location.id) / dtSeconds};
+        for (int axis = 0; axis < 3; ++axis)
+            object->velocity[axis] = kVelocityNewWeight * measured[axis] +
+                                     (1.0 - kVelocityNewWeight) * object->velocity[axis];
+    }
+    object->shapeChange = object->areaPx > 0.0 ? 100.0 * std::abs(area - object->areaPx) / object->areaPx : 0.0;
+    object->lastLocation = object->location;
+    object->location = found;
+    object->timeMs = now;
+    object->confidence = confidence;
+    object->areaPx = area;
+    object->sizePx[0] = searchedWidth;
+    object->sizePx[1] = searchedHeight;
+    object->window = window;
+    object->missCount = 0;
+    object->status = TL_OK;
+    *location = found;
+    return TL_OK;
+}
