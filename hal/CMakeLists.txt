@@ -3,6 +3,9 @@ add_library(hal
   src/hal.cpp
   src/replay/replay.cpp
   src/template/template.cpp
+  src/v4l2/v4l2_system.cpp
+  src/v4l2/v4l2_camera.cpp
+  src/v4l2/v4l2_backends.cpp
 )
 add_library(hal::hal ALIAS hal)
 target_include_directories(hal

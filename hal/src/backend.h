@@ -20,6 +20,8 @@ public:
     virtual int grab(halPair &pair) = 0;
     virtual int stop() = 0;
     virtual long frameCount() const { return -1; }
+    /* Frames lost since open (unpaired, or skipped by the driver). */
+    virtual long droppedFrames() const { return 0; }
 
     const std::string &message() const { return message_; }
 
@@ -39,6 +41,8 @@ using BackendFactory = std::unique_ptr<Backend> (*)();
 /* Factories of the built-in backends (one per folder of hal/src/). */
 std::unique_ptr<Backend> makeReplayBackend();
 std::unique_ptr<Backend> makeTemplateBackend();
+std::unique_ptr<Backend> makeV4l2Backend(); // two V4L2 cameras (v4l2/)
+std::unique_ptr<Backend> makeSbsBackend();  // one side-by-side V4L2 camera (v4l2/)
 
 } // namespace hal
 

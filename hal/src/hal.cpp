@@ -23,9 +23,11 @@ struct BackendEntry {
 const BackendEntry kBackends[] = {
     {"replay", hal::makeReplayBackend},
     {"template", hal::makeTemplateBackend},
+    {"v4l2", hal::makeV4l2Backend},
+    {"sbs", hal::makeSbsBackend},
 };
 
-const char *const kBackendNames[] = {"replay", "template", nullptr};
+const char *const kBackendNames[] = {"replay", "template", "v4l2", "sbs", nullptr};
 
 void writeError(char *err, int errLen, const std::string &message)
 {
@@ -113,6 +115,11 @@ const char *halError(const halGrabber *grabber)
 long halFrameCount(const halGrabber *grabber)
 {
     return grabber ? grabber->backend->frameCount() : -1;
+}
+
+long halDroppedFrames(const halGrabber *grabber)
+{
+    return grabber ? grabber->backend->droppedFrames() : 0;
 }
 
 const char *const *halBackends(void)

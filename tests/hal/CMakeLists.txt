@@ -11,3 +11,6 @@ target_include_directories(test_template PRIVATE ${HAL_INTERNAL_DIR})
 
 hot_add_test(test_frame_pairer SOURCES test_frame_pairer.cpp LIBS hal::hal)
 target_include_directories(test_frame_pairer PRIVATE ${HAL_INTERNAL_DIR})
+
+hot_add_test(test_v4l2 SOURCES test_v4l2.cpp LIBS hal::hal ${OpenCV_LIBS})
+target_include_directories(test_v4l2 PRIVATE ${HAL_INTERNAL_DIR})

@@ -49,8 +49,15 @@ typedef struct halOptions {
 
 typedef struct halGrabber halGrabber;
 
-/* Opens the source `source` with the backend named `backend` ("replay":
- * a recorded-sequence directory, CONTRACTS.md section 4; see halBackends).
+/* Opens the source `source` with the backend named `backend` (see
+ * halBackends and docs/CAMERAS.md):
+ *   "replay"   a recorded-sequence directory (CONTRACTS.md section 4);
+ *   "v4l2"     two V4L2 cameras "/dev/videoL,/dev/videoR", frames paired by
+ *              nearest timestamp (within half a frame period);
+ *   "sbs"      one V4L2 camera "/dev/videoN" whose frame holds the left and
+ *              right views side by side (options->width = the whole frame);
+ *   "template" a synthetic moving pattern (source: frame count, "" endless),
+ *              the skeleton for a new backend and a camera-less source.
  * `options` may be NULL. RETURN the grabber, or NULL with a one-line message
  * in `err` (errLen bytes) naming the file or device at fault. */
 halGrabber *halOpen(const char *backend, const char *source, const halOptions *options,
@@ -76,6 +83,10 @@ const char *halError(const halGrabber *grabber);
 
 /* Number of frames of a finite source, -1 for a live one. */
 long halFrameCount(const halGrabber *grabber);
+
+/* Frames lost since halOpen: left or right frames left unpaired, or
+ * frames the driver skipped (0 for replay). */
+long halDroppedFrames(const halGrabber *grabber);
 
 /* The names of the available backends, NULL-terminated (static storage). */
 const char *const *halBackends(void);
