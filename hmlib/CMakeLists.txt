@@ -1,2 +1,18 @@
 # hmLib: the human model, motion and activity layer (C++17 on Eigen), over trackLib's contracts.
-# (sources listed as they are written)
+add_library(hmLib
+  src/types.cpp
+  src/timer.cpp
+  src/motion.cpp
+  src/object.cpp
+)
+add_library(hmLib::hmLib ALIAS hmLib)
+target_include_directories(hmLib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hmLib PUBLIC trackLib::trackLib Eigen3::Eigen)
+target_compile_features(hmLib PUBLIC cxx_std_17)
+
+install(TARGETS hmLib EXPORT hmLibTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/hmlib DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

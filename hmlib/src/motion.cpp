@@ -1,0 +1,329 @@
+/// @file motion.cpp - movement model: Kalman-filtered projection angles, linearity check, periodicity, segmentation.
+#include <hmlib/hlMotion.h>
+#include <hmlib/hlTypes.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+// The three projections of CONTRACTS.md section 3, in degrees.
+double angleXY(const Eigen::Vector3d &m) { return std::atan2(m.y(), m.x()) * kDegPerRad; }
+double angleXZ(const Eigen::Vector3d &m) { return std::atan2(m.z(), m.x()) * kDegPerRad; }
+double angleYZ(const Eigen::Vector3d &m) { return std::atan2(m.z(), m.y()) * kDegPerRad; }
+double lengthXY(const Eigen::Vector3d &m) { return std::hypot(m.x(), m.y()); }
+double lengthXZ(const Eigen::Vector3d &m) { return std::hypot(m.x(), m.z()); }
+double lengthYZ(const Eigen::Vector3d &m) { return std::hypot(m.y(), m.z()); }
+
+} // namespace
+
+void hlAngleFilter::init(double initialP, double processQ, double measurementR)
+{
+    P0 = P = initialP;
+    Q = processQ;
+    R = measurementR;
+    estimate = 0.0;
+    valid = false;
+    offCounter = 0;
+}
+
+void hlAngleFilter::update(double measurementDeg)
+{
+    if (!valid) {
+        // The first measurement is the initial state, trusted as P0 says.
+        estimate = hlWrapDeg(measurementDeg);
+        P = P0;
+        valid = true;
+        return;
+    }
+    // Constant model: the prediction is the last estimate, with P grown by Q.
+    const double predictedP = P + Q;
+    const double gain = predictedP / (predictedP + R);
+    estimate = hlWrapDeg(estimate + gain * hlWrapDeg(measurementDeg - estimate));
+    P = (1.0 - gain) * predictedP;
+}
+
+hlMotion::hlMotion(const hlMotionParams &params) : params_(params)
+{
+    reset();
+}
+
+void hlMotion::reset()
+{
+    state_ = hlMotionState::Reset;
+    linear_ = true;
+    periodic_ = false;
+    iteration_ = 0;
+    startMs_ = lastMs_ = endMs_ = 0.0;
+    startPoint_ = lastPoint_ = endPoint_ = Eigen::Vector3d::Zero();
+    axy_ = axz_ = ayz_ = 0.0;
+    kaxy_.init(params_.axyP, params_.axyQ, params_.axyR);
+    kaxz_.init(params_.axzP, params_.axzQ, params_.axzR);
+    kayz_.init(params_.ayzP, params_.ayzQ, params_.ayzR);
+    history_.clear();
+    legStart_ = legFar_ = Eigen::Vector3d::Zero();
+    legStartMs_ = legFarMs_ = 0.0;
+    axisSum_.setZero();
+    pointCount_ = 0.0;
+    pointSum_.setZero();
+    pointScatter_.setZero();
+    legCount_ = 0;
+    legLengthSum_ = legMin_ = legMax_ = 0.0;
+    firstTurnMs_ = lastTurnMs_ = 0.0;
+    periodMs_ = extentCm_ = 0.0;
+}
+
+void hlMotion::init(double startMs, const Eigen::Vector3d &start, double tMs,
+                    const Eigen::Vector3d &current)
+{
+    reset();
+    state_ = hlMotionState::InProgress;
+    startMs_ = lastMs_ = startMs;
+    startPoint_ = lastPoint_ = start;
+    history_.push_back(start);
+    accumulate(start);
+    legStart_ = legFar_ = start;
+    legStartMs_ = legFarMs_ = startMs;
+    update(tMs, current);
+}
+
+void hlMotion::update(double tMs, const Eigen::Vector3d &point)
+{
+    if (state_ != hlMotionState::InProgress)
+        return;
+    ++iteration_;
+    checkLinearity(point); // against the estimate before this point
+    filterAngles(point);
+    trackLegs(tMs, point);
+    history_.push_back(point);
+    accumulate(point);
+    while (static_cast<int>(history_.size()) > params_.historyLength)
+        history_.pop_front();
+    lastPoint_ = point;
+    lastMs_ = tMs;
+}
+
+void hlMotion::finish(double endMs, const Eigen::Vector3d &end)
+{
+    if (state_ != hlMotionState::InProgress)
+        return;
+    state_ = hlMotionState::Finished;
+    endMs_ = endMs;
+    endPoint_ = end;
+    if (periodic_)
+        setAnglesFromChord(axisSum_); // the oscillation axis
+    else if (linear_)
+        setAnglesFromChord(fittedDirection(end - startPoint_));
+    else
+        setAnglesFromChord(end - startPoint_); // a curve has no better line
+}
+
+void hlMotion::accumulate(const Eigen::Vector3d &point)
+{
+    pointCount_ += 1.0;
+    pointSum_ += point;
+    pointScatter_ += point * point.transpose();
+}
+
+Eigen::Vector3d hlMotion::fittedDirection(const Eigen::Vector3d &sense) const
+{
+    if (pointCount_ < 3.0)
+        return sense;
+    const Eigen::Vector3d mean = pointSum_ / pointCount_;
+    const Eigen::Matrix3d covariance = pointScatter_ / pointCount_ - mean * mean.transpose();
+    // Eigen sorts the eigenvalues of a self-adjoint matrix in increasing order.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    Eigen::Vector3d direction = solver.eigenvectors().col(2);
+    return direction.dot(sense) < 0.0 ? Eigen::Vector3d(-direction) : direction;
+}
+
+void hlMotion::setAnglesFromChord(const Eigen::Vector3d &chord)
+{
+    axy_ = hlWrapDeg(angleXY(chord));
+    axz_ = hlWrapDeg(angleXZ(chord));
+    ayz_ = hlWrapDeg(angleYZ(chord));
+}
+
+void hlMotion::filterAngles(const Eigen::Vector3d &point)
+{
+    // Measured direction: from the start point to the current one. Its noise
+    // shrinks as the movement grows (1 cm noise over a 20 cm chord is about 4
+    // degrees), which the frame-to-frame increment never does.
+    const Eigen::Vector3d chord = point - startPoint_;
+    if (lengthXY(chord) >= params_.minProjectedCm)
+        kaxy_.update(angleXY(chord));
+    if (lengthXZ(chord) >= params_.minProjectedCm)
+        kaxz_.update(angleXZ(chord));
+    if (lengthYZ(chord) >= params_.minProjectedCm)
+        kayz_.update(angleYZ(chord));
+    // An angle without a filtered value yet reads as the raw chord angle.
+    axy_ = kaxy_.valid ? kaxy_.estimate : hlWrapDeg(angleXY(chord));
+    axz_ = kaxz_.valid ? kaxz_.estimate : hlWrapDeg(angleXZ(chord));
+    ayz_ = kayz_.valid ? kayz_.estimate : hlWrapDeg(angleYZ(chord));
+}
+
+void hlMotion::checkLinearity(const Eigen::Vector3d &point)
+{
+    if (!linear_ || iteration_ < params_.minIteration)
+        return;
+    // Local direction of travel over at least localBaselineCm of path.
+    const Eigen::Vector3d *from = nullptr;
+    for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+        if ((point - *it).norm() >= params_.localBaselineCm) {
+            from = &*it;
+            break;
+        }
+    }
+    if (!from)
+        return;
+    const Eigen::Vector3d local = point - *from;
+    struct Projection {
+        hlAngleFilter &filter;
+        double length;
+        double angle;
+    };
+    Projection projections[] = {{kaxy_, lengthXY(local), angleXY(local)},
+                                {kaxz_, lengthXZ(local), angleXZ(local)},
+                                {kayz_, lengthYZ(local), angleYZ(local)}};
+    for (Projection &projection : projections) {
+        // An ill-conditioned projection (little extent in its plane) says
+        // nothing about linearity: skip it rather than count its noise.
+        if (!projection.filter.valid || projection.length < params_.minCheckedProjectionCm)
+            continue;
+        const double off = std::abs(hlWrapDeg(projection.angle - projection.filter.estimate));
+        projection.filter.offCounter = off > params_.maxOffAngleDeg ? projection.filter.offCounter + 1 : 0;
+        if (projection.filter.offCounter > params_.maxOffCount)
+            linear_ = false;
+    }
+}
+
+void hlMotion::trackLegs(double tMs, const Eigen::Vector3d &point)
+{
+    const Eigen::Vector3d leg = legFar_ - legStart_;
+    if ((point - legStart_).norm() > leg.norm()) {
+        legFar_ = point;
+        legFarMs_ = tMs;
+        return;
+    }
+    const Eigen::Vector3d back = point - legFar_;
+    if (back.norm() < params_.reversalCm || leg.norm() < params_.reversalCm)
+        return;
+    if (back.dot(leg) / (back.norm() * leg.norm()) >= params_.reversalCos)
+        return;
+    // legFar_ was a turning point.
+    ++legCount_;
+    if (legCount_ == 1) {
+        firstTurnMs_ = legFarMs_; // the leg from the start is partial: not measured
+    } else {
+        const double length = leg.norm();
+        legLengthSum_ += length;
+        // Legs alternate in sense; sum them along the first one's.
+        axisSum_ += axisSum_.dot(leg) < 0.0 ? Eigen::Vector3d(-leg) : leg;
+        legMin_ = legCount_ == 2 ? length : std::min(legMin_, length);
+        legMax_ = legCount_ == 2 ? length : std::max(legMax_, length);
+        lastTurnMs_ = legFarMs_;
+        const int fullLegs = legCount_ - 1;
+        periodMs_ = 2.0 * (lastTurnMs_ - firstTurnMs_) / fullLegs;
+        extentCm_ = legLengthSum_ / fullLegs;
+        if (legCount_ >= params_.minPeriodicLegs && legMax_ < params_.maxLegRatio * legMin_)
+            periodic_ = true;
+    }
+    legStart_ = legFar_;
+    legStartMs_ = legFarMs_;
+    legFar_ = point;
+    legFarMs_ = tMs;
+}
+
+double hlMotion::projectedLengthXY() const
+{
+    return lengthXY((state_ == hlMotionState::Finished ? endPoint_ : lastPoint_) - startPoint_);
+}
+double hlMotion::projectedLengthXZ() const
+{
+    return lengthXZ((state_ == hlMotionState::Finished ? endPoint_ : lastPoint_) - startPoint_);
+}
+double hlMotion::projectedLengthYZ() const
+{
+    return lengthYZ((state_ == hlMotionState::Finished ? endPoint_ : lastPoint_) - startPoint_);
+}
+
+hlMotionSegmenter::hlMotionSegmenter(const hlMotionParams &params)
+    : params_(params), current_(params), last_(params)
+{
+}
+
+void hlMotionSegmenter::reset()
+{
+    current_.reset();
+    last_.reset();
+    rising_ = false;
+    recent_.clear();
+    riseMs_ = lastMs_ = 0.0;
+}
+
+std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vector3d &position,
+                                                  double speedCmPerS)
+{
+    std::optional<hlMotion> ended;
+    if (!current_.inProgress()) {
+        if (speedCmPerS > params_.startSpeedCmPerS) {
+            if (!rising_) {
+                rising_ = true;
+                riseMs_ = tMs;
+                risePoint_ = position;
+            }
+            if (tMs - riseMs_ >= params_.minStartMs) {
+                current_.init(riseMs_, risePoint_, tMs, position);
+                rising_ = false;
+                recent_.clear();
+            }
+        } else {
+            rising_ = false;
+        }
+    } else {
+        current_.update(tMs, position);
+        recent_.push_back({tMs, position, speedCmPerS});
+        while (recent_.front().tMs <= tMs - params_.minPauseMs ||
+               static_cast<int>(recent_.size()) > params_.historyLength)
+            recent_.pop_front();
+        if (tMs - current_.startMs() >= params_.minPauseMs) {
+            double meanSpeed = 0.0;
+            for (const Recent &frame : recent_)
+                meanSpeed += frame.speedCmPerS;
+            meanSpeed /= static_cast<double>(recent_.size());
+            if (meanSpeed < params_.endSpeedCmPerS) {
+                const Recent *end = &recent_.back();
+                for (const Recent &frame : recent_) {
+                    if (frame.speedCmPerS < params_.endSpeedCmPerS) {
+                        end = &frame;
+                        break;
+                    }
+                }
+                current_.finish(end->tMs, end->position);
+                last_ = current_;
+                ended = last_;
+                current_.reset();
+                recent_.clear();
+            }
+        }
+    }
+    lastMs_ = tMs;
+    lastPosition_ = position;
+    return ended;
+}
+
+std::optional<hlMotion> hlMotionSegmenter::interrupt()
+{
+    rising_ = false;
+    recent_.clear();
+    if (!current_.inProgress())
+        return std::nullopt;
+    current_.finish(lastMs_, lastPosition_);
+    last_ = current_;
+    current_.reset();
+    return last_;
+}

@@ -1,0 +1,117 @@
+/// @file object.cpp - a tracked part: locate/track through a backend, damped position, velocity and agitation.
+#include <hmlib/hlObject.h>
+
+#include <cmath>
+#include <utility>
+
+hlObject::hlObject(tlObjectType type, const hlObjectParams &params,
+                   const hlMotionParams &motionParams)
+    : type_(type), params_(params), motions_(motionParams)
+{
+    init();
+}
+
+void hlObject::init(hlTrackerBackend *backend)
+{
+    status_ = hlStatus::Init;
+    justLocated_ = hasVelocity_ = false;
+    location_ = lastLocation_ = velocity_ = Eigen::Vector3d::Zero();
+    agitation_ = timeMs_ = 0.0;
+    motions_.reset();
+    ended_.reset();
+    if (backend)
+        backend->initObject(type_, trackerObject_);
+    else
+        tlObjectInit(nullptr, &trackerObject_, type_);
+    trackerObject_.type = type_;
+    trackLocation_ = tlPoint{};
+}
+
+int hlObject::update(double tMs, hlTrackerBackend &backend, const tlBox *box, void *model)
+{
+    const bool locating = !present();
+    const int result = locating
+                           ? backend.locate(type_, box, trackerObject_, trackLocation_, model)
+                           : backend.track(type_, trackerObject_, trackLocation_, model);
+    if (result < 0)
+        return result;
+    hlStatus status = hlStatusFromTracker(result);
+    if (locating && status != hlStatus::Ok)
+        status = status_ == hlStatus::Init ? hlStatus::Init : hlStatus::Lost;
+    integrate(tMs, status, hlWorld(trackLocation_), trackerObject_.shapeChange);
+    return result;
+}
+
+std::optional<hlMotion> hlObject::integrate(double tMs, hlStatus status,
+                                            const Eigen::Vector3d &measured,
+                                            double shapeChangePct)
+{
+    ended_.reset();
+    justLocated_ = false;
+    const bool wasPresent = present();
+    switch (status) {
+    case hlStatus::Ok: {
+        const double dtMs = tMs - timeMs_;
+        if (!wasPresent || dtMs > params_.maxVelocityGapMs) {
+            // A fresh fix: no history to damp against, no velocity yet.
+            justLocated_ = !wasPresent;
+            if (!wasPresent)
+                ended_ = motions_.interrupt();
+            location_ = lastLocation_ = measured;
+            velocity_.setZero();
+            hasVelocity_ = false;
+            agitation_ = std::abs(shapeChangePct);
+        } else if (dtMs > 0.0) {
+            lastLocation_ = location_;
+            location_ = params_.positionDamp * location_ + (1.0 - params_.positionDamp) * measured;
+            const Eigen::Vector3d instant = (location_ - lastLocation_) / (dtMs / 1000.0);
+            // From a fresh fix the previous velocity counts as zero: one noisy
+            // first difference must not look like a movement.
+            velocity_ = params_.velocityDamp * velocity_ + (1.0 - params_.velocityDamp) * instant;
+            hasVelocity_ = true;
+            agitation_ = params_.agitationDamp * agitation_ +
+                         (1.0 - params_.agitationDamp) * std::abs(shapeChangePct);
+        }
+        timeMs_ = tMs;
+        // Segmentation reads the damped speed (the noise of a still hand must
+        // stay under the threshold), but the movement's geometry is built on
+        // the measured points: damping would shrink a 2 Hz wave to two thirds
+        // of its extent at 15 Hz, and it lags the end point.
+        if (auto motion = motions_.update(tMs, measured, speed()))
+            ended_ = motion;
+        break;
+    }
+    case hlStatus::Occluded:
+        // Not seen this frame: keep the last state; the next fix measures its
+        // velocity over the whole gap.
+        break;
+    case hlStatus::Init:
+    case hlStatus::Lost:
+        if (auto motion = motions_.interrupt())
+            ended_ = motion;
+        velocity_.setZero();
+        hasVelocity_ = false;
+        agitation_ = 0.0;
+        break;
+    }
+    status_ = status;
+    return ended_;
+}
+
+void hlObject::swapState(hlObject &other)
+{
+    std::swap(status_, other.status_);
+    std::swap(justLocated_, other.justLocated_);
+    std::swap(hasVelocity_, other.hasVelocity_);
+    std::swap(location_, other.location_);
+    std::swap(lastLocation_, other.lastLocation_);
+    std::swap(velocity_, other.velocity_);
+    std::swap(agitation_, other.agitation_);
+    std::swap(timeMs_, other.timeMs_);
+    std::swap(motions_, other.motions_);
+    std::swap(ended_, other.ended_);
+    std::swap(trackerObject_, other.trackerObject_);
+    std::swap(trackLocation_, other.trackLocation_);
+    trackerObject_.type = type_;
+    other.trackerObject_.type = other.type_;
+}

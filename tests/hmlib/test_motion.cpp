@@ -1,0 +1,170 @@
+// test_motion.cpp - hlMotion/hlMotionSegmenter on the seed's figure 4.13 strokes, noise and waving.
+#include "trajectories.h"
+
+#include <hmlib/hlMotion.h>
+#include <hmlib/hlObject.h>
+#include <hmlib/hlTypes.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+// Feeds scripted samples to a hand the way hlHuman does (the tracker says
+// Ok with this world position) and collects the movements that end.
+std::vector<hlMotion> segment(const std::vector<trajectories::Sample> &samples)
+{
+    hlObject hand(TL_HL_R_HAND);
+    std::vector<hlMotion> motions;
+    for (const auto &sample : samples)
+        if (auto ended = hand.integrate(sample.tMs, hlStatus::Ok, sample.position, 0.0))
+            motions.push_back(*ended);
+    return motions;
+}
+
+double angleError(double measuredDeg, double truthDeg)
+{
+    return std::abs(hlWrapDeg(measuredDeg - truthDeg));
+}
+
+// Checks one finished movement's angles against the stroke's truth, on the
+// projections where the stroke has at least 10 cm of extent (elsewhere the
+// angle is noise by construction; see hlMotionParams::minProjectedCm).
+void expectAngles(const hlMotion &motion, const trajectories::Stroke &stroke, double toleranceDeg)
+{
+    const Eigen::Vector3d m = stroke.to - stroke.from;
+    if (std::hypot(m.x(), m.y()) >= 10.0) {
+        EXPECT_LT(angleError(motion.axy(), std::atan2(m.y(), m.x()) * kDegPerRad), toleranceDeg);
+    }
+    if (std::hypot(m.x(), m.z()) >= 10.0) {
+        EXPECT_LT(angleError(motion.axz(), std::atan2(m.z(), m.x()) * kDegPerRad), toleranceDeg);
+    }
+    if (std::hypot(m.y(), m.z()) >= 10.0) {
+        EXPECT_LT(angleError(motion.ayz(), std::atan2(m.z(), m.y()) * kDegPerRad), toleranceDeg);
+    }
+}
+
+} // namespace
+
+TEST(hlAngleFilter, SeedGainAndWrapAround)
+{
+    hlAngleFilter filter;
+    filter.init(0.1, 0.2, 0.3); // the seed's axy P, Q, R
+    filter.update(170.0);
+    EXPECT_DOUBLE_EQ(filter.estimate, 170.0);
+    // A measurement at -170 is 20 degrees away across the wrap, not 340:
+    // gain (0.1 + 0.2) / (0.3 + 0.3) = 0.5 moves the estimate 10 degrees.
+    filter.update(-170.0);
+    EXPECT_NEAR(filter.estimate, 180.0, 1e-9);
+    filter.update(-170.0);
+    EXPECT_GT(filter.estimate, -180.0);
+    EXPECT_LT(filter.estimate, -170.0);
+}
+
+TEST(hlMotion, StraightLineAnglesFollowTheContract)
+{
+    hlMotion motion;
+    const Eigen::Vector3d start(0, 100, 50), direction(3, 4, 12); // |d| = 13
+    motion.init(0.0, start, 50.0, start + direction / 13.0);
+    for (int i = 2; i <= 30; ++i)
+        motion.update(50.0 * i, start + direction * (i / 13.0));
+    EXPECT_TRUE(motion.linear());
+    // In progress, the Kalman estimates have converged on the chord angles.
+    EXPECT_NEAR(motion.axy(), std::atan2(4.0, 3.0) * kDegPerRad, 1e-6);
+    motion.finish(1500.0, start + direction * (30 / 13.0));
+    EXPECT_EQ(motion.state(), hlMotionState::Finished);
+    EXPECT_NEAR(motion.axy(), std::atan2(4.0, 3.0) * kDegPerRad, 1e-9);
+    EXPECT_NEAR(motion.axz(), std::atan2(12.0, 3.0) * kDegPerRad, 1e-9);
+    EXPECT_NEAR(motion.ayz(), std::atan2(12.0, 4.0) * kDegPerRad, 1e-9);
+    hlMotion copy;
+    motion.copyTo(copy);
+    EXPECT_EQ(copy.endMs(), 1500.0);
+    EXPECT_EQ(copy.axz(), motion.axz());
+}
+
+TEST(hlMotion, ARightAngleTurnIsNotLinear)
+{
+    hlMotion motion;
+    Eigen::Vector3d p(0, 100, 50);
+    motion.init(0.0, p, 50.0, p + Eigen::Vector3d(3, 0, 0));
+    for (int i = 2; i <= 15; ++i)
+        motion.update(50.0 * i, p + Eigen::Vector3d(3.0 * i, 0, 0));
+    EXPECT_TRUE(motion.linear());
+    for (int i = 1; i <= 15; ++i)
+        motion.update(750.0 + 50.0 * i, p + Eigen::Vector3d(45, 3.0 * i, 0));
+    EXPECT_FALSE(motion.linear());
+}
+
+// The seed's figure 4.13, without noise: exactly three linear segments with
+// the strokes' angles, then one non-linear one.
+TEST(hlMotionSegmenter, Figure413GivesThreeLinearAndOneCurvedSegment)
+{
+    const auto strokes = trajectories::figure413();
+    const auto motions = segment(trajectories::sampleStrokes(strokes, 500.0, 0.0, 1));
+    ASSERT_EQ(motions.size(), 4u);
+    for (int i = 0; i < 3; ++i) {
+        SCOPED_TRACE(i);
+        EXPECT_TRUE(motions[i].linear());
+        EXPECT_FALSE(motions[i].periodic());
+        expectAngles(motions[i], strokes[i], 5.0); // the tolerance
+    }
+    EXPECT_FALSE(motions[3].linear());
+}
+
+// 1 cm of noise on every position (a good stereo tracker at 1 m) must not
+// split or merge segments nor move the angles out of 5 degrees: checked on
+// 20 independent noise draws, every one of which must pass.
+TEST(hlMotionSegmenter, Figure413WithOneCentimetreNoise)
+{
+    const auto strokes = trajectories::figure413();
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        SCOPED_TRACE(seed);
+        const auto motions = segment(trajectories::sampleStrokes(strokes, 500.0, 1.0, seed));
+        ASSERT_EQ(motions.size(), 4u);
+        for (int i = 0; i < 3; ++i) {
+            SCOPED_TRACE(i);
+            EXPECT_TRUE(motions[i].linear());
+            expectAngles(motions[i], strokes[i], 5.0);
+        }
+        EXPECT_FALSE(motions[3].linear());
+    }
+}
+
+TEST(hlMotionSegmenter, NoisyStillHandMakesNoMovement)
+{
+    const Eigen::Vector3d rest(-20, 100, 70);
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+        SCOPED_TRACE(seed);
+        // 60 s of a still hand with 1 cm noise.
+        const auto samples = trajectories::sampleWave(rest, 0.0, 1.0, 0.0, 30000.0, 1.0, seed);
+        EXPECT_EQ(segment(samples).size(), 0u);
+    }
+}
+
+// Waving at 2 Hz, 20 cm from side to side, for 4 s: one periodic movement
+// whose period and extent match the script.
+TEST(hlMotionSegmenter, WavingIsOnePeriodicMovement)
+{
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+        SCOPED_TRACE(seed);
+        const auto samples =
+            trajectories::sampleWave(Eigen::Vector3d(-30, 130, 80), 10.0, 2.0, 4000.0, 1000.0, 1.0, seed);
+        const auto motions = segment(samples);
+        ASSERT_EQ(motions.size(), 1u);
+        const hlMotion &wave = motions[0];
+        EXPECT_TRUE(wave.periodic());
+        EXPECT_GE(wave.legCount(), 12); // 16 half-periods, minus the partial ones at both ends
+        // 15 Hz sampling places a turning point up to half a frame (33 ms)
+        // from the true extreme; averaged over the legs, 5 % of 500 ms.
+        EXPECT_NEAR(wave.periodMs(), 500.0, 25.0);
+        // Sampled extremes fall short of the peaks by up to 1 - cos(24 deg)
+        // (9 %), noise pushes them out by about 1 cm: 20 cm within 3 cm.
+        EXPECT_NEAR(wave.extentCm(), 20.0, 3.0);
+        // The oscillation axis is X: axy near 0 or 180.
+        EXPECT_LT(std::min(angleError(wave.axy(), 0.0), angleError(wave.axy(), 180.0)), 10.0);
+    }
+}
