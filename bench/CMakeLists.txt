@@ -9,3 +9,4 @@ endfunction()
 
 hot_add_bench(bench_stereo SOURCES bench_stereo.cpp LIBS trackLib::trackLib ${OpenCV_LIBS})
 hot_add_bench(bench_track SOURCES bench_track.cpp LIBS trackLib::trackLib ${OpenCV_LIBS})
+hot_add_bench(bench_calib SOURCES bench_calib.cpp LIBS trackLib::trackLib ${OpenCV_LIBS})

@@ -1,0 +1,136 @@
+// bench_calib.cpp - rectifying a stereo pair with trackLib's fixed-point maps beside OpenCV's float-map remap, single-threaded.
+#include <tracklib/trackLib.h>
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+namespace {
+
+/* A rig like data/real/calib's (640x480, ~8.3 cm baseline, real distortion),
+ * so the maps do real work. */
+tlCalib realLikeCalib()
+{
+    tlCalib calib;
+    std::memset(&calib, 0, sizeof calib);
+    calib.imageWidth = 640;
+    calib.imageHeight = 480;
+    const double M1[9] = {536.0, 0, 342.4, 0, 535.9, 235.1, 0, 0, 1};
+    const double M2[9] = {539.6, 0, 328.2, 0, 539.1, 248.8, 0, 0, 1};
+    std::memcpy(calib.M1, M1, sizeof M1);
+    std::memcpy(calib.M2, M2, sizeof M2);
+    calib.D1[0] = -0.278, calib.D1[1] = 0.0624, calib.D1[2] = 0.0018, calib.D1[3] = -0.0003;
+    calib.D2[0] = -0.279, calib.D2[1] = 0.0905, calib.D2[2] = -0.0004, calib.D2[3] = 0.0011;
+    cv::Mat rotation;
+    cv::Rodrigues(cv::Vec3d(0.0045, 0.0032, -0.0038), rotation);
+    for (int i = 0; i < 9; ++i)
+        calib.R[i] = rotation.at<double>(i / 3, i % 3);
+    calib.T[0] = -8.34, calib.T[1] = 0.096, calib.T[2] = -0.0027;
+    calib.cameraHeightCm = 120.0;
+    return calib;
+}
+
+struct Pair {
+    cv::Mat left, right;
+};
+
+const Pair &realPair()
+{
+    static const Pair pair = [] {
+        Pair loaded{cv::imread(std::string(HOT_DATA_DIR) + "/real/calib/left01.jpg", cv::IMREAD_COLOR),
+                    cv::imread(std::string(HOT_DATA_DIR) + "/real/calib/right01.jpg", cv::IMREAD_COLOR)};
+        if (loaded.left.empty() || loaded.right.empty()) {
+            std::fprintf(stderr, "bench_calib: cannot read data/real/calib/left01.jpg, right01.jpg\n");
+            std::exit(2);
+        }
+        return loaded;
+    }();
+    return pair;
+}
+
+tlImage viewOf(const cv::Mat &mat)
+{
+    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), 3, mat.data};
+}
+
+/* Ours: tlTrackerSetImages with the CV_16SC2 maps of tlTrackerSetCalib
+ * (remap both views, grey conversions, disparity cache reset). */
+void BM_SetImages_TrackLib16SC2(benchmark::State &state)
+{
+    cv::setNumThreads(1);
+    const tlCalib calib = realLikeCalib();
+    tlTracker *tracker = tlTrackerCreate(nullptr);
+    if (tlTrackerSetCalib(tracker, &calib) != TL_SUCCESS) {
+        state.SkipWithError(tlTrackerError(tracker));
+        tlTrackerDestroy(tracker);
+        return;
+    }
+    const tlImage left = viewOf(realPair().left), right = viewOf(realPair().right);
+    for (auto _ : state) {
+        int status = tlTrackerSetImages(tracker, &left, &right, 0.0);
+        benchmark::DoNotOptimize(status);
+    }
+    tlTrackerDestroy(tracker);
+}
+BENCHMARK(BM_SetImages_TrackLib16SC2)->Unit(benchmark::kMillisecond);
+
+/* Peer: the same work with the float maps of OpenCV's stereo_calib sample
+ * (initUndistortRectifyMap CV_32FC1, cv::remap INTER_LINEAR). */
+void BM_SetImages_OpenCvFloatMaps(benchmark::State &state)
+{
+    cv::setNumThreads(1);
+    const tlCalib calib = realLikeCalib();
+    const cv::Size size(calib.imageWidth, calib.imageHeight);
+    cv::Mat M1(3, 3, CV_64F, const_cast<double *>(calib.M1)), M2(3, 3, CV_64F, const_cast<double *>(calib.M2));
+    cv::Mat D1(1, 14, CV_64F, const_cast<double *>(calib.D1)), D2(1, 14, CV_64F, const_cast<double *>(calib.D2));
+    cv::Mat R(3, 3, CV_64F, const_cast<double *>(calib.R)), T(3, 1, CV_64F, const_cast<double *>(calib.T));
+    cv::Mat R1, R2, P1, P2, Q, map1x, map1y, map2x, map2y;
+    cv::stereoRectify(M1, D1, M2, D2, size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0);
+    cv::initUndistortRectifyMap(M1, D1, R1, P1, size, CV_32FC1, map1x, map1y);
+    cv::initUndistortRectifyMap(M2, D2, R2, P2, size, CV_32FC1, map2x, map2y);
+    cv::Mat left, right, leftGray, rightGray, disparity(size, CV_32F);
+    for (auto _ : state) {
+        cv::remap(realPair().left, left, map1x, map1y, cv::INTER_LINEAR);
+        cv::remap(realPair().right, right, map2x, map2y, cv::INTER_LINEAR);
+        cv::cvtColor(left, leftGray, cv::COLOR_BGR2GRAY);
+        cv::cvtColor(right, rightGray, cv::COLOR_BGR2GRAY);
+        disparity.setTo(TL_DISP_INVALID);
+        benchmark::DoNotOptimize(disparity.data);
+    }
+}
+BENCHMARK(BM_SetImages_OpenCvFloatMaps)->Unit(benchmark::kMillisecond);
+
+/* The remap alone, both map types from the same rectification: what the
+ * choice of CV_16SC2 in tlTrackerSetCalib is about. */
+void remapOnly(benchmark::State &state, int mapType)
+{
+    cv::setNumThreads(1);
+    const tlCalib calib = realLikeCalib();
+    const cv::Size size(calib.imageWidth, calib.imageHeight);
+    cv::Mat M1(3, 3, CV_64F, const_cast<double *>(calib.M1)), M2(3, 3, CV_64F, const_cast<double *>(calib.M2));
+    cv::Mat D1(1, 14, CV_64F, const_cast<double *>(calib.D1)), D2(1, 14, CV_64F, const_cast<double *>(calib.D2));
+    cv::Mat R(3, 3, CV_64F, const_cast<double *>(calib.R)), T(3, 1, CV_64F, const_cast<double *>(calib.T));
+    cv::Mat R1, R2, P1, P2, Q, mapA, mapB, out;
+    cv::stereoRectify(M1, D1, M2, D2, size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0);
+    cv::initUndistortRectifyMap(M1, D1, R1, P1, size, mapType, mapA, mapB);
+    for (auto _ : state) {
+        cv::remap(realPair().left, out, mapA, mapB, cv::INTER_LINEAR);
+        benchmark::DoNotOptimize(out.data);
+    }
+}
+void BM_Remap_16SC2(benchmark::State &state) { remapOnly(state, CV_16SC2); }
+void BM_Remap_32FC1(benchmark::State &state) { remapOnly(state, CV_32FC1); }
+BENCHMARK(BM_Remap_16SC2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Remap_32FC1)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
