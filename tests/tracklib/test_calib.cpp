@@ -197,6 +197,14 @@ TEST(CalibInstall, RejectsInvalidCalibrations)
     EXPECT_STRNE(tlTrackerError(tracker.get()), "");
     tlRectified geometry;
     EXPECT_EQ(tlTrackerGeometry(tracker.get(), &geometry), TL_ENOCALIB);
+    // Views swapped: disparities would be negative in front of the rig.
+    tlCalibRectifiedPair(&calib, 320, 240, 300, 10, 120, 0);
+    calib.T[0] = +10.0;
+    EXPECT_EQ(tlTrackerSetCalib(tracker.get(), &calib), TL_EINVAL);
+    tlCalib general = makeGeneralCalib();
+    general.T[0] = -general.T[0];
+    EXPECT_EQ(tlTrackerSetCalib(tracker.get(), &general), TL_EINVAL);
+    EXPECT_NE(std::string(tlTrackerError(tracker.get())).find("swap"), std::string::npos);
 }
 
 TEST(CalibInstall, ImagesOfAnotherSizeAreRejected)

@@ -295,7 +295,9 @@ int tlTrackerSetCalib(tlTracker *tracker, const tlCalib *calib)
     geometry.cameraTiltDeg = calib->cameraTiltDeg;
     cv::Mat map1x, map1y, map2x, map2y;
     const bool rectified = isAlreadyRectified(*calib);
+    bool rightIsOnTheLeft = false;
     if (rectified) {
+        rightIsOnTheLeft = calib->T[0] > 0;
         geometry.focalPx = calib->M1[0];
         geometry.cx = calib->M1[2];
         geometry.cy = calib->M1[5];
@@ -328,7 +330,13 @@ int tlTrackerSetCalib(tlTracker *tracker, const tlCalib *calib)
         if (std::fabs(P2.at<double>(1, 3)) > std::fabs(P2.at<double>(0, 3)))
             return _tlFail(tracker, TL_EINVAL,
                            "the rig is vertical: trackLib needs a horizontal stereo pair");
+        rightIsOnTheLeft = P2.at<double>(0, 3) > 0;
     }
+    /* d = u_left - u_right > 0 in front of the rig only when the right camera
+     * is to the left camera's right (T along -x, P2(0,3) = Tx f < 0). */
+    if (rightIsOnTheLeft)
+        return _tlFail(tracker, TL_EINVAL,
+                       "the right camera is on the left (T points along +x): swap the views");
     if (!(geometry.focalPx > 0) || !(geometry.baselineCm > 0) || !std::isfinite(geometry.cx) ||
         !std::isfinite(geometry.cy))
         return _tlFail(tracker, TL_EINVAL, "rectified geometry is degenerate (f %g px, b %g cm)",
