@@ -91,26 +91,78 @@ TEST(FilterColor, MatchesDefinitionOnRandomColours)
     cv::Mat bgr(300, 300, CV_8UC3);
     cv::RNG rng(42);
     rng.fill(bgr, cv::RNG::UNIFORM, 0, 256);
-    // Bias half the rows towards skin so both outcomes are well represented.
+    // Bias a third of the rows towards skin and a sixth towards orange so
+    // both outcomes are well represented for each box below.
     for (int row = 0; row < 150; ++row)
         for (int col = 0; col < bgr.cols; ++col) {
             const double sum = rng.uniform(20.0, 700.0);
-            bgr.at<cv::Vec3b>(row, col) = toPixel(
-                colourFromChromaticity(rng.uniform(80.0, 115.0), rng.uniform(65.0, 88.0), sum));
+            const bool orange = row >= 100;
+            const double nr = orange ? rng.uniform(135.0, 165.0) : rng.uniform(80.0, 115.0);
+            const double ng = orange ? rng.uniform(72.0, 98.0) : rng.uniform(65.0, 88.0);
+            bgr.at<cv::Vec3b>(row, col) = toPixel(colourFromChromaticity(nr, ng, sum));
         }
-    cv::Mat mask(bgr.size(), CV_8U, cv::Scalar(99));
-    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
-    ASSERT_EQ(tlFilterColor(&bgrView, nullptr, &kSkin, &maskView), TL_SUCCESS);
-    int mismatches = 0, passes = 0;
-    for (int row = 0; row < bgr.rows; ++row)
-        for (int col = 0; col < bgr.cols; ++col) {
-            const bool expected = referencePass(bgr.at<cv::Vec3b>(row, col), kSkin);
-            const unsigned char got = mask.at<unsigned char>(row, col);
-            mismatches += got != (expected ? 255 : 0);
-            passes += expected;
-        }
-    EXPECT_EQ(mismatches, 0);
-    EXPECT_GT(passes, 5000); // the skin-biased half really exercised the pass branch
+    // the seed's skin box, an orange box, and bounds outside 0-255 (the
+    // vector path's 16-bit lanes cannot hold them: the scalar path must agree)
+    const tlColorBounds boundsCases[] = {kSkin, {140, 160, 78, 92}, {-5, 300, 60, 255}};
+    for (const tlColorBounds &bounds : boundsCases) {
+        cv::Mat mask(bgr.size(), CV_8U, cv::Scalar(99));
+        tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+        ASSERT_EQ(tlFilterColor(&bgrView, nullptr, &bounds, &maskView), TL_SUCCESS);
+        int mismatches = 0, passes = 0;
+        for (int row = 0; row < bgr.rows; ++row)
+            for (int col = 0; col < bgr.cols; ++col) {
+                const bool expected = referencePass(bgr.at<cv::Vec3b>(row, col), bounds);
+                const unsigned char got = mask.at<unsigned char>(row, col);
+                mismatches += got != (expected ? 255 : 0);
+                passes += expected;
+            }
+        EXPECT_EQ(mismatches, 0) << "bounds nr " << bounds.nrMin << "-" << bounds.nrMax;
+        EXPECT_GT(passes, 1000); // the pass branch was really exercised
+    }
+}
+
+// tlProcessImages: the object's window of the tracker's rectified left image
+// is colour-filtered, and disparity is computed there over the object's
+// range (around its disparity once tracked).
+TEST(ProcessImages, FiltersTheWindowAndComputesItsDisparity)
+{
+    hot_test::LayeredScene scene;
+    scene.layers.push_back(hot_test::wallLayer(scene, 6.0, cv::Vec3d(125, 130, 135), 1));
+    hot_test::Layer hand;
+    hand.centreU = 160.0;
+    hand.centreV = 120.0;
+    hand.halfWidth = hand.halfHeight = 20.0;
+    hand.disparity = 24.0;
+    hand.colourBgr = colourFromChromaticity(97, 76, 420);
+    scene.layers.push_back(hand);
+    tlTracker *tracker = hot_test::makeTracker(scene);
+    ASSERT_NE(tracker, nullptr);
+    ASSERT_EQ(hot_test::setScene(tracker, scene, 0.0), TL_SUCCESS);
+    tlObject *object = tlObjectCreate(tracker, TL_STD);
+    object->window = tlWindow{120, 80, 80, 80};
+    object->status = TL_OK; // tracked: disparity only within 24 +- 2
+    object->location.id = 24.0;
+    cv::Mat nrg(240, 320, CV_8U, cv::Scalar(99)), binary(240, 320, CV_8U, cv::Scalar(99));
+    tlImage nrgView = imageView(nrg), binaryView = imageView(binary);
+    ASSERT_EQ(tlProcessImagesMorph(tracker, object, &nrgView, &binaryView, 2, 4), TL_SUCCESS);
+    // the reference: tlFilterColor + tlMorph on the tracker's own left image
+    tlImage left;
+    ASSERT_EQ(tlTrackerLeftImage(tracker, &left), TL_SUCCESS);
+    cv::Mat expected(240, 320, CV_8U, cv::Scalar(99));
+    tlImage expectedView = imageView(expected);
+    tlFilterColor(&left, &object->window, &object->color, &expectedView);
+    EXPECT_EQ(cv::countNonZero(nrg != expected), 0);
+    tlMorph(&expectedView, &object->window, 2, 4);
+    EXPECT_EQ(cv::countNonZero(binary != expected), 0);
+    // the hand's 41x41 pixels pass (the noise-free render), give or take its outline
+    EXPECT_NEAR(cv::countNonZero(nrg == 255), 41 * 41, 41 * 4);
+    tlDispImage disp;
+    ASSERT_EQ(tlTrackerDisparity(tracker, &object->window, 22, 26, &disp), TL_SUCCESS);
+    const cv::Mat dispMat(disp.height, disp.width, CV_32F, disp.data, static_cast<size_t>(disp.stride));
+    // the hand's centre was matched, within sub-pixel accuracy (0.25 px: noise-free texture)
+    EXPECT_NEAR(dispMat.at<float>(120, 160), 24.0f, 0.25f);
+    tlObjectDestroy(object);
+    tlTrackerDestroy(tracker);
 }
 
 // Only the window is written; a view with a stride larger than its width

@@ -1,6 +1,7 @@
 /* filter.cpp - normalised-colour filtering, morphology, and the per-object processing step (colour + disparity). */
 #include "tracker_internal.h"
 
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -21,20 +22,67 @@ int tlFilterColor(const tlImage *bgr, const tlWindow *window, const tlColorBound
 
     /* nr = floor(255 R / S) lies in [nrMin, nrMax] exactly when
      * nrMin * S <= 255 R < (nrMax + 1) * S: integer compares, no division per
-     * pixel, and the loop vectorises (OpenCV has no normalised-rg filter). */
+     * pixel (OpenCV has no normalised-rg filter). */
     const int nrLow = bounds->nrMin, nrHigh = bounds->nrMax + 1;
     const int ngLow = bounds->ngMin, ngHigh = bounds->ngMax + 1;
+    /* Everything in locals: a store through unsigned char may alias any
+     * object, and re-reading the views each pixel would stop vectorisation. */
+    const unsigned char *const bgrData = bgr->data;
+    unsigned char *const maskData = mask->data;
+    const size_t bgrStride = static_cast<size_t>(bgr->stride);
+    const size_t maskStride = static_cast<size_t>(mask->stride);
+    const int width = roi.width;
+    /* the vector path holds the bounds in 16-bit lanes */
+    const bool boundsFit16 = std::min({nrLow, ngLow}) >= 0 && std::max({nrHigh, ngHigh}) <= 256;
     for (int row = roi.y; row < roi.y + roi.height; ++row) {
-        const unsigned char *pixel = bgr->data + static_cast<size_t>(row) * bgr->stride + roi.x * 3;
-        unsigned char *out = mask->data + static_cast<size_t>(row) * mask->stride + roi.x;
-        for (int col = 0; col < roi.width; ++col, pixel += 3) {
-            const int blue = pixel[0], green = pixel[1], red = pixel[2];
+        const unsigned char *__restrict pixel = bgrData + row * bgrStride + roi.x * 3;
+        unsigned char *__restrict out = maskData + row * maskStride + roi.x;
+        int col = 0;
+#if CV_SIMD128
+        /* 16 pixels at a time with OpenCV's universal intrinsics: the
+         * compiler cannot vectorise the 3-channel byte loads by itself. The
+         * products reach 255 * 765, so compares are done in 32-bit lanes. */
+        const cv::v_uint16x8 v255 = cv::v_setall_u16(255);
+        const cv::v_uint16x8 vNrLow = cv::v_setall_u16(static_cast<unsigned short>(nrLow));
+        const cv::v_uint16x8 vNrHigh = cv::v_setall_u16(static_cast<unsigned short>(nrHigh));
+        const cv::v_uint16x8 vNgLow = cv::v_setall_u16(static_cast<unsigned short>(ngLow));
+        const cv::v_uint16x8 vNgHigh = cv::v_setall_u16(static_cast<unsigned short>(ngHigh));
+        const cv::v_uint16x8 vDark = cv::v_setall_u16(static_cast<unsigned short>(kDarkSumLimit));
+        for (; boundsFit16 && col + 16 <= width; col += 16) {
+            cv::v_uint8x16 blue, green, red;
+            cv::v_load_deinterleave(pixel + 3 * col, blue, green, red);
+            cv::v_uint16x8 blueHalf[2], greenHalf[2], redHalf[2];
+            cv::v_expand(blue, blueHalf[0], blueHalf[1]);
+            cv::v_expand(green, greenHalf[0], greenHalf[1]);
+            cv::v_expand(red, redHalf[0], redHalf[1]);
+            cv::v_uint16x8 passHalf[2];
+            for (int half = 0; half < 2; ++half) {
+                const cv::v_uint16x8 sum = blueHalf[half] + greenHalf[half] + redHalf[half];
+                cv::v_uint32x4 red255[2], green255[2], nrLowS[2], nrHighS[2], ngLowS[2], ngHighS[2];
+                cv::v_mul_expand(redHalf[half], v255, red255[0], red255[1]);
+                cv::v_mul_expand(greenHalf[half], v255, green255[0], green255[1]);
+                cv::v_mul_expand(sum, vNrLow, nrLowS[0], nrLowS[1]);
+                cv::v_mul_expand(sum, vNrHigh, nrHighS[0], nrHighS[1]);
+                cv::v_mul_expand(sum, vNgLow, ngLowS[0], ngLowS[1]);
+                cv::v_mul_expand(sum, vNgHigh, ngHighS[0], ngHighS[1]);
+                cv::v_uint32x4 pass[2];
+                for (int q = 0; q < 2; ++q)
+                    pass[q] = (nrLowS[q] <= red255[q]) & (red255[q] < nrHighS[q]) &
+                              (ngLowS[q] <= green255[q]) & (green255[q] < ngHighS[q]);
+                passHalf[half] = cv::v_pack(pass[0], pass[1]) & (sum >= vDark);
+            }
+            cv::v_store(out + col, cv::v_pack(passHalf[0], passHalf[1]));
+        }
+#endif
+        for (; col < width; ++col) {
+            const int blue = pixel[3 * col], green = pixel[3 * col + 1], red = pixel[3 * col + 2];
             const int sum = blue + green + red;
             const int red255 = 255 * red, green255 = 255 * green;
-            const bool pass = sum >= kDarkSumLimit && nrLow * sum <= red255 &&
-                              red255 < nrHigh * sum && ngLow * sum <= green255 &&
-                              green255 < ngHigh * sum;
-            out[col] = pass ? 255 : 0;
+            /* bitwise & rather than &&: no branches */
+            const int pass = (sum >= kDarkSumLimit) & (nrLow * sum <= red255) &
+                             (red255 < nrHigh * sum) & (ngLow * sum <= green255) &
+                             (green255 < ngHigh * sum);
+            out[col] = static_cast<unsigned char>(-pass); /* 0 or 255 */
         }
     }
     return TL_SUCCESS;
