@@ -4,6 +4,12 @@ add_library(hmLib
   src/timer.cpp
   src/motion.cpp
   src/object.cpp
+  src/pose.cpp
+  src/activity.cpp
+  src/advisor.cpp
+  src/human.cpp
+  src/backend.cpp
+  src/module.cpp
 )
 add_library(hmLib::hmLib ALIAS hmLib)
 target_include_directories(hmLib PUBLIC

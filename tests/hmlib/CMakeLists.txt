@@ -1,3 +1,8 @@
 # tests/hmlib: one test program per hmLib class, on scripted trajectories (no images) and rendered scenes.
 hot_add_test(test_hl_timer SOURCES test_timer.cpp LIBS hmLib::hmLib)
 hot_add_test(test_hl_motion SOURCES test_motion.cpp LIBS hmLib::hmLib)
+hot_add_test(test_hl_pose SOURCES test_pose.cpp LIBS hmLib::hmLib)
+hot_add_test(test_hl_activity SOURCES test_activity.cpp LIBS hmLib::hmLib)
+hot_add_test(test_hl_advisor SOURCES test_advisor.cpp LIBS hmLib::hmLib)
+hot_add_test(test_hl_object SOURCES test_object.cpp LIBS hmLib::hmLib)
+hot_add_test(test_hl_human SOURCES test_human.cpp LIBS hmLib::hmLib)

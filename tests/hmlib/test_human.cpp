@@ -1,0 +1,166 @@
+// test_human.cpp - hlHuman driven by a scripted tracker with no images: statuses, hand rules, swaps, motions.
+#include "scripted_tracker.h"
+#include "trajectories.h"
+
+#include <hmlib/hlHuman.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+const Eigen::Vector3d kHead(0, 150, 120), kRight(-30, 110, 95), kLeft(30, 110, 95);
+
+ScriptedTracker::Script fixed(const Eigen::Vector3d &p, int status = TL_OK)
+{
+    return [p, status](double) { return ScriptedResult{status, p, 0.0}; };
+}
+
+void runFrames(hlHuman &human, ScriptedTracker &tracker, int frames, double t0 = 0.0)
+{
+    for (int frame = 0; frame < frames; ++frame) {
+        tracker.nowMs = t0 + frame * trajectories::kFrameMs;
+        ASSERT_EQ(human.update(tracker.nowMs), 0);
+    }
+}
+
+} // namespace
+
+TEST(hlHuman, StillPersonGivesThePose)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    tracker.scripts[TL_HL_R_HAND] = fixed(kRight);
+    tracker.scripts[TL_HL_L_HAND] = fixed(kLeft);
+    hlHuman human(tracker);
+    EXPECT_EQ(human.status(), hlStatus::Init);
+    runFrames(human, tracker, 20);
+    EXPECT_EQ(human.status(), hlStatus::Ok);
+    EXPECT_EQ(to_string(human.status()), "ok");
+    // Located once, tracked afterwards.
+    EXPECT_EQ(tracker.locateCalls[TL_HL_HEAD], 1);
+    EXPECT_EQ(tracker.trackCalls[TL_HL_HEAD], 19);
+    const hlArmPose right = hlPose::armPose(kHead, kRight, -1);
+    EXPECT_NEAR(human.pose().right().radius, right.radius, 1e-6);
+    EXPECT_NEAR(human.pose().right().vertAngle, right.vertAngle, 1e-6);
+    EXPECT_NEAR(human.pose().left().horAngle, hlPose::armPose(kHead, kLeft, +1).horAngle, 1e-6);
+    EXPECT_EQ(human.handSwaps(), 0);
+}
+
+TEST(hlHuman, NoHandsWithoutAHead)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_R_HAND] = fixed(kRight);
+    tracker.scripts[TL_HL_L_HAND] = fixed(kLeft);
+    hlHuman human(tracker);
+    runFrames(human, tracker, 10);
+    EXPECT_EQ(human.status(), hlStatus::Init);
+    EXPECT_EQ(tracker.locateCalls[TL_HL_R_HAND], 0);
+    EXPECT_EQ(tracker.locateCalls[TL_HL_L_HAND], 0);
+    EXPECT_FALSE(human.rightHand().present());
+
+    // The head appears, then is lost: the hands go with it.
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    runFrames(human, tracker, 5, 1000.0);
+    EXPECT_EQ(human.status(), hlStatus::Ok);
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead, TL_LOST);
+    runFrames(human, tracker, 1, 2000.0);
+    EXPECT_EQ(human.status(), hlStatus::Lost);
+    EXPECT_EQ(human.rightHand().status(), hlStatus::Lost);
+    EXPECT_EQ(human.leftHand().status(), hlStatus::Lost);
+}
+
+TEST(hlHuman, OccludedHandMakesThePersonOccluded)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    tracker.scripts[TL_HL_R_HAND] = fixed(kRight);
+    tracker.scripts[TL_HL_L_HAND] = [](double t) {
+        return ScriptedResult{t < 500.0 ? TL_OK : TL_OCCLUDED, kLeft, 0.0};
+    };
+    hlHuman human(tracker);
+    runFrames(human, tracker, 10);
+    EXPECT_EQ(human.status(), hlStatus::Occluded);
+    EXPECT_EQ(human.leftHand().status(), hlStatus::Occluded);
+    EXPECT_TRUE(human.leftHand().present());
+}
+
+// Hands found on the wrong sides of the head are relabelled (one swap).
+TEST(hlHuman, HandsFoundOnTheWrongSidesAreSwapped)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    tracker.scripts[TL_HL_R_HAND] = fixed(kLeft); // the tracker mislabels them
+    tracker.scripts[TL_HL_L_HAND] = fixed(kRight);
+    hlHuman human(tracker);
+    runFrames(human, tracker, 1);
+    EXPECT_EQ(human.handSwaps(), 1);
+    EXPECT_LT(human.rightHand().location().x(), kHead.x());
+    EXPECT_GT(human.leftHand().location().x(), kHead.x());
+}
+
+// Hands that cross while tracked keep their labels: the label follows the
+// hand by continuity, no swap.
+TEST(hlHuman, CrossingHandsKeepTheirLabels)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    // Over 2 s the right hand moves from -30 to +30 in X and the left back.
+    auto crossing = [](double sign) {
+        return [sign](double t) {
+            const double x = sign * (-30.0 + 60.0 * std::min(t / 2000.0, 1.0));
+            return ScriptedResult{TL_OK, Eigen::Vector3d(x, 110, 95 + sign * 10), 0.0};
+        };
+    };
+    tracker.scripts[TL_HL_R_HAND] = crossing(+1.0);
+    tracker.scripts[TL_HL_L_HAND] = crossing(-1.0);
+    hlHuman human(tracker);
+    runFrames(human, tracker, 45);
+    EXPECT_EQ(human.handSwaps(), 0);
+    EXPECT_NEAR(human.rightHand().location().x(), 30.0, 0.1);
+    EXPECT_NEAR(human.leftHand().location().x(), -30.0, 0.1);
+}
+
+// The figure 4.13 strokes of the right hand reach the human's events.
+TEST(hlHuman, MotionEventsOfFigure413)
+{
+    ScriptedTracker tracker;
+    const auto samples = trajectories::sampleStrokes(trajectories::figure413(), 500.0, 1.0, 3);
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    tracker.scripts[TL_HL_L_HAND] = fixed(kLeft + Eigen::Vector3d(20, 0, 0));
+    std::size_t next = 0;
+    tracker.scripts[TL_HL_R_HAND] = [&](double) {
+        return ScriptedResult{TL_OK, samples[std::min(next, samples.size() - 1)].position, 0.0};
+    };
+    hlHuman human(tracker);
+    int linear = 0, curved = 0;
+    for (next = 0; next < samples.size(); ++next) {
+        tracker.nowMs = samples[next].tMs;
+        ASSERT_EQ(human.update(tracker.nowMs), 0);
+        for (const hlMotionEvent &event : human.events()) {
+            EXPECT_EQ(hlObjectName(event.object), "right_hand");
+            (event.motion.linear() ? linear : curved)++;
+        }
+    }
+    EXPECT_EQ(linear, 3);
+    EXPECT_EQ(curved, 1);
+    EXPECT_EQ(human.handSwaps(), 0);
+}
+
+TEST(hlHuman, AdvisorReadsThePerson)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    tracker.scripts[TL_HL_R_HAND] = fixed(kRight);
+    tracker.scripts[TL_HL_L_HAND] = fixed(kLeft);
+    hlHuman human(tracker);
+    runFrames(human, tracker, 100);
+    const hlPersonState state = human.personState();
+    EXPECT_EQ(state.status, hlStatus::Ok);
+    EXPECT_EQ(state.activity.priorityThreshold, hlLevel::Medium); // still
+    hlOutputAdvisor advisor;
+    const hlAdvice advice = advisor.advise(hlLevel::Medium, hlModalityVisual | hlModalityAudio, state);
+    EXPECT_TRUE(advice.deliverNow);
+    EXPECT_EQ(advice.modality, hlModalityVisual);
+}
