@@ -105,8 +105,16 @@ int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, t
     tracker->scratchColor(rect).copyTo(tracker->scratchBinary(rect));
     tlMorph(&binaryMask, &window, params.locateErodeCoeff, params.locateDilateCoeff);
 
+    /* Stereo only where the filtered colour is (the mask's bounding box):
+     * no other pixel is ever read. */
+    const cv::Rect colourBox = cv::boundingRect(tracker->scratchBinary(rect)) + rect.tl();
+    if (colourBox.empty()) {
+        object->status = TL_LOST;
+        return TL_LOST;
+    }
+    const tlWindow stereoWindow{colourBox.x, colourBox.y, colourBox.width, colourBox.height};
     tlDispImage disp;
-    int status = tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp);
+    int status = tlTrackerDisparity(tracker, &stereoWindow, minDisp, maxDisp, &disp);
     if (status != TL_SUCCESS)
         return status;
 

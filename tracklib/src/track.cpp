@@ -149,8 +149,14 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
     tracker->scratchColor(rect).copyTo(tracker->scratchBinary(rect));
     tlMorph(&binaryMask, &window, object->erodeCoeff, object->dilateCoeff);
 
+    /* Stereo only where the filtered colour is: the mask's bounding box is
+     * usually a fraction of the window, and no other pixel is ever read. */
+    const cv::Rect colourBox = cv::boundingRect(tracker->scratchBinary(rect)) + rect.tl();
+    if (colourBox.empty())
+        return _tlTrackMiss(object, window);
+    const tlWindow stereoWindow{colourBox.x, colourBox.y, colourBox.width, colourBox.height};
     tlDispImage disp;
-    const int status = tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp);
+    const int status = tlTrackerDisparity(tracker, &stereoWindow, minDisp, maxDisp, &disp);
     if (status != TL_SUCCESS)
         return status;
 
