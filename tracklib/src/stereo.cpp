@@ -70,23 +70,32 @@ void slideColumns(int16_t *__restrict columnCost, const uint8_t *__restrict ente
 #if defined(__SSE2__)
         const __m128i zero = _mm_setzero_si128();
         const __m128i lIn = _mm_set1_epi8(static_cast<char>(enterLeft[c]));
+        /* |a - b| of uint8 is sat(a - b) | sat(b - a); 16 lanes a step. */
+        auto absDiff16 = [](__m128i a, __m128i b) { return _mm_or_si128(_mm_subs_epu8(a, b), _mm_subs_epu8(b, a)); };
         if (leaveLeft) {
             const uint8_t *out = leaveRight + (columns - 1 - c);
             const __m128i lOut = _mm_set1_epi8(static_cast<char>(leaveLeft[c]));
-            for (int k = 0; k < lanes; k += kLanes) {
-                const __m128i rIn = _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k));
-                const __m128i rOut = _mm_loadl_epi64(reinterpret_cast<const __m128i *>(out + k));
-                const __m128i adIn = _mm_or_si128(_mm_subs_epu8(lIn, rIn), _mm_subs_epu8(rIn, lIn));
-                const __m128i adOut = _mm_or_si128(_mm_subs_epu8(lOut, rOut), _mm_subs_epu8(rOut, lOut));
+            int k = 0;
+            for (; k + 16 <= lanes; k += 16) {
+                const __m128i adIn = absDiff16(lIn, _mm_loadu_si128(reinterpret_cast<const __m128i *>(in + k)));
+                const __m128i adOut = absDiff16(lOut, _mm_loadu_si128(reinterpret_cast<const __m128i *>(out + k)));
+                __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k));
+                __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k + 8));
+                lo = _mm_sub_epi16(_mm_add_epi16(lo, _mm_unpacklo_epi8(adIn, zero)), _mm_unpacklo_epi8(adOut, zero));
+                hi = _mm_sub_epi16(_mm_add_epi16(hi, _mm_unpackhi_epi8(adIn, zero)), _mm_unpackhi_epi8(adOut, zero));
+                _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k), lo);
+                _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k + 8), hi);
+            }
+            for (; k < lanes; k += kLanes) {
+                const __m128i adIn = absDiff16(lIn, _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k)));
+                const __m128i adOut = absDiff16(lOut, _mm_loadl_epi64(reinterpret_cast<const __m128i *>(out + k)));
                 __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k));
-                v = _mm_add_epi16(v, _mm_unpacklo_epi8(adIn, zero));
-                v = _mm_sub_epi16(v, _mm_unpacklo_epi8(adOut, zero));
+                v = _mm_sub_epi16(_mm_add_epi16(v, _mm_unpacklo_epi8(adIn, zero)), _mm_unpacklo_epi8(adOut, zero));
                 _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k), v);
             }
         } else {
             for (int k = 0; k < lanes; k += kLanes) {
-                const __m128i rIn = _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k));
-                const __m128i adIn = _mm_or_si128(_mm_subs_epu8(lIn, rIn), _mm_subs_epu8(rIn, lIn));
+                const __m128i adIn = absDiff16(lIn, _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k)));
                 __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k));
                 _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k),
                                  _mm_add_epi16(v, _mm_unpacklo_epi8(adIn, zero)));
@@ -109,24 +118,24 @@ void slideColumns(int16_t *__restrict columnCost, const uint8_t *__restrict ente
 
 /* Result of the winner-take-all search over one pixel's cost lanes. */
 struct Winner {
-    int lane;     /* best lane (the smallest among equal costs), -1 when rejected */
-    int cost;     /* its cost                                                     */
+    int lane;       /* best lane (the smallest among equal costs), -1 when none */
+    int cost;       /* its cost                                                 */
+    bool ambiguous; /* another lane, more than one away, is within the ratio    */
 };
 
 /* Slides the block costs one column right (block += enter - leave; with
- * `enter` NULL the block is taken as it is), then returns the lowest-cost lane, lanes
- * where exclude[k] is kCostExcluded never winning, rejected when another
- * lane more than one away costs within uniquenessRatio % of it. With
- * `search` false only the slide is done. */
-Winner slideAndSearch(int16_t *__restrict block, const int16_t *__restrict enter,
+ * `enter` NULL the block is taken as it is), then returns the lowest-cost
+ * lane, rejected when another lane more than one away costs within
+ * uniquenessRatio % of it. With `Masked`, lanes where exclude[k] is
+ * kCostExcluded never win (padding, or the left border); without, all
+ * lanes are real. With `search` false only the slide is done. */
+template <bool Masked>
+inline __attribute__((always_inline)) Winner slideAndSearch(int16_t *__restrict block, const int16_t *__restrict enter,
                       const int16_t *__restrict leave, const int16_t *__restrict exclude,
                       int lanes, int uniquenessRatio, bool search)
 {
 #if defined(__SSE2__)
     __m128i minCost = _mm_set1_epi16(kCostExcluded);
-    __m128i minLane = _mm_setzero_si128();
-    __m128i lane = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
-    const __m128i step = _mm_set1_epi16(kLanes);
     for (int k = 0; k < lanes; k += kLanes) {
         __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k));
         if (enter) {
@@ -134,72 +143,92 @@ Winner slideAndSearch(int16_t *__restrict block, const int16_t *__restrict enter
             v = _mm_sub_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(leave + k)));
             _mm_storeu_si128(reinterpret_cast<__m128i *>(block + k), v);
         }
-        if (search) {
+        if (Masked)
             v = _mm_max_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k)));
-            const __m128i lower = _mm_cmplt_epi16(v, minCost);
-            minCost = _mm_min_epi16(minCost, v);
-            minLane = _mm_or_si128(_mm_andnot_si128(lower, minLane), _mm_and_si128(lower, lane));
-            lane = _mm_add_epi16(lane, step);
-        }
+        minCost = _mm_min_epi16(minCost, v);
     }
     if (!search)
-        return {-1, 0};
-    /* Horizontal: the global minimum, then the smallest lane holding it. */
+        return {-1, 0, false};
+    /* Horizontal minimum, broadcast to all lanes. */
     __m128i m = minCost;
     m = _mm_min_epi16(m, _mm_shuffle_epi32(m, _MM_SHUFFLE(1, 0, 3, 2)));
-    m = _mm_min_epi16(m, _mm_shufflelo_epi16(_mm_shufflehi_epi16(m, _MM_SHUFFLE(1, 0, 3, 2)), _MM_SHUFFLE(1, 0, 3, 2)));
+    m = _mm_min_epi16(m, _mm_shuffle_epi32(m, _MM_SHUFFLE(2, 3, 0, 1)));
     m = _mm_min_epi16(m, _mm_shufflelo_epi16(_mm_shufflehi_epi16(m, _MM_SHUFFLE(2, 3, 0, 1)), _MM_SHUFFLE(2, 3, 0, 1)));
     const int best = static_cast<int16_t>(_mm_cvtsi128_si32(m));
     if (best >= kCostExcluded)
-        return {-1, best};
-    const __m128i isBest = _mm_cmpeq_epi16(minCost, m);
-    __m128i l = _mm_or_si128(_mm_and_si128(isBest, minLane), _mm_andnot_si128(isBest, _mm_set1_epi16(kCostExcluded)));
-    l = _mm_min_epi16(l, _mm_shuffle_epi32(l, _MM_SHUFFLE(1, 0, 3, 2)));
-    l = _mm_min_epi16(l, _mm_shufflelo_epi16(_mm_shufflehi_epi16(l, _MM_SHUFFLE(1, 0, 3, 2)), _MM_SHUFFLE(1, 0, 3, 2)));
-    l = _mm_min_epi16(l, _mm_shufflelo_epi16(_mm_shufflehi_epi16(l, _MM_SHUFFLE(2, 3, 0, 1)), _MM_SHUFFLE(2, 3, 0, 1)));
-    const int bestLane = static_cast<int16_t>(_mm_cvtsi128_si32(l));
-    if (uniquenessRatio > 0) {
-        const int threshold = std::min(best + best * uniquenessRatio / 100, kCostExcluded - 1);
-        /* lanes with cost <= threshold: cost < threshold + 1 */
-        const __m128i limit = _mm_set1_epi16(static_cast<short>(threshold + 1));
-        for (int k = 0; k < lanes; k += kLanes) {
-            __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k));
-            v = _mm_max_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k)));
-            int mask = _mm_movemask_epi8(_mm_cmplt_epi16(v, limit));
-            if (!mask)
-                continue;
-            /* the winner and its two neighbours may be as low */
-            for (int near = bestLane - 1; near <= bestLane + 1; ++near)
-                if (near >= k && near < k + kLanes)
-                    mask &= ~(3 << (2 * (near - k)));
-            if (mask)
-                return {-1, best};
+        return {-1, best, false};
+    /* One more pass, branch-free: bitmaps of the lanes holding the minimum
+     * and of the lanes within the uniqueness threshold, 16 lanes a step
+     * (the block is padded to 16 with kCostExcluded). Unique when the
+     * threshold lanes all lie within one lane of the first minimum. */
+    const int threshold = uniquenessRatio > 0 ? std::min(best + best * uniquenessRatio / 100, kCostExcluded - 1)
+                                              : best;
+    const __m128i limit = _mm_set1_epi16(static_cast<short>(threshold + 1));
+    uint64_t nearBits = 0, bestBits = 0; /* 64 lanes at a time */
+    int bestLane = -1;
+    bool ambiguous = false;
+    int earlierNear = -1; /* lane 63 of a block before the winner's, when near */
+    for (int base = 0; base < lanes; base += 64) {
+        const int end = std::min(lanes, base + 64);
+        for (int k = base; k < end; k += 2 * kLanes) {
+            __m128i v0 = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k));
+            __m128i v1 = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k + kLanes));
+            if (Masked) {
+                v0 = _mm_max_epi16(v0, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k)));
+                v1 = _mm_max_epi16(v1, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k + kLanes)));
+            }
+            const uint64_t nearMask = static_cast<unsigned>(_mm_movemask_epi8(
+                _mm_packs_epi16(_mm_cmplt_epi16(v0, limit), _mm_cmplt_epi16(v1, limit))));
+            const uint64_t bestMask = static_cast<unsigned>(_mm_movemask_epi8(
+                _mm_packs_epi16(_mm_cmpeq_epi16(v0, m), _mm_cmpeq_epi16(v1, m))));
+            nearBits |= nearMask << (k - base);
+            bestBits |= bestMask << (k - base);
         }
+        if (bestLane < 0 && bestBits) {
+            bestLane = base + __builtin_ctzll(bestBits);
+            /* a threshold lane in an earlier block of 64: only the winner's
+             * left neighbour may be there */
+            ambiguous = ambiguous || (earlierNear >= 0 && earlierNear < bestLane - 1);
+        }
+        /* Threshold lanes outside the winner's +-1, in this block of 64. */
+        if (uniquenessRatio > 0 && nearBits) {
+            if (bestLane < 0) {
+                if (earlierNear >= 0 || nearBits != (uint64_t{1} << 63))
+                    ambiguous = true;
+                earlierNear = base + 63;
+            } else {
+                const int relative = bestLane - base; /* -1: the previous block's last lane */
+                if (relative >= 0) /* lanes relative-1 .. relative+1 (past 63: next block) */
+                    nearBits &= ~(relative > 0 ? uint64_t{7} << (relative - 1) : uint64_t{3});
+                else if (relative == -1)
+                    nearBits &= ~uint64_t{1};
+                ambiguous = ambiguous || nearBits != 0;
+            }
+        }
+        nearBits = bestBits = 0;
     }
-    return {bestLane, best};
+    return {bestLane, best, ambiguous};
 #else
     if (enter)
         for (int k = 0; k < lanes; ++k)
             block[k] = static_cast<int16_t>(block[k] + enter[k] - leave[k]);
     if (!search)
-        return {-1, 0};
+        return {-1, 0, false};
+    auto costOf = [&](int k) { return Masked ? std::max(block[k], exclude[k]) : block[k]; };
     int best = kCostExcluded, bestLane = -1;
-    for (int k = 0; k < lanes; ++k) {
-        const int v = std::max(block[k], exclude[k]);
-        if (v < best) {
-            best = v;
+    for (int k = 0; k < lanes; ++k)
+        if (costOf(k) < best) {
+            best = costOf(k);
             bestLane = k;
         }
-    }
-    if (bestLane < 0)
-        return {-1, best};
-    if (uniquenessRatio > 0) {
+    bool ambiguous = false;
+    if (bestLane >= 0 && uniquenessRatio > 0) {
         const int threshold = std::min(best + best * uniquenessRatio / 100, kCostExcluded - 1);
         for (int k = 0; k < lanes; ++k)
-            if ((k < bestLane - 1 || k > bestLane + 1) && std::max(block[k], exclude[k]) <= threshold)
-                return {-1, best};
+            if ((k < bestLane - 1 || k > bestLane + 1) && costOf(k) <= threshold)
+                ambiguous = true;
     }
-    return {bestLane, best};
+    return {bestLane, best, ambiguous};
 #endif
 }
 
@@ -259,8 +288,9 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
     /* Column costs [c][k]: SAD of lane k down the blockSize rows of column
      * xa + c; block costs [k] at the current pixel; exclusion masks. */
     std::vector<int16_t> columnCost(static_cast<size_t>(columns) * lanes, 0);
-    std::vector<int16_t> blockCost(lanes, 0);
-    std::vector<int16_t> padExclude(lanes, 0), borderExclude(lanes, 0);
+    /* The search reads 16 lanes a step: one spare register that never wins. */
+    std::vector<int16_t> blockCost(lanes + kLanes, kCostExcluded);
+    std::vector<int16_t> padExclude(lanes + kLanes, 0), borderExclude(lanes + kLanes, 0);
     std::fill(padExclude.begin() + numDisp, padExclude.end(), kCostExcluded);
     std::vector<int> columnTexture(columns, 0); /* sum of |prefiltered - cap| down a column */
 
@@ -284,7 +314,7 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
             textureRow(leave, -1);
         }
         float *outRow = out.ptr<float>(y);
-        std::fill(blockCost.begin(), blockCost.end(), 0);
+        std::fill_n(blockCost.begin(), lanes, 0);
         int blockTexture = 0;
         for (int c = 0; c < params.blockSize; ++c) {
             const int16_t *column = columnCost.data() + static_cast<size_t>(c) * lanes;
@@ -309,22 +339,25 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
                 exclude = borderExclude.data();
             }
             const bool textured = blockTexture >= params.textureThreshold;
-            const Winner winner = slideAndSearch(blockCost.data(), enter, leave, exclude, lanes,
-                                                 params.uniquenessRatio, textured);
-            if (winner.lane < 0)
+            const Winner winner =
+                usable == lanes
+                    ? slideAndSearch<false>(blockCost.data(), enter, leave, nullptr, lanes, params.uniquenessRatio, textured)
+                    : slideAndSearch<true>(blockCost.data(), enter, leave, exclude, lanes, params.uniquenessRatio, textured);
+            if (!textured)
                 continue;
-            /* A minimum on the edge of the searched range is no minimum: the
-             * cost may still fall beyond it. d = 0 is the physical edge. */
-            if (numDisp > 1 && ((winner.lane == 0 && minDisp > 0) || winner.lane == usable - 1))
-                continue;
-            float disparity = static_cast<float>(minDisp + winner.lane);
-            if (params.subpixel && winner.lane > 0) {
-                const int before = blockCost[winner.lane - 1], after = blockCost[winner.lane + 1];
-                const int curvature = before + after - 2 * winner.cost;
-                if (curvature > 0)
-                    disparity += static_cast<float>(before - after) / (2.0f * curvature);
-            }
-            outRow[x] = disparity;
+            /* Decided without branches on the outcome: rejections are
+             * data-dependent and would mispredict. A minimum on the edge of
+             * the searched range is no minimum (the cost may still fall
+             * beyond it); d = 0 is the physical edge. */
+            const int lane = winner.lane;
+            const bool onEdge = numDisp > 1 && ((lane == 0 && minDisp > 0) || lane == usable - 1);
+            const bool valid = lane >= 0 && !winner.ambiguous && !onEdge;
+            const int before = blockCost[std::max(lane - 1, 0)], after = blockCost[lane + 1];
+            const int curvature = before + after - 2 * winner.cost;
+            const float offset = params.subpixel && lane > 0 && curvature > 0
+                                     ? static_cast<float>(before - after) / (2.0f * static_cast<float>(curvature))
+                                     : 0.0f;
+            outRow[x] = valid ? static_cast<float>(minDisp + lane) + offset : TL_DISP_INVALID;
         }
     }
 }
