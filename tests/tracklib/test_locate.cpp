@@ -242,3 +242,34 @@ TEST(LocateStdObject, ReportsMissingInputs)
     ASSERT_EQ(hot_test::setScene(tracker.get(), scene, 0.0), TL_SUCCESS);
     EXPECT_EQ(tlLocate(tracker.get(), &location, TL_STD, nullptr, object.get(), nullptr), TL_LOST);
 }
+
+// A box whose disparity range holds no surface (hmLib's constrained search
+// asks for such ranges): the skin wall (d = 8) and the hand (d = 36) still
+// get matches inside [17, 23], at wrong shifts; none may be located.
+TEST(LocateStdObject, NoSurfaceInTheBoxRangeIsLost)
+{
+    LayeredScene scene;
+    scene.layers.push_back(hot_test::wallLayer(scene, 8.0, colourFromChromaticity(kSkinNr, kSkinNg, 420.0), 61));
+    scene.layers.push_back(rectangle(160.0, 120.0, 30.0, 30.0, 36.0,
+                                     colourFromChromaticity(kSkinNr, kSkinNg, 380.0), 62));
+    scene.noiseSigma = 2.0;
+    scene.jpegQuality = 85;
+    TrackerPtr tracker(hot_test::makeTracker(scene));
+    ASSERT_TRUE(tracker);
+    ASSERT_EQ(hot_test::setScene(tracker.get(), scene, 0.0), TL_SUCCESS);
+    ObjectPtr object(tlObjectCreate(tracker.get(), TL_STD));
+    tlBox box{};
+    box.ix = 160.0;
+    box.iy = 120.0;
+    box.iwidth = 160.0;
+    box.iheight = 160.0;
+    box.id = 20.0;
+    box.idisp = 6.0;
+    tlPoint location{};
+    EXPECT_EQ(tlLocateStdObject(tracker.get(), &location, &box, object.get()), TL_LOST)
+        << "found at " << location.ix << ", " << location.iy << " d " << location.id;
+    // the same box over the hand's range finds it
+    box.id = 36.0;
+    ASSERT_EQ(tlLocateStdObject(tracker.get(), &location, &box, object.get()), TL_OK);
+    EXPECT_NEAR(location.id, 36.0, 0.5);
+}

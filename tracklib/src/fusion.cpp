@@ -1,5 +1,6 @@
 /* fusion.cpp - colour/disparity fusion: the histogram of filtered pixels against disparity, plane extraction and the blob search. */
 #include "tracker_internal.h"
+#include "fusion_internal.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -178,4 +179,30 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
     if (confidence)
         *confidence = fill;
     return TL_SUCCESS;
+}
+
+double _tlPairCorrelation(const tlTracker *tracker, const tlPoint *location, int width, int height)
+{
+    if (!(location->id > 0.0))
+        return -1.0;
+    const int shiftLow = static_cast<int>(std::floor(location->id));
+    const int shiftHigh = shiftLow + 1;
+    const int cols = tracker->leftGray.cols, rows = tracker->leftGray.rows;
+    int x0 = static_cast<int>(std::lround(location->ix - width / 2.0));
+    int y0 = static_cast<int>(std::lround(location->iy - height / 2.0));
+    int x1 = x0 + width, y1 = y0 + height;
+    x0 = std::max(x0, shiftHigh); /* the shifted patch must stay in the right image */
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, cols);
+    y1 = std::min(y1, rows);
+    if (x1 - x0 < 4 || y1 - y0 < 4)
+        return 1.0;
+    const cv::Mat leftPatch = tracker->leftGray(cv::Rect(x0, y0, x1 - x0, y1 - y0));
+    const cv::Mat rightStrip =
+        tracker->rightGray(cv::Rect(x0 - shiftHigh, y0, x1 - x0 + 1, y1 - y0));
+    cv::Mat scores;
+    cv::matchTemplate(rightStrip, leftPatch, scores, cv::TM_CCOEFF_NORMED);
+    double best = 0.0;
+    cv::minMaxLoc(scores, nullptr, &best);
+    return best;
 }

@@ -1,5 +1,6 @@
 /* locate.cpp - standard localisation (the seed's figure 5.2): colour + disparity histogram, nearest qualifying blob. */
 #include "tracker_internal.h"
+#include "fusion_internal.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -147,6 +148,10 @@ int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, t
             continue;
         if (tlImage2World(tracker, &found, &found) != TL_SUCCESS)
             continue; /* d <= 0: not in front of the rig */
+        /* a surface outside [minDisp, maxDisp] matched at a wrong shift */
+        if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) <
+            _TL_MIN_PAIR_CORRELATION)
+            continue;
         *location = found;
         object->status = TL_OK;
         object->location = found;

@@ -1,5 +1,6 @@
 /* track.cpp - standard tracking (the seed's figure 5.4): predict, process a small window in a narrow disparity range, keep the best blob. */
 #include "tracker_internal.h"
+#include "fusion_internal.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -13,43 +14,6 @@ static const double kVelocityNewWeight = 0.7;
 
 /* Histogram resolution in the tracking window [px of disparity]. */
 static const double kTrackBinPx = 1.0;
-
-/* Below this normalised cross-correlation between the blob in the left image
- * and the right image at the blob's disparity, the blob is not a surface at
- * that disparity. A surface whose true disparity lies outside the narrow
- * tracking range still gets matches inside it (the best of wrong shifts),
- * which pass the disparity gate; its correlation at the claimed shift is
- * near 0, a real surface's above 0.8 even with noise and JPEG. */
-static const double kMinPairCorrelation = 0.5;
-
-/* The normalised cross-correlation of the grey patch of `width` x `height`
- * centred on `found` in the left image with the right image shifted by the
- * two whole disparities around found.id (the better of the two).
- * RETURN a value in [-1, 1], or 1 when the patch is too small to judge. */
-static double _tlPairCorrelation(const tlTracker *tracker, const tlPoint &found, int width,
-                                 int height)
-{
-    const int shiftLow = static_cast<int>(std::floor(found.id));
-    const int shiftHigh = shiftLow + 1;
-    const int cols = tracker->leftGray.cols, rows = tracker->leftGray.rows;
-    int x0 = static_cast<int>(std::lround(found.ix - width / 2.0));
-    int y0 = static_cast<int>(std::lround(found.iy - height / 2.0));
-    int x1 = x0 + width, y1 = y0 + height;
-    x0 = std::max(x0, shiftHigh); /* the shifted patch must stay in the right image */
-    y0 = std::max(y0, 0);
-    x1 = std::min(x1, cols);
-    y1 = std::min(y1, rows);
-    if (x1 - x0 < 4 || y1 - y0 < 4)
-        return 1.0;
-    const cv::Mat leftPatch = tracker->leftGray(cv::Rect(x0, y0, x1 - x0, y1 - y0));
-    const cv::Mat rightStrip =
-        tracker->rightGray(cv::Rect(x0 - shiftHigh, y0, x1 - x0 + 1, y1 - y0));
-    cv::Mat scores;
-    cv::matchTemplate(rightStrip, leftPatch, scores, cv::TM_CCOEFF_NORMED);
-    double best = 0.0;
-    cv::minMaxLoc(scores, nullptr, &best);
-    return best;
-}
 
 /* The predicted image position (u, v, d) of `object` at `tMs`. */
 static void _tlPredict(const tlObject *object, double tMs, double predicted[3])
@@ -187,7 +151,7 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
         return _tlTrackMiss(object, window);
     const int searchedWidth = std::min(blobWidth, window.width);
     const int searchedHeight = std::min(blobHeight, window.height);
-    if (_tlPairCorrelation(tracker, found, searchedWidth, searchedHeight) < kMinPairCorrelation)
+    if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) < _TL_MIN_PAIR_CORRELATION)
         return _tlTrackMiss(object, window);
     const double area = confidence / 100.0 * searchedWidth * searchedHeight;
     const double dtSeconds = (now - object->timeMs) / 1000.0;

@@ -1,0 +1,23 @@
+/* fusion_internal.h - checks shared by the standard locate and track routines (never installed). */
+#ifndef TRACKLIB_FUSION_INTERNAL_H
+#define TRACKLIB_FUSION_INTERNAL_H
+
+#include "tracker_internal.h"
+
+/* Below this normalised cross-correlation between a blob in the left image
+ * and the right image shifted by the blob's disparity, the blob is not a
+ * surface at that disparity. A surface whose true disparity lies outside a
+ * narrow searched range still gets matches inside it (the best of wrong
+ * shifts) that pass the disparity gate; its correlation at the claimed
+ * shift is near 0, a real surface's above 0.8 even with noise and JPEG. */
+#define _TL_MIN_PAIR_CORRELATION 0.5
+
+/* The normalised cross-correlation (cv::TM_CCOEFF_NORMED) of the grey patch
+ * of `width` x `height` px centred on (location->ix, iy) in the tracker's
+ * rectified left image with the right image at the two whole disparities
+ * around location->id, the better of the two. RETURN a value in [-1, 1]:
+ * 1 when the patch is under 4x4 px inside the images (too small to judge),
+ * -1 when location->id <= 0. */
+double _tlPairCorrelation(const tlTracker *tracker, const tlPoint *location, int width, int height);
+
+#endif /* TRACKLIB_FUSION_INTERNAL_H */
