@@ -87,7 +87,7 @@ struct ObjectTruth {
     Eigen::Vector3d world = Eigen::Vector3d::Zero();  ///< centroid, world frame [cm]
     double u = 0, v = 0;    ///< projection into the rectified left image [px]
     double d = 0;           ///< disparity of the centroid [px]
-    double visibility = 0;  ///< visible fraction of the object's pixels (head includes hair); 0 hidden/out of frame
+    double visibility = 0;  ///< visible fraction of its pixels (head: skin and hair); 0 hidden or out of frame
 };
 
 /// Truth of one frame.

@@ -117,11 +117,23 @@ struct Primitive {
     Vec3 half = Vec3::Ones();
     Vec3 a = Vec3::Zero(), b = Vec3::Zero();
     double radius = 0;
+    /// A head's hair: where inHairCap(local), the surface shows `capMaterial`
+    /// and the id map `capId`, so the head keeps its exact ellipsoid outline.
+    int capMaterial = -1;
+    ObjectId capId = ObjectId::None;
     // derived by finalize()
     Mat3 toUnit = Mat3::Identity();  ///< ellipsoid: world offset -> unit-sphere coordinates
     Vec3 boundCentre = Vec3::Zero();
     double boundRadius = 0;
 };
+
+/// The hair region of a head ellipsoid (local coordinates [cm], y up, z away
+/// from the camera): above the hairline at 5 cm over the centre, and the back
+/// of the head down to 6 cm below it.
+inline bool inHairCap(const Vec3 &local)
+{
+    return local.y() > 5.0 || (local.z() > 1.0 && local.y() > -6.0);
+}
 
 /// Computes the derived fields (call after setting the geometry).
 inline void finalize(Primitive &p)

@@ -309,9 +309,11 @@ void addPerson(std::vector<Primitive> &out, const PersonPose &pose, bool other, 
     const int skin = other ? kOtherSkin : kSkin, shirt = other ? kOtherShirt : kShirt,
               hair = other ? kOtherHair : kHair;
     std::uint32_t s = seed + (other ? 1000u : 0u);
-    out.push_back(ellipsoid(id(ObjectId::Head), skin, s++, pose.head, Mat3::Identity(), Vec3(8, 11, 9.5)));
-    out.push_back(ellipsoid(id(ObjectId::Hair), hair, s++, pose.head + Vec3(0, 4, 1.5), Mat3::Identity(),
-                            Vec3(8.6, 8.2, 10)));
+    // head: 16 cm wide, 22 cm tall, 19 cm deep, with a hair cap
+    Primitive head = ellipsoid(id(ObjectId::Head), skin, s++, pose.head, Mat3::Identity(), Vec3(8, 11, 9.5));
+    head.capMaterial = hair;
+    head.capId = id(ObjectId::Hair);
+    out.push_back(head);
     out.push_back(capsule(id(ObjectId::Neck), skin, s++, pose.neckTop, pose.neckBottom, 5));
     out.push_back(box(id(ObjectId::Torso), shirt, s++, pose.torsoCentre, pose.torsoHalf));
     out.push_back(capsule(id(ObjectId::Torso), shirt, s++, pose.right.shoulder, pose.left.shoulder, 6.5));
@@ -322,7 +324,9 @@ void addPerson(std::vector<Primitive> &out, const PersonPose &pose, bool other, 
     for (int k = 0; k < 2; ++k) {
         const ArmPose &arm = *arms[k];
         out.push_back(capsule(id(upper[k]), shirt, s++, arm.shoulder, arm.elbow, 4.5));
-        out.push_back(capsule(id(fore[k]), bareForearms ? skin : shirt, s++, arm.elbow, arm.wrist, 3.8));
+        // the forearm stops 2.5 cm short of the wrist, so its round end joins the hand without burying it
+        const Vec3 forearmEnd = arm.wrist - 2.5 * (arm.wrist - arm.elbow).normalized();
+        out.push_back(capsule(id(fore[k]), bareForearms ? skin : shirt, s++, arm.elbow, forearmEnd, 3.8));
         out.push_back(ellipsoid(id(hand[k]), skin, s++, arm.hand.centre, arm.hand.axes, arm.hand.radii));
     }
     for (int leg = 0; leg < 2; ++leg) {
@@ -529,14 +533,16 @@ void SceneRenderer::Impl::renderView(const View &view, const std::vector<Primiti
                     surfaceAt(p, point, normal, local);
                     if (normal.dot(dir) > 0) normal = -normal;  // two-sided: face the viewer
                     const double shade = kAmbient + kDiffuse * std::max(0.0, normal.dot(lightDir));
-                    const Vec3 rgb = albedoAt(materials[p.material], local, p.textureSeed) * (255.0 * shade);
+                    const bool hair = p.capMaterial >= 0 && inHairCap(local);
+                    const Vec3 rgb = albedoAt(materials[hair ? p.capMaterial : p.material], local, p.textureSeed) *
+                                     (255.0 * shade);
                     outColour[x] = cv::Vec3f(static_cast<float>(rgb.z()), static_cast<float>(rgb.y()),
                                              static_cast<float>(rgb.x()));
                     if (disparity) {
                         const double z = opticalAxis.dot(point - leftOrigin);
                         disparity->at<float>(y, x) = static_cast<float>(dispScale / z);
                     }
-                    if (ids) ids->at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(p.id);
+                    if (ids) ids->at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(hair ? p.capId : p.id);
                 }
             }
         }
@@ -670,7 +676,7 @@ Frame SceneRenderer::Impl::renderFrame(int index, bool jpeg) const
     // Truth.
     frame.truth = truthFromPose(pose);
     frame.truth.head.visibility = visibility(prims, frame.truthObjectId, ObjectId::Head, ObjectId::Hair,
-                                             pose.head, 12.5);
+                                             pose.head, 11.0);
     frame.truth.rightHand.visibility = visibility(prims, frame.truthObjectId, ObjectId::RightHand,
                                                   ObjectId::RightHand, pose.right.hand.centre,
                                                   pose.right.hand.radii.maxCoeff());
