@@ -273,6 +273,53 @@ TEST(Stereo, TexturelessAreaIsInvalid)
     EXPECT_LT(measure(disparity, pair.truth, scored, 1.0).badRate, 0.01);
 }
 
+/* Hard case: a periodic pattern (stripes every 9 px, like a radiator or a
+ * shirt) has several equally good matches in 64 disparities. The matcher
+ * must say "don't know" there rather than pick a wrong one. */
+TEST(Stereo, RepetitivePatternIsRejectedNotMismatched)
+{
+    const double trueDisp = 20.0;
+    cv::Mat texture = randomTexture(kSize, 81);
+    const cv::Rect stripes(100, 60, 140, 120);
+    for (int y = stripes.y; y < stripes.y + stripes.height; ++y)
+        for (int x = stripes.x; x < stripes.x + stripes.width + 64; ++x)
+            texture.at<float>(y, std::min(x, kSize.width - 1)) =
+                static_cast<float>(128.0 + 90.0 * std::sin(2.0 * CV_PI * x / 9.0));
+    cv::Mat map(kSize, CV_32FC2);
+    for (int y = 0; y < kSize.height; ++y)
+        for (int x = 0; x < kSize.width; ++x)
+            map.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(x + trueDisp), static_cast<float>(y));
+    cv::Mat rightFloat;
+    cv::remap(texture, rightFloat, map, cv::noArray(), cv::INTER_CUBIC, cv::BORDER_REFLECT_101);
+    cv::RNG rng(82);
+    cv::Mat noise(kSize, CV_32F);
+    cv::Mat left, right;
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+    cv::Mat(texture + noise).convertTo(left, CV_8U);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+    cv::Mat(rightFloat + noise).convertTo(right, CV_8U);
+
+    const cv::Mat disparity = ourDisparity(left, right, 0, 63, defaultParams());
+    const int radius = defaultParams().blockSize / 2;
+    /* Blocks wholly inside the stripes. */
+    const cv::Rect inner(stripes.x + radius, stripes.y + radius, stripes.width - 2 * radius,
+                         stripes.height - 2 * radius);
+    int valid = 0, wrong = 0;
+    for (int y = inner.y; y < inner.y + inner.height; ++y)
+        for (int x = inner.x; x < inner.x + inner.width; ++x) {
+            const float d = disparity.at<float>(y, x);
+            if (d == TL_DISP_INVALID)
+                continue;
+            ++valid;
+            if (std::abs(d - trueDisp) > 1.0)
+                ++wrong;
+        }
+    /* Measured: 101 of 13 356 pixels answered, none wrong; with the
+     * uniqueness test off, 13 219 are wrong (a multiple of 9 px off).
+     * Allow 2% of the area for ties the noise happens to break. */
+    EXPECT_LT(wrong, inner.area() / 50) << valid << " valid";
+}
+
 /* No result may use a right block outside the image: d <= x - radius. */
 TEST(Stereo, LeftBorderNeverReadsOutsideTheImage)
 {

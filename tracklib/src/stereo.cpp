@@ -164,6 +164,28 @@ inline __attribute__((always_inline)) Winner slideAndSearch(int16_t *__restrict 
     const int threshold = uniquenessRatio > 0 ? std::min(best + best * uniquenessRatio / 100, kCostExcluded - 1)
                                               : best;
     const __m128i limit = _mm_set1_epi16(static_cast<short>(threshold + 1));
+    if (lanes <= 64) {
+        /* The common case (tracking windows, 64 disparities): one bitmap. */
+        uint64_t nearBits = 0, bestBits = 0;
+        for (int k = 0; k < lanes; k += 2 * kLanes) {
+            __m128i v0 = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k));
+            __m128i v1 = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k + kLanes));
+            if (Masked) {
+                v0 = _mm_max_epi16(v0, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k)));
+                v1 = _mm_max_epi16(v1, _mm_loadu_si128(reinterpret_cast<const __m128i *>(exclude + k + kLanes)));
+            }
+            nearBits |= uint64_t{static_cast<unsigned>(_mm_movemask_epi8(
+                            _mm_packs_epi16(_mm_cmplt_epi16(v0, limit), _mm_cmplt_epi16(v1, limit))))}
+                        << k;
+            bestBits |= uint64_t{static_cast<unsigned>(_mm_movemask_epi8(
+                            _mm_packs_epi16(_mm_cmpeq_epi16(v0, m), _mm_cmpeq_epi16(v1, m))))}
+                        << k;
+        }
+        const int bestLane = __builtin_ctzll(bestBits);
+        /* clear the winner and its neighbours: lanes bestLane-1 .. bestLane+1 */
+        nearBits &= ~(bestLane > 0 ? uint64_t{7} << (bestLane - 1) : uint64_t{3});
+        return {bestLane, best, uniquenessRatio > 0 && nearBits != 0};
+    }
     uint64_t nearBits = 0, bestBits = 0; /* 64 lanes at a time */
     int bestLane = -1;
     bool ambiguous = false;
