@@ -110,12 +110,16 @@ struct TileCone {
     double halfAngle;
 };
 
-/// One camera: its centre and a unit world ray per pixel (row-major).
+/// One camera: its centre and a unit world ray per pixel (row-major), and
+/// the static room as this camera sees it, cast once: each frame then casts
+/// only the moving primitives against it.
 struct View {
     int width = 0, height = 0, tilesX = 0, tilesY = 0;
     Vec3 origin = Vec3::Zero();
     std::vector<Vec3> rays;
     std::vector<TileCone> tiles;
+    std::vector<double> backgroundDistance;  // along the ray [cm]; kNoHit where nothing
+    cv::Mat backgroundColour, backgroundDisparity, backgroundIds;
 };
 
 void buildTiles(View &view)
@@ -372,9 +376,11 @@ struct SceneRenderer::Impl {
     explicit Impl(const SceneOptions &o);
     void buildRig();
     void buildRoom();
+    /// The moving primitives (person, passer-by) at tSec; same count and order at every time.
     std::vector<Primitive> primitivesAt(double tSec, PersonPose &pose) const;
     void renderView(const View &view, const std::vector<Primitive> &prims, const std::vector<char> *tileMask,
-                    cv::Mat &colour, cv::Mat *disparity, cv::Mat *ids) const;
+                    cv::Mat &colour, cv::Mat *disparity, cv::Mat *ids, std::vector<double> *distance = nullptr) const;
+    void castBackground(View &view) const;
     double visibility(const std::vector<Primitive> &prims, const cv::Mat &ids, ObjectId a, ObjectId b,
                       const Vec3 &centre, double radius) const;
     Truth truthFromPose(const PersonPose &pose) const;
@@ -395,6 +401,9 @@ SceneRenderer::Impl::Impl(const SceneOptions &o) : options(o), scenario(o.scenar
     motionList = scenario.motions();
     buildRig();
     buildRoom();
+    castBackground(left);
+    castBackground(right);
+    if (truthView) castBackground(*truthView);
 }
 
 void SceneRenderer::Impl::buildRig()
@@ -489,7 +498,7 @@ void SceneRenderer::Impl::buildRoom()
 
 std::vector<Primitive> SceneRenderer::Impl::primitivesAt(double tSec, PersonPose &pose) const
 {
-    std::vector<Primitive> prims = staticPrims;
+    std::vector<Primitive> prims;
     pose = scenario.poseAt(tSec);
     const std::uint32_t seed = static_cast<std::uint32_t>(options.seed * 40503u) + 7;
     addPerson(prims, pose, false, options.bareForearms, seed);
@@ -497,10 +506,25 @@ std::vector<Primitive> SceneRenderer::Impl::primitivesAt(double tSec, PersonPose
     return prims;
 }
 
+void SceneRenderer::Impl::castBackground(View &view) const
+{
+    const int w = view.width, h = view.height;
+    view.backgroundColour.create(h, w, CV_32FC3);
+    view.backgroundDisparity.create(h, w, CV_32F);
+    view.backgroundIds.create(h, w, CV_8U);
+    view.backgroundDistance.assign(static_cast<size_t>(w) * h, kNoHit);
+    renderView(view, staticPrims, nullptr, view.backgroundColour, &view.backgroundDisparity, &view.backgroundIds,
+               &view.backgroundDistance);
+}
+
+/// Casts `prims` for the pixels of `view` (all tiles, or those set in
+/// `tileMask`), in front of the view's background unless `distance` is given
+/// (then it is the background being cast, and receives the hit distances).
 void SceneRenderer::Impl::renderView(const View &view, const std::vector<Primitive> &prims,
                                      const std::vector<char> *tileMask, cv::Mat &colour, cv::Mat *disparity,
-                                     cv::Mat *ids) const
+                                     cv::Mat *ids, std::vector<double> *distance) const
 {
+    const bool overBackground = distance == nullptr;
     const TileLists lists = cullTiles(view, prims);
     const double dispScale = calib.rectFocalPx * calib.rectBaselineCm;
     const Vec3 opticalAxis = toWorld.col(2);  // world direction of the rectified z axis
@@ -514,19 +538,27 @@ void SceneRenderer::Impl::renderView(const View &view, const std::vector<Primiti
             for (int y = ty * kTile; y < y1; ++y) {
                 cv::Vec3f *outColour = colour.ptr<cv::Vec3f>(y);
                 for (int x = tx * kTile; x < x1; ++x) {
-                    const Vec3 &dir = view.rays[static_cast<size_t>(y) * view.width + x];
-                    double best = kNoHit;
+                    const size_t pixel = static_cast<size_t>(y) * view.width + x;
+                    const Vec3 &dir = view.rays[pixel];
+                    double best = overBackground ? view.backgroundDistance[pixel] : kNoHit;
                     int hit = -1;
                     for (const std::uint16_t *it = first; it != last; ++it) {
                         const double t = intersect(prims[*it], view.origin, dir);
                         if (t < best) { best = t; hit = *it; }
                     }
                     if (hit < 0) {
-                        outColour[x] = cv::Vec3f(0, 0, 0);
-                        if (disparity) disparity->at<float>(y, x) = 0;
-                        if (ids) ids->at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(ObjectId::None);
+                        if (overBackground) {
+                            outColour[x] = view.backgroundColour.at<cv::Vec3f>(y, x);
+                            if (disparity) disparity->at<float>(y, x) = view.backgroundDisparity.at<float>(y, x);
+                            if (ids) ids->at<std::uint8_t>(y, x) = view.backgroundIds.at<std::uint8_t>(y, x);
+                        } else {
+                            outColour[x] = cv::Vec3f(0, 0, 0);
+                            if (disparity) disparity->at<float>(y, x) = 0;
+                            if (ids) ids->at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(ObjectId::None);
+                        }
                         continue;
                     }
+                    if (distance) (*distance)[pixel] = best;
                     const Primitive &p = prims[hit];
                     const Vec3 point = view.origin + best * dir;
                     Vec3 normal = Vec3::UnitZ(), local = Vec3::Zero();
