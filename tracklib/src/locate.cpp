@@ -120,7 +120,7 @@ int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, t
         return status;
 
     std::vector<int> histogram(static_cast<size_t>(std::ceil((maxDisp + 1) / kLocateBinPx)) + 1, 0);
-    status = tlBuildHistogram(&binaryMask, &disp, &window, kLocateBinPx, histogram.data(),
+    status = tlBuildHistogram(&binaryMask, &disp, &stereoWindow, kLocateBinPx, histogram.data(),
                               static_cast<int>(histogram.size()));
     if (status < 0) {
         object->status = TL_LOST;

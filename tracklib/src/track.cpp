@@ -129,7 +129,7 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
      * object moves in depth faster than the velocity says. */
     int histogram[256];
     const int bins = std::min(256, static_cast<int>(std::ceil((maxDisp + 1) / kTrackBinPx)) + 1);
-    const int peak = tlBuildHistogram(&binaryMask, &disp, &window, kTrackBinPx, histogram, bins);
+    const int peak = tlBuildHistogram(&binaryMask, &disp, &stereoWindow, kTrackBinPx, histogram, bins);
     if (peak < 0)
         return _tlTrackMiss(object, window);
     double weighted = 0.0, weight = 0.0;
