@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace hs = hot::scene;
@@ -492,4 +493,37 @@ TEST(Scene, WriteSequenceFollowsTheContract)
     o.scenario = "juggling";
     EXPECT_EQ(hs::writeSequence(o, dir.string(), {}, &error), -1);
     EXPECT_NE(error.find("juggling"), std::string::npos);
+}
+
+// data/sample is what this renderer makes with the command in its README:
+// frame 0 and 44 match a fresh render (mean difference < 1 grey level: JPEG
+// decoders may differ in rounding) and the stored truth matches truthAt.
+// A failure means the sample is stale: regenerate it.
+TEST(Scene, SampleSequenceIsCurrent)
+{
+    const std::string dir = std::string(HOT_DATA_DIR) + "/sample";
+    hs::SceneOptions o = options("waving");
+    o.seconds = 3;
+    o.setHard();
+    o.jpegQuality = 90;
+    const hs::SceneRenderer renderer(o);
+    ASSERT_EQ(renderer.frameCount(), 45);
+    std::ifstream truth(dir + "/truth.jsonl");
+    ASSERT_TRUE(truth.good()) << dir;
+    std::vector<nlohmann::json> lines;
+    for (std::string line; std::getline(truth, line);) lines.push_back(nlohmann::json::parse(line));
+    ASSERT_EQ(lines.size(), 45u);
+    for (int index : {0, 44}) {
+        const hs::Frame frame = renderer.render(index);
+        char name[16];
+        std::snprintf(name, sizeof name, "%06d.jpg", index);
+        const cv::Mat left = cv::imread(dir + "/left/" + name), right = cv::imread(dir + "/right/" + name);
+        ASSERT_FALSE(left.empty()) << name;
+        EXPECT_LT(cv::norm(left, frame.left, cv::NORM_L1) / left.total() / 3, 1.0) << name;
+        EXPECT_LT(cv::norm(right, frame.right, cv::NORM_L1) / right.total() / 3, 1.0) << name;
+        const nlohmann::json &j = lines[index];
+        EXPECT_NEAR(j["right_hand"]["u"].get<double>(), frame.truth.rightHand.u, 1e-6);
+        EXPECT_NEAR(j["head"]["z"].get<double>(), frame.truth.head.world.z(), 1e-6);
+        EXPECT_NEAR(j["left_hand"]["visibility"].get<double>(), frame.truth.leftHand.visibility, 1e-9);
+    }
 }
