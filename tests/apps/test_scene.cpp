@@ -230,23 +230,27 @@ TEST(Scene, RealLensRectifiesBackToTheTruth)
     EXPECT_NEAR(c.y, frame.truth.head.v, 1.0);
 }
 
-// Skin tones of every brightness keep the seed's chromaticity box (>= 97% of
-// head skin pixels: dark tones lose a little to 8-bit rounding), the beige
-// shirt stays out of it (<= 3%).
+// Skin tones of every brightness keep the seed's chromaticity box, the beige
+// shirt stays out of it. Clean: >= 99% of head skin pixels inside (shading
+// scales brightness only), <= 1% of shirt pixels. With noise sigma 2 and
+// JPEG 85 the darkest tone keeps ~91% (noise is large against its few grey
+// levels), so >= 85% is demanded there, and the shirt still <= 2%.
 TEST(Scene, SkinTonesInsideTheSeedBoxBeigeOutside)
 {
-    for (int tone = 0; tone < hs::skinToneCount(); ++tone) {
-        hs::SceneOptions o = options("still");
-        o.skinTone = tone;
-        o.beigeShirt = true;
-        const hs::Frame frame = hs::SceneRenderer(o).render(0);
-        const cv::Mat skin = frame.truthObjectId == static_cast<int>(hs::ObjectId::Head);
-        const cv::Mat shirt = frame.truthObjectId == static_cast<int>(hs::ObjectId::Torso);
-        EXPECT_GE(skinBoxFraction(frame.left, skin), 0.97) << "tone " << tone;
-        EXPECT_LE(skinBoxFraction(frame.left, shirt), 0.03) << "tone " << tone;
-        const Vector3d albedo = hs::skinAlbedoRgb(tone);
-        EXPECT_NEAR(255 * albedo.x() / albedo.sum(), 97.5, 1e-9);
-    }
+    for (bool degraded : {false, true})
+        for (int tone = 0; tone < hs::skinToneCount(); ++tone) {
+            hs::SceneOptions o = options("still");
+            o.skinTone = tone;
+            o.beigeShirt = true;
+            if (degraded) { o.noiseSigma = 2; o.jpegQuality = 85; }
+            const hs::Frame frame = hs::SceneRenderer(o).render(0);
+            const cv::Mat skin = frame.truthObjectId == static_cast<int>(hs::ObjectId::Head);
+            const cv::Mat shirt = frame.truthObjectId == static_cast<int>(hs::ObjectId::Torso);
+            EXPECT_GE(skinBoxFraction(frame.left, skin), degraded ? 0.85 : 0.99) << "tone " << tone;
+            EXPECT_LE(skinBoxFraction(frame.left, shirt), degraded ? 0.02 : 0.01) << "tone " << tone;
+            const Vector3d albedo = hs::skinAlbedoRgb(tone);
+            EXPECT_NEAR(255 * albedo.x() / albedo.sum(), 97.5, 1e-9);
+        }
     // tones really differ in brightness: dark to light
     EXPECT_LT(hs::skinAlbedoRgb(0).sum() * 2, hs::skinAlbedoRgb(hs::skinToneCount() - 1).sum());
 }
