@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -28,7 +29,8 @@ using namespace hot::demo;
 
 namespace {
 
-constexpr int kExitBadInput = 2;
+constexpr int kExitBadInput = 2; // bad arguments, unreadable input, a camera that cannot be opened
+constexpr int kExitRunFailed = 1; // failed mid-run (camera unplugged, output unwritable): outputs so far kept
 
 // Set by SIGINT/SIGTERM so a live run ends cleanly (the one global: a signal
 // handler can reach nothing else).
@@ -67,7 +69,7 @@ double percentile(std::vector<double> values, double q)
 }
 
 struct Options {
-    std::string input, device, calib, json, overlay, activityPlot, config;
+    std::string input, device, backend, calib, json, overlay, activityPlot, config;
     bool stats = false, window = false, quiet = false;
     double fps = 15.0;
     double seconds = 0.0;
@@ -83,6 +85,10 @@ int main(int argc, char **argv)
     auto *deviceOpt = app.add_option("--device", opt.device,
                                      "live cameras: /dev/videoL,/dev/videoR, or one side-by-side device");
     inputOpt->excludes(deviceOpt);
+    app.add_option("--backend", opt.backend,
+                   "live grabber backend (default: v4l2 for two devices, sbs for one; "
+                   "\"template\" is a synthetic camera whose --device is a frame count)")
+        ->needs(deviceOpt);
     app.add_option("--calib", opt.calib, "calibration (default: DIR/calib.yml)");
     app.add_option("--json", opt.json, "model stream, one JSON line per frame (- for stdout)");
     app.add_option("--overlay", opt.overlay, "overlay video (FILE.avi, MJPG) or directory of PNGs");
@@ -126,15 +132,19 @@ int main(int argc, char **argv)
 
     halOptions halOpts{};
     halOpts.fps = opt.fps;
-    halOpts.width = live ? calib.imageWidth : 0;
+    std::string backend = "replay";
+    if (live)
+        backend = !opt.backend.empty() ? opt.backend
+                  : opt.device.find(',') != std::string::npos ? "v4l2"
+                                                              : "sbs";
+    // Ask the cameras for the calibrated size; a side-by-side frame holds both views.
+    halOpts.width = live ? calib.imageWidth * (backend == "sbs" ? 2 : 1) : 0;
     halOpts.height = live ? calib.imageHeight : 0;
-    const std::string backend =
-        live ? (opt.device.find(',') != std::string::npos ? "v4l2" : "sbs") : "replay";
     halGrabber *grabber =
         halOpen(backend.c_str(), live ? opt.device.c_str() : opt.input.c_str(), &halOpts, message,
                 sizeof message);
     if (!grabber)
-        return fail(message);
+        return fail(message); // names the device: no such device, permission denied, no format
     std::unique_ptr<halGrabber, void (*)(halGrabber *)> grabberGuard(grabber, halClose);
     if (halStart(grabber) != 0)
         return fail(halError(grabber));
@@ -159,6 +169,19 @@ int main(int argc, char **argv)
     if (!opt.overlay.empty() && !overlayWriter.open(opt.overlay, opt.fps, error))
         return fail(error);
 
+    if (opt.window) {
+        // Without a display OpenCV's Qt backend aborts the process (no
+        // exception to catch), and an OpenCV built without a GUI throws:
+        // find out before the first frame.
+        if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
+            !std::getenv("QT_QPA_PLATFORM"))
+            return fail("--window needs a display (DISPLAY is not set); use --overlay FILE.avi");
+        try {
+            cv::namedWindow("hot_demo", cv::WINDOW_AUTOSIZE);
+        } catch (const cv::Exception &e) {
+            return fail("--window: cannot open a window (no display?): " + e.msg);
+        }
+    }
     if (live) {
         std::signal(SIGINT, onSignal);
         std::signal(SIGTERM, onSignal);
@@ -191,7 +214,13 @@ int main(int argc, char **argv)
             continue;
         }
         if (code != 0) {
-            status = fail(halError(grabber), live ? 1 : kExitBadInput);
+            // Unplugged or stalled camera: end here; the stream, overlay and
+            // plot keep every frame processed so far.
+            status = fail(std::string(halError(grabber)) +
+                              (live ? " (stopped after " + std::to_string(frames + skipped) +
+                                          " frames; the outputs so far are complete)"
+                                    : ""),
+                          live ? kExitRunFailed : kExitBadInput);
             break;
         }
         if (!sizeChecked) {
@@ -224,7 +253,7 @@ int main(int argc, char **argv)
         if (wantOverlay && processed) {
             const cv::Mat annotated = overlay.render(pipeline.rectifiedLeft(), report);
             if (!opt.overlay.empty() && !overlayWriter.write(annotated, error)) {
-                status = fail(error, 1);
+                status = fail(error, kExitRunFailed);
                 break;
             }
             if (opt.window) {
@@ -241,7 +270,7 @@ int main(int argc, char **argv)
 
     if (!opt.activityPlot.empty()) {
         if (!cv::imwrite(opt.activityPlot, renderActivityPlot(pipeline.history())))
-            status = fail("cannot write " + opt.activityPlot, 1);
+            status = fail("cannot write " + opt.activityPlot, kExitRunFailed);
     }
     if (opt.stats) {
         const double mean =
