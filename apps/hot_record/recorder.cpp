@@ -4,8 +4,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <string_view>
 #include <system_error>
 
 namespace hot {
@@ -79,9 +81,13 @@ bool SequenceWriter::write(const halPair &pair, std::string &error)
             return false;
         }
     }
-    char row[64];
-    std::snprintf(row, sizeof row, "%ld,%.3f\n", written_, pair.tMs); // t_ms to the microsecond
-    csv_ << row << std::flush;
+    // t_ms as the shortest text that reads back to the same double, so a
+    // replay sees exactly the times the live run saw (a camera's microsecond
+    // stamps stay short: 12345.678).
+    char tMs[32];
+    const auto written = std::to_chars(tMs, tMs + sizeof tMs, pair.tMs);
+    csv_ << written_ << ',' << std::string_view(tMs, static_cast<size_t>(written.ptr - tMs)) << '\n'
+         << std::flush;
     if (!csv_) {
         error = "cannot append to " + (fs::path(directory_) / "frames.csv").string();
         return false;

@@ -64,7 +64,7 @@ void expectSameFrames(const std::vector<Frame> &recorded, const std::vector<Fram
 {
     ASSERT_EQ(replayed.size(), recorded.size());
     for (size_t i = 0; i < recorded.size(); ++i) {
-        EXPECT_NEAR(replayed[i].tMs, recorded[i].tMs, 0.0005); // frames.csv keeps 3 decimals
+        EXPECT_EQ(replayed[i].tMs, recorded[i].tMs); // frames.csv keeps the shortest exact text
         EXPECT_EQ(cv::norm(replayed[i].left, recorded[i].left, cv::NORM_INF), 0.0);  // PNG: lossless
         EXPECT_EQ(cv::norm(replayed[i].right, recorded[i].right, cv::NORM_INF), 0.0);
     }
