@@ -12,7 +12,7 @@ int main(int argc, char **argv)
 {
     hot::scene::SceneOptions options;
     std::string output;
-    bool hard = false, quiet = false;
+    bool hard = false, quiet = false, truthMaps = false;
 
     CLI::App app{"hot_scene - render a synthetic stereo scene (person in a room) with its ground truth"};
     std::string known;
@@ -40,6 +40,7 @@ int main(int argc, char **argv)
     app.add_flag("--real-lens", options.realLens, "distortion, unequal intrinsics, small rotation");
     app.add_flag("--second-person", options.secondPerson, "a second person walking in the background");
     app.add_flag("--weak-texture", options.weakTexture, "weakly textured walls");
+    app.add_flag("--truth-maps", truthMaps, "also write truth_disparity/ and truth_ids/ PNGs");
     app.add_flag("--quiet", quiet, "no progress line");
     try {
         app.parse(argc, argv);
@@ -64,7 +65,7 @@ int main(int argc, char **argv)
         if (done == total) std::fputc('\n', stderr);
     };
     std::string error;
-    const int rc = hot::scene::writeSequence(options, output, progress, &error);
+    const int rc = hot::scene::writeSequence(options, output, progress, &error, truthMaps);
     if (rc != 0) {
         std::cerr << "hot_scene: " << error << '\n';
         return 2;

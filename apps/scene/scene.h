@@ -169,9 +169,11 @@ using ProgressFn = std::function<void(int framesDone, int framesTotal)>;
 /// Writes the recorded-sequence directory of CONTRACTS.md section 4 (calib.yml,
 /// frames.csv, left/NNNNNN.png|.jpg, right/...) plus truth.jsonl (one JSON object
 /// a frame) and segments.json (MotionTruth list). Creates `dir` if needed.
+/// With `truthMaps`, also truth_disparity/NNNNNN.png (16-bit, disparity x 256,
+/// 0 where nothing) and truth_ids/NNNNNN.png (8-bit ObjectId), rectified left.
 /// RETURN 0, or -1 (bad options) / -2 (I/O error) with a message in *error (may be NULL).
 int writeSequence(const SceneOptions &options, const std::string &dir,
-                  const ProgressFn &progress = {}, std::string *error = nullptr);
+                  const ProgressFn &progress = {}, std::string *error = nullptr, bool truthMaps = false);
 
 }  // namespace hot::scene
 

@@ -437,7 +437,7 @@ TEST(Scene, WriteSequenceFollowsTheContract)
     o.jpegQuality = 90;
     int lastDone = 0;
     std::string error;
-    ASSERT_EQ(hs::writeSequence(o, dir.string(), [&](int done, int) { lastDone = done; }, &error), 0) << error;
+    ASSERT_EQ(hs::writeSequence(o, dir.string(), [&](int done, int) { lastDone = done; }, &error, true), 0) << error;
     const int frames = 15;
     EXPECT_EQ(lastDone, frames);
 
@@ -491,6 +491,15 @@ TEST(Scene, WriteSequenceFollowsTheContract)
     std::ifstream segmentsFile(dir / "segments.json");
     const nlohmann::json segments = nlohmann::json::parse(segmentsFile);
     EXPECT_EQ(segments.size(), 4u);
+    // the truth maps read back: disparity x 256 within the 16-bit rounding (1/512 px)
+    const hs::Frame frame7 = hs::SceneRenderer(o).renderUncompressed(7);
+    const cv::Mat disparity16 = cv::imread((dir / "truth_disparity" / "000007.png").string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat ids = cv::imread((dir / "truth_ids" / "000007.png").string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(disparity16.type(), CV_16U);
+    cv::Mat disparity;
+    disparity16.convertTo(disparity, CV_32F, 1 / 256.0);
+    EXPECT_LE(cv::norm(disparity, frame7.truthDisparity, cv::NORM_INF), 1 / 512.0 + 1e-6);
+    EXPECT_EQ(cv::norm(ids, frame7.truthObjectId, cv::NORM_INF), 0.0);
 
     fs::remove_all(dir);
     // bad options are an error, not an exception

@@ -62,7 +62,7 @@ int fail(std::string *error, int code, const std::string &message)
 }  // namespace
 
 int writeSequence(const SceneOptions &options, const std::string &dir, const ProgressFn &progress,
-                  std::string *error)
+                  std::string *error, bool truthMaps)
 {
     std::optional<SceneRenderer> renderer;
     try {
@@ -74,6 +74,8 @@ int writeSequence(const SceneOptions &options, const std::string &dir, const Pro
     std::error_code ec;
     fs::create_directories(fs::path(dir) / "left", ec);
     if (!ec) fs::create_directories(fs::path(dir) / "right", ec);
+    if (!ec && truthMaps) fs::create_directories(fs::path(dir) / "truth_disparity", ec);
+    if (!ec && truthMaps) fs::create_directories(fs::path(dir) / "truth_ids", ec);
     if (ec) return fail(error, -2, "cannot create " + dir + ": " + ec.message());
     if (!renderer->calibration().save((fs::path(dir) / "calib.yml").string()))
         return fail(error, -2, "cannot write " + (fs::path(dir) / "calib.yml").string());
@@ -95,6 +97,15 @@ int writeSequence(const SceneOptions &options, const std::string &dir, const Pro
         const fs::path leftPath = fs::path(dir) / "left" / name, rightPath = fs::path(dir) / "right" / name;
         if (!cv::imwrite(leftPath.string(), frame.left, params) || !cv::imwrite(rightPath.string(), frame.right, params))
             return fail(error, -2, "cannot write " + leftPath.string());
+        if (truthMaps) {
+            char mapName[32];
+            std::snprintf(mapName, sizeof mapName, "%06d.png", i);
+            cv::Mat disparity16;
+            frame.truthDisparity.convertTo(disparity16, CV_16U, 256.0);  // 1/256 px steps, up to 255 px
+            if (!cv::imwrite((fs::path(dir) / "truth_disparity" / mapName).string(), disparity16) ||
+                !cv::imwrite((fs::path(dir) / "truth_ids" / mapName).string(), frame.truthObjectId))
+                return fail(error, -2, std::string("cannot write the truth maps of frame ") + mapName);
+        }
         char tMs[32];
         std::snprintf(tMs, sizeof tMs, "%.3f", frame.tMs);
         framesCsv << i << ',' << tMs << '\n';
