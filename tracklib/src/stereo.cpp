@@ -44,13 +44,11 @@ cv::Mat prefilter(const cv::Mat &gray, const cv::Rect &roi)
 {
     cv::Mat sobel;
     cv::Sobel(gray(roi), sobel, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REFLECT_101);
-    cv::Mat clipped(roi.size(), CV_8U);
-    for (int y = 0; y < roi.height; ++y) {
-        const int16_t *in = sobel.ptr<int16_t>(y);
-        uint8_t *out = clipped.ptr<uint8_t>(y);
-        for (int x = 0; x < roi.width; ++x)
-            out[x] = static_cast<uint8_t>(std::min(std::max<int>(in[x], -kPrefilterCap), kPrefilterCap) + kPrefilterCap);
-    }
+    /* clip to [-cap, cap], then shift by cap into uint8 (OpenCV's vectorised ops) */
+    cv::min(sobel, kPrefilterCap, sobel);
+    cv::max(sobel, -kPrefilterCap, sobel);
+    cv::Mat clipped;
+    sobel.convertTo(clipped, CV_8U, 1.0, kPrefilterCap);
     return clipped;
 }
 
@@ -161,7 +159,7 @@ inline __attribute__((always_inline)) Winner slideAndSearch(int16_t *__restrict 
      * and of the lanes within the uniqueness threshold, 16 lanes a step
      * (the block is padded to 16 with kCostExcluded). Unique when the
      * threshold lanes all lie within one lane of the first minimum. */
-    const int threshold = uniquenessRatio > 0 ? std::min(best + best * uniquenessRatio / 100, kCostExcluded - 1)
+    const int threshold = uniquenessRatio > 0 ? std::min<int>(best + static_cast<unsigned>(best * uniquenessRatio) / 100u, kCostExcluded - 1)
                                               : best;
     const __m128i limit = _mm_set1_epi16(static_cast<short>(threshold + 1));
     if (lanes <= 64) {
@@ -299,13 +297,7 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
      * column x' (d = minDisp + k) is at j = (xb - 1 - x') + k, contiguous in k. */
     const int reversedLength = columns + lanes - 1;
     cv::Mat rightReversed(yb - ya, reversedLength, CV_8U, cv::Scalar(0));
-    for (int row = 0; row < yb - ya; ++row) {
-        const uint8_t *in = rightFiltered.ptr<uint8_t>(row);
-        uint8_t *rev = rightReversed.ptr<uint8_t>(row);
-        const int valid = rightX1 - rightX0;
-        for (int j = 0; j < valid; ++j)
-            rev[j] = in[valid - 1 - j];
-    }
+    cv::flip(rightFiltered, rightReversed(cv::Rect(0, 0, rightFiltered.cols, rightFiltered.rows)), 1);
 
     /* Column costs [c][k]: SAD of lane k down the blockSize rows of column
      * xa + c; block costs [k] at the current pixel; exclusion masks. */
