@@ -88,6 +88,12 @@ struct ObjectTruth {
     double u = 0, v = 0;    ///< projection into the rectified left image [px]
     double d = 0;           ///< disparity of the centroid [px]
     double visibility = 0;  ///< visible fraction of its pixels (head: skin and hair); 0 hidden or out of frame
+    /// Mean world point [cm] of the object's visible skin pixels (the head's
+    /// face without the hair): what a skin-and-disparity tracker can see, on
+    /// the surface, so nearer and (for the head) lower than `world`. Equal to
+    /// `world` when nothing is visible, and from truthAt().
+    Eigen::Vector3d visibleSkin = Eigen::Vector3d::Zero();
+    int visibleSkinPixels = 0;  ///< pixel count of that mean
 };
 
 /// Truth of one frame.

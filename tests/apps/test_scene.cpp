@@ -117,6 +117,15 @@ TEST(Scene, HeadPixelsSurroundTheTruthPosition)
         EXPECT_NEAR(c.y, frame.truth.head.v, 1.0);
         // nothing in front of the face; the neck hides a little of the chin seen from below
         EXPECT_GT(frame.truth.head.visibility, 0.95);
+        // the visible face lies on the front of the head: nearer than the
+        // centre (by at most the 9.5 cm depth radius), below the hairline,
+        // within the head's half width sideways
+        const Vector3d toSkin = frame.truth.head.visibleSkin - frame.truth.head.world;
+        EXPECT_GT(frame.truth.head.visibleSkinPixels, 100);
+        EXPECT_LT(toSkin.z(), -4.0);
+        EXPECT_GT(toSkin.z(), -9.5);
+        EXPECT_LT(toSkin.y(), 0.0);
+        EXPECT_LT(std::fabs(toSkin.x()), 1.0);
         // the person faces the camera: the right hand is on the image's left
         EXPECT_LT(frame.truth.rightHand.u, frame.truth.leftHand.u);
         EXPECT_LT(frame.truth.rightHand.world.x(), frame.truth.head.world.x());

@@ -715,6 +715,26 @@ Frame SceneRenderer::Impl::renderFrame(int index, bool jpeg) const
     frame.truth.leftHand.visibility = visibility(prims, frame.truthObjectId, ObjectId::LeftHand,
                                                  ObjectId::LeftHand, pose.left.hand.centre,
                                                  pose.left.hand.radii.maxCoeff());
+    // the visible skin of each object, from the truth maps
+    Vec3 skinSum[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    int skinCount[3] = {0, 0, 0};
+    for (int y = 0; y < h; ++y) {
+        const std::uint8_t *idRow = frame.truthObjectId.ptr<std::uint8_t>(y);
+        const float *dispRow = frame.truthDisparity.ptr<float>(y);
+        for (int x = 0; x < w; ++x) {
+            const auto id = static_cast<ObjectId>(idRow[x]);
+            const int k = id == ObjectId::Head ? 0 : id == ObjectId::RightHand ? 1 : id == ObjectId::LeftHand ? 2 : -1;
+            if (k < 0 || !(dispRow[x] > 0)) continue;
+            skinSum[k] += calib.unproject(Vec3(x, y, dispRow[x]));
+            ++skinCount[k];
+        }
+    }
+    ObjectTruth *objects[3] = {&frame.truth.head, &frame.truth.rightHand, &frame.truth.leftHand};
+    for (int k = 0; k < 3; ++k)
+        if (skinCount[k] > 0) {
+            objects[k]->visibleSkin = skinSum[k] / skinCount[k];
+            objects[k]->visibleSkinPixels = skinCount[k];
+        }
     return frame;
 }
 
@@ -728,6 +748,7 @@ Truth SceneRenderer::Impl::truthFromPose(const PersonPose &pose) const
         object.v = uvd.y();
         object.d = uvd.z();
         object.visibility = -1;  // known only once rendered
+        object.visibleSkin = world;
     };
     fill(truth.head, pose.head);
     fill(truth.rightHand, pose.right.hand.centre);

@@ -20,7 +20,8 @@ json vec(const Eigen::Vector3d &v) { return json::array({v.x(), v.y(), v.z()}); 
 json objectJson(const ObjectTruth &o)
 {
     return {{"x", o.world.x()}, {"y", o.world.y()}, {"z", o.world.z()}, {"u", o.u},
-            {"v", o.v},         {"d", o.d},         {"visibility", o.visibility}};
+            {"v", o.v},         {"d", o.d},         {"visibility", o.visibility},
+            {"visible_skin", vec(o.visibleSkin)}, {"visible_skin_pixels", o.visibleSkinPixels}};
 }
 
 json truthJson(const Frame &frame)
