@@ -56,7 +56,7 @@ cv::Mat prefilter(const cv::Mat &gray, const cv::Rect &roi)
  * the row entering the block and removes those of the row leaving it (or,
  * with `leaveLeft` NULL, only adds). `*Left` hold the left prefiltered values
  * of columns xa .. xa+columns-1; `*Right` the right row reversed so that lane
- * k of column c is right[(columns-1 - c) + k]. uint16 wrap-around in the
+ * k of column c is right[(columns-1 - c) + k]. 16-bit wrap-around in the
  * intermediate is harmless: the true sums fit. */
 void slideColumns(int16_t *__restrict columnCost, const uint8_t *__restrict enterLeft,
                   const uint8_t *__restrict enterRight, const uint8_t *__restrict leaveLeft,
