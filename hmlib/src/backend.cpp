@@ -8,7 +8,7 @@
 void hlTrackLibBackend::initObject(tlObjectType type, tlObject &object)
 {
     tlObjectInit(tracker_, &object, type);
-    hlModuleObjectDefaults(nullptr, type, &object);
+    hlModuleObjectDefaults(moduleParams_, type, &object);
 }
 
 int hlTrackLibBackend::locate(tlObjectType type, const tlBox *box, tlObject &object,

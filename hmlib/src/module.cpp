@@ -1,5 +1,345 @@
-/// @file module.cpp - hmLib's trackLib module: object defaults and constrained locate/track (being written).
+/// @file module.cpp - hmLib's trackLib module: the seed's constrained localisation and tracking of head and hands.
+//
+// Built on trackLib's standard routines: tlLocateStdObject finds the nearest
+// qualifying blob, and the model's rules (sections 5.5.2, 5.5.3) accept or
+// reject it; a rejected candidate is searched past by narrowing the
+// disparity range to what lies behind it. Tracking runs tlTrackStdObject
+// and turns a result that breaks a rule into a miss (occluded, then lost).
+#include <hmlib/hlHuman.h>
 #include <hmlib/hlModule.h>
+
+#include <tracklib/tlCalib.h>
+#include <tracklib/tlFilter.h>
+#include <tracklib/tlLocate.h>
+#include <tracklib/tlModule.h>
+#include <tracklib/tlStereo.h>
+#include <tracklib/tlTrack.h>
+#include <tracklib/tlUtility.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+struct hlModule::State {
+    hlModuleParams params;
+    std::vector<unsigned char> colour, plane; // full-frame scratch masks, reused
+    int width = 0, height = 0;
+};
+
+namespace {
+
+// Candidates tried per localisation before giving up (each costs a search).
+constexpr int kMaxCandidates = 4;
+
+tlImage maskView(std::vector<unsigned char> &buffer, int width, int height)
+{
+    buffer.resize(static_cast<std::size_t>(width) * height);
+    return tlImage{width, height, width, 1, buffer.data()};
+}
+
+tlWindow centredWindow(double u, double v, double widthPx, double heightPx, int width, int height)
+{
+    int x0 = static_cast<int>(std::floor(u - widthPx / 2.0));
+    int y0 = static_cast<int>(std::floor(v - heightPx / 2.0));
+    int x1 = static_cast<int>(std::ceil(u + widthPx / 2.0));
+    int y1 = static_cast<int>(std::ceil(v + heightPx / 2.0));
+    x0 = std::max(x0, 0);
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, width);
+    y1 = std::min(y1, height);
+    return tlWindow{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+double distanceCm(const tlPoint &a, const tlPoint &b)
+{
+    return std::sqrt((a.wx - b.wx) * (a.wx - b.wx) + (a.wy - b.wy) * (a.wy - b.wy) +
+                     (a.wz - b.wz) * (a.wz - b.wz));
+}
+
+void fullRange(const tlTracker *tracker, int &minDisp, int &maxDisp)
+{
+    const tlParams *params = tlTrackerParams(const_cast<tlTracker *>(tracker));
+    minDisp = params->stereo.minDisparity;
+    maxDisp = params->stereo.minDisparity + params->stereo.numDisparities - 1;
+}
+
+// A torso below the head: the share of the torso's window whose disparity
+// (full range, so a background pixel cannot borrow the torso's) lies within
+// locateTorsoDispPx of the head's. A torso cut off by the image border
+// cannot be judged and passes.
+bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
+                const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    tlPoint centre = tlPointMake(head.wx, head.wy - p.headHeightCm / 2.0 - p.torsoHeightCm / 2.0,
+                                 head.wz);
+    if (tlWorld2Image(tracker, &centre, &centre) != TL_SUCCESS)
+        return false;
+    // The torso is no wider than the head's disparity plane says it is
+    // (its depth is the head's within a few cm).
+    const double widthPx = tlScaleWorld2Image(&geometry, p.torsoWidthCm, head.id);
+    const double heightPx = tlScaleWorld2Image(&geometry, p.torsoHeightCm, head.id);
+    const tlWindow window = centredWindow(centre.ix, centre.iy, widthPx, heightPx,
+                                          geometry.width, geometry.height);
+    const double expected = widthPx * heightPx;
+    if (window.width * window.height < 0.3 * expected)
+        return true;
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    tlDispImage disp;
+    if (tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+        return false;
+    int inPlane = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(
+            reinterpret_cast<const unsigned char *>(disp.data) + static_cast<std::size_t>(y) * disp.stride);
+        for (int x = window.x; x < window.x + window.width; ++x)
+            if (row[x] != TL_DISP_INVALID && std::abs(row[x] - head.id) <= p.locateTorsoDispPx)
+                ++inPlane;
+    }
+    return 100.0 * inPlane / (window.width * window.height) >= p.locateTorsoFillPct;
+}
+
+// Head size and ratio: the extent of the skin pixels in the head's
+// disparity plane around the candidate, rows and columns counting only
+// where they hold at least a fifth of the fullest one (speckle and a thin
+// neck do not stretch it).
+bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &object,
+                 const tlPoint &head, const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, std::max(p.headWidthCm, p.headHeightCm), head.id);
+    const tlWindow window = centredWindow(head.ix, head.iy, sidePx, sidePx, geometry.width, geometry.height);
+    if (window.width < 4 || window.height < 4)
+        return false;
+    tlImage left;
+    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+        return false;
+    tlImage colour = maskView(state.colour, geometry.width, geometry.height);
+    tlImage plane = maskView(state.plane, geometry.width, geometry.height);
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    tlDispImage disp;
+    if (tlFilterColor(&left, &window, &object.color, &colour) != TL_SUCCESS ||
+        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+        return false;
+    if (tlExtractPlane(&disp, &colour, head.id - p.locateHeadDispPx, head.id + p.locateHeadDispPx,
+                       &window, &plane) <= 0)
+        return false;
+    std::vector<int> columns(static_cast<std::size_t>(window.width), 0), rows(static_cast<std::size_t>(window.height), 0);
+    for (int y = 0; y < window.height; ++y) {
+        const unsigned char *row = plane.data + static_cast<std::size_t>(window.y + y) * plane.stride + window.x;
+        for (int x = 0; x < window.width; ++x)
+            if (row[x]) {
+                ++columns[static_cast<std::size_t>(x)];
+                ++rows[static_cast<std::size_t>(y)];
+            }
+    }
+    auto extent = [](const std::vector<int> &counts) {
+        const int peak = *std::max_element(counts.begin(), counts.end());
+        int first = -1, last = -1;
+        for (int i = 0; i < static_cast<int>(counts.size()); ++i)
+            if (counts[static_cast<std::size_t>(i)] * 5 >= peak) {
+                if (first < 0)
+                    first = i;
+                last = i;
+            }
+        return first < 0 ? 0 : last - first + 1;
+    };
+    const double widthCm = tlScaleImage2World(&geometry, extent(columns), head.id);
+    const double heightCm = tlScaleImage2World(&geometry, extent(rows), head.id);
+    if (widthCm < 0.5 * p.headWidthCm || widthCm > 2.0 * p.headWidthCm)
+        return false;
+    const double ratio = heightCm / widthCm;
+    return ratio >= p.headMinRatio && ratio <= p.headMaxRatio;
+}
+
+// A part's centroid from its measured surface point: `aboveCm` up, and
+// `behindCm` away from the camera along the ray through the point (the
+// camera's centre is at world (0, h, 0)). Only the world members move;
+// trackLib's tracking works on the image members.
+void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindCm, tlPoint &point)
+{
+    Eigen::Vector3d ray(point.wx, point.wy - geometry.cameraHeightCm, point.wz);
+    if (ray.norm() <= 0.0)
+        return;
+    ray *= behindCm / ray.norm();
+    point.wx += ray.x();
+    point.wy += ray.y() + aboveCm;
+    point.wz += ray.z();
+}
+
+void correctLocation(const hlModuleParams &p, tlTracker *tracker, tlObject *object, tlPoint *location)
+{
+    tlRectified geometry;
+    if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
+        return;
+    const bool head = object->type == TL_HL_HEAD;
+    const double above = head ? p.headCentreAboveFaceCm : 0.0;
+    const double behind = head ? p.headCentreBehindFaceCm : p.handCentreBehindSurfaceCm;
+    surfaceToCentre(geometry, above, behind, *location);
+    object->location.wx = location->wx;
+    object->location.wy = location->wy;
+    object->location.wz = location->wz;
+}
+
+// Repeats tlLocateStdObject in `box`, each time behind the last rejected
+// candidate, until `accept` takes one. RETURN TL_OK, TL_LOST or a tlError.
+template <typename Accept>
+int locateConstrained(tlTracker *tracker, tlPoint *location, tlBox box, tlObject *object,
+                      Accept accept)
+{
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    double nearDisp = box.idisp > 0.0 ? std::min<double>(maxDisp, box.id + box.idisp / 2.0) : maxDisp;
+    double farDisp = box.idisp > 0.0 ? std::max<double>(minDisp, box.id - box.idisp / 2.0) : minDisp;
+    for (int attempt = 0; attempt < kMaxCandidates && nearDisp > farDisp; ++attempt) {
+        box.id = (nearDisp + farDisp) / 2.0;
+        box.idisp = nearDisp - farDisp;
+        tlPoint found = *location;
+        const int status = tlLocateStdObject(tracker, &found, &box, object);
+        if (status != TL_OK)
+            return status;
+        if (accept(found)) {
+            *location = found;
+            return TL_OK;
+        }
+        // Behind the rejected surface, past the object's disparity tolerance.
+        nearDisp = found.id - object->locateDispTolerance - 1.0;
+    }
+    object->status = TL_LOST;
+    return TL_LOST;
+}
+
+int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject *object,
+               void *, void *moduleData)
+{
+    auto &state = *static_cast<hlModule::State *>(moduleData);
+    tlRectified geometry;
+    if (int status = tlTrackerGeometry(tracker, &geometry); status != TL_SUCCESS)
+        return status;
+    tlBox searched{};
+    if (box) {
+        searched = *box;
+    } else {
+        searched.ix = geometry.width / 2.0;
+        searched.iy = geometry.height / 2.0;
+        searched.iwidth = geometry.width;
+        searched.iheight = geometry.height;
+    }
+    const int status = locateConstrained(tracker, location, searched, object, [&](const tlPoint &found) {
+        return found.wy >= state.params.headMinHeightCm && headShapeOk(tracker, state, *object, found, geometry) &&
+               torsoBelow(tracker, state, found, geometry);
+    });
+    if (status == TL_OK)
+        correctLocation(state.params, tracker, object, location);
+    return status;
+}
+
+int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *object,
+               void *objectParam, void *moduleData)
+{
+    auto &state = *static_cast<hlModule::State *>(moduleData);
+    const hlModuleParams &p = state.params;
+    const auto *human = static_cast<const hlHuman *>(objectParam);
+    // No hands without a head.
+    if (!human || human->head().status() != hlStatus::Ok) {
+        object->status = TL_LOST;
+        return TL_LOST;
+    }
+    const tlPoint &head = human->head().trackerObject().location;
+    const bool right = object->type == TL_HL_R_HAND;
+    const hlObject &other = right ? human->leftHand() : human->rightHand();
+    // Within arm's reach, on the hand's side of the head (the person faces
+    // the camera: the right hand towards -X), from behind the head's plane
+    // to an arm's length in front of it.
+    const double side = right ? -1.0 : 1.0;
+    const double behindCm = 20.0;
+    tlBox box = tlBoxMake(head.wx + side * p.armLengthCm / 2.0, head.wy - p.armLengthCm / 4.0,
+                          head.wz - p.armLengthCm / 2.0 + behindCm / 2.0, p.armLengthCm,
+                          1.5 * p.armLengthCm, p.armLengthCm + behindCm);
+    if (tlBox2Image(tracker, &box) != TL_SUCCESS) {
+        // The near face is behind the camera: search the whole depth range.
+        box.wdepth = 0.0;
+        tlBox2Image(tracker, &box);
+        box.idisp = 0.0;
+    }
+    const int status = locateConstrained(tracker, location, box, object, [&](const tlPoint &found) {
+        if (distanceCm(found, head) > p.armLengthCm)
+            return false;
+        // Not the face: a hand blob inside the head's box is the head.
+        if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
+            std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0)
+            return false;
+        // Two objects cannot occupy one place.
+        if (other.present() && distanceCm(found, other.trackerObject().location) < p.minSeparationCm)
+            return false;
+        return true;
+    });
+    if (status == TL_OK)
+        correctLocation(p, tracker, object, location);
+    return status;
+}
+
+// A tracking result that breaks a rule becomes a miss, as tlTrackStdObject
+// records one: the last location kept, first occluded, then lost.
+int rejectTrack(tlObject *object, const tlObject &before)
+{
+    const int missCount = before.missCount + 1;
+    *object = before;
+    object->missCount = missCount;
+    object->status = missCount >= 2 ? TL_LOST : TL_OCCLUDED;
+    object->confidence = 0.0;
+    object->shapeChange = 100.0;
+    return object->status;
+}
+
+int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *, void *moduleData)
+{
+    auto &state = *static_cast<hlModule::State *>(moduleData);
+    const tlObject before = *object;
+    const int status = tlTrackStdObject(tracker, location, object);
+    if (status != TL_OK)
+        return status;
+    // The head's size cannot change suddenly (a hand passing in front of it
+    // doubles the blob); a hand-sized blob is not the head either.
+    if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct)
+        return rejectTrack(object, before);
+    correctLocation(state.params, tracker, object, location);
+    return TL_OK;
+}
+
+int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *objectParam,
+              void *moduleData)
+{
+    auto &state = *static_cast<hlModule::State *>(moduleData);
+    const hlModuleParams &p = state.params;
+    const auto *human = static_cast<const hlHuman *>(objectParam);
+    const tlObject before = *object;
+    const int status = tlTrackStdObject(tracker, location, object);
+    if (status != TL_OK || !human)
+        return status;
+    const hlObject &head = human->head();
+    if (head.present()) {
+        const tlPoint &headAt = head.trackerObject().location;
+        // A hand cannot leave arm's reach, nor sit on the face.
+        if (distanceCm(*location, headAt) > p.armLengthCm ||
+            distanceCm(*location, headAt) < p.minSeparationCm)
+            return rejectTrack(object, before);
+    }
+    // Two objects cannot occupy one place: the other hand keeps it when it
+    // was there first (it is tracked before this one, or is still there).
+    const hlObject &other = object->type == TL_HL_R_HAND ? human->leftHand() : human->rightHand();
+    if (other.present() && other.trackerObject().status == TL_OK &&
+        distanceCm(*location, other.trackerObject().location) < p.minSeparationCm)
+        return rejectTrack(object, before);
+    correctLocation(p, tracker, object, location);
+    return TL_OK;
+}
+
+} // namespace
 
 void hlModuleObjectDefaults(const hlModuleParams *params, tlObjectType type, tlObject *object)
 {
@@ -28,4 +368,29 @@ void hlModuleObjectDefaults(const hlModuleParams *params, tlObjectType type, tlO
         object->trackDispRange = p.trackHandDispPx;
         object->trackWinExtraCm = p.handTrackWinXCm;
     }
+}
+
+hlModule::hlModule(tlTracker *tracker, const hlModuleParams &params)
+    : tracker_(tracker), state_(std::make_unique<State>())
+{
+    state_->params = params;
+    status_ = tlRegisterModule(tracker, TL_HL_HEAD, locateHead, trackHead, state_.get());
+    if (status_ == TL_SUCCESS)
+        status_ = tlRegisterModule(tracker, TL_HL_R_HAND, locateHand, trackHand, state_.get());
+    if (status_ == TL_SUCCESS)
+        status_ = tlRegisterModule(tracker, TL_HL_L_HAND, locateHand, trackHand, state_.get());
+}
+
+hlModule::~hlModule()
+{
+    if (!tracker_)
+        return;
+    tlUnregisterModule(tracker_, TL_HL_HEAD);
+    tlUnregisterModule(tracker_, TL_HL_R_HAND);
+    tlUnregisterModule(tracker_, TL_HL_L_HAND);
+}
+
+const hlModuleParams &hlModule::params() const
+{
+    return state_->params;
 }

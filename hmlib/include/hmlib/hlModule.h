@@ -18,10 +18,22 @@ struct hlModuleParams {
     /// span; a hand is at most an arm (about 90 cm from the head centre
     /// counting the neck and shoulder) away.
     double armLengthCm = 90.0;
-    /// The seed's TL_HAND_WIDTH/HEIGHT were 3, too small for an open hand
-    /// at 1 m (8-10 cm): this is the blob searched for, a palm's core.
-    double handWidthCm = 7.0;
-    double handHeightCm = 7.0;
+    /// The seed's TL_HAND_WIDTH/HEIGHT were 3 cm; a hand is 8-10 cm, but
+    /// one resting beside the body shows the camera its edge: the blob
+    /// searched for is a 5 cm core (8 px at 1.8 m at 320x240, trackLib's
+    /// smallest searchable blob).
+    double handWidthCm = 5.0;
+    double handHeightCm = 5.0;
+    /// The skin blob of a head is the face: below the head's centroid (hair
+    /// covers the top) and in front of it (a surface, not a centre). The
+    /// centroid is this far above the face's centre [cm] and this far
+    /// beyond it along the viewing ray [cm] (measured on the rendered person
+    /// of tests/hmlib/test_module.cpp: -3.1 cm in Y, -3.0 cm in depth).
+    double headCentreAboveFaceCm = 3.0;
+    double headCentreBehindFaceCm = 3.0;
+    /// Likewise a hand's centroid lies behind its visible surface (about
+    /// half a hand's 4 cm thickness; measured -2.1 cm in depth).
+    double handCentreBehindSurfaceCm = 2.0;
 
     // tracking window margins around the object (TL_*_TRACKWIN_X/Y)
     double headTrackWinXCm = 15.0, headTrackWinYCm = 10.0;
@@ -35,9 +47,9 @@ struct hlModuleParams {
     // 150 image rows from the top; in the world frame: a head is at least
     // this high above the floor (a seated adult's head is at 115-130 cm).
     double headMinHeightCm = 100.0;
-    double locateHeadDispPx = 4.0, locateHeadFillPct = 90.0;
-    double locateTorsoDispPx = 4.0, locateTorsoFillPct = 70.0;
-    double locateHandDispPx = 4.0, locateHandFillPct = 95.0;
+    double locateHeadDispPx = 4.0, locateHeadFillPct = 80.0;
+    double locateTorsoDispPx = 4.0, locateTorsoFillPct = 35.0;
+    double locateHandDispPx = 4.0, locateHandFillPct = 60.0;
     /// Head size ratio bounds: blob height / width in the image.
     double headMinRatio = 0.8, headMaxRatio = 2.0;
 

@@ -4,6 +4,8 @@
 
 #include <tracklib/tlCommon.h>
 
+struct hlModuleParams;
+
 /// Any tracker that fills the world members of tlPoint and the status,
 /// shapeChange and location of tlObject can drive hlHuman: trackLib through
 /// hlTrackLibBackend, a test through a scripted tracker with no images.
@@ -27,11 +29,13 @@ public:
 
 /// The backend over a trackLib tracker: tlLocate/tlTrack with the hlHuman
 /// as objectParam, so the hmLib module (hlModule.h) applies the model's
-/// constraints when it is registered. `tracker` is not owned and must
-/// outlive the backend.
+/// constraints when it is registered. `tracker` (and `moduleParams`, whose
+/// object sizes and thresholds initObject applies; NULL: the defaults) are
+/// not owned and must outlive the backend.
 class hlTrackLibBackend : public hlTrackerBackend {
 public:
-    explicit hlTrackLibBackend(tlTracker *tracker) : tracker_(tracker) {}
+    explicit hlTrackLibBackend(tlTracker *tracker, const hlModuleParams *moduleParams = nullptr)
+        : tracker_(tracker), moduleParams_(moduleParams) {}
 
     void initObject(tlObjectType type, tlObject &object) override;
     int locate(tlObjectType type, const tlBox *box, tlObject &object, tlPoint &location,
@@ -42,6 +46,7 @@ public:
 
 private:
     tlTracker *tracker_;
+    const hlModuleParams *moduleParams_;
 };
 
 #endif // HMLIB_HLTRACKERBACKEND_H

@@ -1,0 +1,183 @@
+// test_module.cpp - hlModule with trackLib end to end on rendered scenes: head, hands and pose against exact truth.
+#include <hmlib/hlHuman.h>
+#include <hmlib/hlModule.h>
+
+#include <scene/scene.h>
+#include <tracklib/trackLib.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+namespace {
+
+double median(std::vector<double> values)
+{
+    if (values.empty())
+        return 1e9;
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+}
+
+tlImage view(cv::Mat &mat)
+{
+    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.channels(), mat.data};
+}
+
+// Errors of one run: 3D distance of each tracked part's measured location
+// to the truth [cm], and of the pose parameters [deg].
+struct RunErrors {
+    std::vector<double> head, rightHand, leftHand, angles;
+    int frames = 0, headOk = 0, rightOk = 0, leftOk = 0, swaps = 0, wrongLabels = 0;
+    std::vector<hlMotionEvent> events;
+    hlMotion rightInProgress;
+    Eigen::Vector3d headBias = Eigen::Vector3d::Zero(), handBias = Eigen::Vector3d::Zero();
+};
+
+RunErrors runScene(const hot::scene::SceneOptions &options)
+{
+    hot::scene::SceneRenderer renderer(options);
+    const auto &rig = renderer.calibration();
+    tlCalib calib;
+    tlCalibRectifiedPair(&calib, rig.width, rig.height, rig.rectFocalPx, rig.rectBaselineCm,
+                         rig.cameraHeightCm, rig.cameraTiltDeg);
+    std::unique_ptr<tlTracker, decltype(&tlTrackerDestroy)> tracker(tlTrackerCreate(nullptr), tlTrackerDestroy);
+    EXPECT_EQ(tlTrackerSetCalib(tracker.get(), &calib), 0);
+    hlModule module(tracker.get());
+    EXPECT_EQ(module.status(), 0);
+    hlTrackLibBackend backend(tracker.get(), &module.params());
+    hlHuman human(backend);
+
+    RunErrors errors;
+    for (int i = 0; i < renderer.frameCount(); ++i) {
+        hot::scene::Frame frame = renderer.render(i);
+        tlImage left = view(frame.left), right = view(frame.right);
+        EXPECT_EQ(tlTrackerSetImages(tracker.get(), &left, &right, frame.tMs), 0);
+        EXPECT_EQ(human.update(frame.tMs), 0) << tlTrackerError(tracker.get());
+        ++errors.frames;
+        for (const auto &event : human.events())
+            errors.events.push_back(event);
+        const auto &truth = frame.truth;
+        auto measure = [&](const hlObject &object, const hot::scene::ObjectTruth &part,
+                           std::vector<double> &out, int &okCount) {
+            if (object.status() != hlStatus::Ok)
+                return;
+            ++okCount;
+            out.push_back((hlWorld(object.trackLocation()) - part.world).norm());
+            (&part == &truth.head ? errors.headBias : errors.handBias) += hlWorld(object.trackLocation()) - part.world;
+        };
+        measure(human.head(), truth.head, errors.head, errors.headOk);
+        measure(human.rightHand(), truth.rightHand, errors.rightHand, errors.rightOk);
+        measure(human.leftHand(), truth.leftHand, errors.leftHand, errors.leftOk);
+        // A label is wrong when the hand is nearer the other hand's truth.
+        if (human.rightHand().status() == hlStatus::Ok) {
+            const Eigen::Vector3d at = hlWorld(human.rightHand().trackLocation());
+            if ((at - truth.leftHand.world).norm() < (at - truth.rightHand.world).norm())
+                ++errors.wrongLabels;
+        }
+        if (human.status() == hlStatus::Ok) {
+            const Eigen::Vector3d head = hlWorld(human.head().trackLocation());
+            const hlArmPose r = hlPose::armPose(head, hlWorld(human.rightHand().trackLocation()), -1);
+            const hlArmPose l = hlPose::armPose(head, hlWorld(human.leftHand().trackLocation()), +1);
+            const hlArmPose rt = hlPose::armPose(truth.head.world, truth.rightHand.world, -1);
+            const hlArmPose lt = hlPose::armPose(truth.head.world, truth.leftHand.world, +1);
+            for (double e : {r.vertAngle - rt.vertAngle, r.horAngle - rt.horAngle,
+                             l.vertAngle - lt.vertAngle, l.horAngle - lt.horAngle})
+                errors.angles.push_back(std::abs(hlWrapDeg(e)));
+        }
+    }
+    errors.swaps = human.handSwaps();
+    errors.rightInProgress = human.rightHand().currentMotion();
+    return errors;
+}
+
+void report(const char *name, const RunErrors &e)
+{
+    std::printf("%s: frames %d ok head %d right %d left %d | median head %.2f right %.2f left %.2f cm | "
+                "angles %.2f deg | swaps %d wrong labels %d | events %zu\n",
+                name, e.frames, e.headOk, e.rightOk, e.leftOk, median(e.head), median(e.rightHand),
+                median(e.leftHand), median(e.angles), e.swaps, e.wrongLabels, e.events.size());
+    const Eigen::Vector3d hb = e.headBias / std::max(1, e.headOk), nb = e.handBias / std::max(1, e.rightOk + e.leftOk);
+    std::printf("  head bias %.1f %.1f %.1f  hand bias %.1f %.1f %.1f\n", hb.x(), hb.y(), hb.z(), nb.x(), nb.y(), nb.z());
+}
+
+} // namespace
+
+// A person standing still, hands resting beside the belly (320x240, the
+// scene's default, 3 s). The head is located in the first frame and
+// tracked to within 3 cm of its centroid (the bound; the face's
+// offset from the centroid is corrected by hlModuleParams). The resting
+// hands are found but lie against the shirt: at 320x240 a hand is 8-10 px,
+// smaller than the 15 px stereo block, whose disparity is the shirt's
+// behind it (measured: about 10 cm too deep). That is trackLib's stereo
+// resolution, not the model; those hands are checked for presence only.
+TEST(hlModule, StillPerson)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "still";
+    options.seconds = 3;
+    const RunErrors e = runScene(options);
+    report("still", e);
+    EXPECT_EQ(e.headOk, e.frames);
+    EXPECT_LT(median(e.head), 3.0);
+    EXPECT_GT(e.rightOk, e.frames * 9 / 10);
+    EXPECT_GT(e.leftOk, e.frames * 9 / 10);
+    EXPECT_EQ(e.wrongLabels, 0);
+}
+
+// The figure 4.13 strokes of the scene (right hand raised in front of the
+// body, clear of it in depth): head within 3 cm and the right hand within
+// 5 cm median (the bounds), the pose angles within 5 degrees median.
+TEST(hlModule, Strokes)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "strokes";
+    const RunErrors e = runScene(options);
+    report("strokes", e);
+    for (const auto &event : e.events)
+        std::printf("  %s linear %d %.0f-%.0f axy %.1f\n", std::string(hlObjectName(event.object)).c_str(),
+                    event.motion.linear(), event.motion.startMs(), event.motion.endMs(), event.motion.axy());
+    EXPECT_EQ(e.headOk, e.frames);
+    EXPECT_LT(median(e.head), 3.0);
+    EXPECT_GT(e.rightOk, e.frames * 3 / 4);
+    EXPECT_LT(median(e.rightHand), 5.0);
+    EXPECT_LT(median(e.angles), 5.0);
+    EXPECT_EQ(e.wrongLabels, 0);
+    // Every scripted stroke gives one movement of the right hand.
+    int rightHandMotions = 0;
+    for (const auto &event : e.events)
+        rightHandMotions += event.object == TL_HL_R_HAND;
+    EXPECT_EQ(rightHandMotions, 4);
+}
+
+// Waving at 2 Hz beside the head for 4 s: the hand is tracked within 5 cm
+// and its movement, still under way at the end, is periodic with the
+// script's period (500 ms; 15 % for the 15 Hz sampling of the turns).
+TEST(hlModule, Waving)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "waving";
+    const RunErrors e = runScene(options);
+    report("waving", e);
+    EXPECT_LT(median(e.head), 3.0);
+    EXPECT_GT(e.rightOk, e.frames * 9 / 10);
+    EXPECT_LT(median(e.rightHand), 5.0);
+    EXPECT_TRUE(e.events.empty()); // one movement, not a string of them
+    EXPECT_TRUE(e.rightInProgress.inProgress());
+    EXPECT_TRUE(e.rightInProgress.periodic());
+    EXPECT_NEAR(e.rightInProgress.periodMs(), 500.0, 75.0);
+}
+
+// Hands crossing in front of the body and of the face: the head must not
+// be pulled off by a hand passing in front of it (the head-size rule).
+TEST(hlModule, Crossing)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "crossing";
+    const RunErrors e = runScene(options);
+    report("crossing", e);
+    EXPECT_LT(median(e.head), 3.0);
+}
