@@ -18,6 +18,9 @@ hlHuman::hlHuman(hlTrackerBackend &backend, const hlParams &params)
       leftHand_(TL_HL_L_HAND, params.object, params.motion), pose_(params.pose),
       activity_(params.activity, params.timer)
 {
+    head_.setRelocateDelayMs(params.locateHeadDelayMs);
+    rightHand_.setRelocateDelayMs(params.locateHandDelayMs);
+    leftHand_.setRelocateDelayMs(params.locateHandDelayMs);
     init();
 }
 

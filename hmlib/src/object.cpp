@@ -17,6 +17,8 @@ void hlObject::init(hlTrackerBackend *backend)
     justLocated_ = hasVelocity_ = false;
     location_ = lastLocation_ = velocity_ = Eigen::Vector3d::Zero();
     agitation_ = timeMs_ = 0.0;
+    searchFailed_ = false;
+    lastFailedSearchMs_ = 0.0;
     motions_.reset();
     ended_.reset();
     if (backend)
@@ -30,14 +32,23 @@ void hlObject::init(hlTrackerBackend *backend)
 int hlObject::update(double tMs, hlTrackerBackend &backend, const tlBox *box, void *model)
 {
     const bool locating = !present();
+    if (locating && searchFailed_ && tMs - lastFailedSearchMs_ < params_.relocateDelayMs) {
+        integrate(tMs, status_, location_, 0.0);
+        return static_cast<int>(TL_LOST);
+    }
     const int result = locating
                            ? backend.locate(type_, box, trackerObject_, trackLocation_, model)
                            : backend.track(type_, trackerObject_, trackLocation_, model);
     if (result < 0)
         return result;
     hlStatus status = hlStatusFromTracker(result);
-    if (locating && status != hlStatus::Ok)
-        status = status_ == hlStatus::Init ? hlStatus::Init : hlStatus::Lost;
+    if (locating) {
+        searchFailed_ = status != hlStatus::Ok;
+        if (searchFailed_) {
+            lastFailedSearchMs_ = tMs;
+            status = status_ == hlStatus::Init ? hlStatus::Init : hlStatus::Lost;
+        }
+    }
     integrate(tMs, status, hlWorld(trackLocation_), trackerObject_.shapeChange);
     return result;
 }
@@ -108,6 +119,8 @@ void hlObject::swapState(hlObject &other)
     std::swap(velocity_, other.velocity_);
     std::swap(agitation_, other.agitation_);
     std::swap(timeMs_, other.timeMs_);
+    std::swap(searchFailed_, other.searchFailed_);
+    std::swap(lastFailedSearchMs_, other.lastFailedSearchMs_);
     std::swap(motions_, other.motions_);
     std::swap(ended_, other.ended_);
     std::swap(trackerObject_, other.trackerObject_);

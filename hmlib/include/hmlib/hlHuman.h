@@ -20,6 +20,14 @@ struct hlParams {
     hlObjectParams object;
     hlPoseParams pose;
     hlActivityParams activity;
+    /// Waits between failed searches [ms] (override hlObjectParams::
+    /// relocateDelayMs). 0: search every frame. The seed waited
+    /// (TL_LOCATE_HEAD_DELAY 1000, TL_LOCATE_HAND_DELAY 2000) to save time,
+    /// but that loses whole strokes: on the rendered strokes scene the right
+    /// hand was found in 39 of 90 frames with them, 53 with a quarter of
+    /// them, 72 searching every frame. bench_human measures both.
+    double locateHeadDelayMs = 0.0;
+    double locateHandDelayMs = 0.0;
 };
 
 /// A movement that ended in a frame, with the part that made it.

@@ -19,6 +19,10 @@ struct hlObjectParams {
     /// Frames further apart than this do not give a velocity [ms] (after a
     /// gap the object is treated as just located).
     double maxVelocityGapMs = 500.0;
+    /// After a failed search, the next one waits this long [ms] (the seed's
+    /// TL_LOCATE_HEAD_DELAY 1000 and TL_LOCATE_HAND_DELAY 2000; hlHuman sets
+    /// them per part): a full search costs several tracking steps.
+    double relocateDelayMs = 0.0;
 };
 
 /// A tracked part: its tracker object (tlObject, by value) and location, the
@@ -36,6 +40,8 @@ public:
     /// Locates the object (status Init or Lost) or tracks it (Ok, Occluded)
     /// through `backend`, then integrates the result at `tMs`. `box` bounds
     /// a location (NULL: the backend's choice); `model` is passed through.
+    /// While a failed search is younger than params.relocateDelayMs, no
+    /// search is made and the object stays Init or Lost.
     /// RETURN the backend's status or negative tlError (then nothing changes).
     int update(double tMs, hlTrackerBackend &backend, const tlBox *box, void *model);
 
@@ -64,6 +70,7 @@ public:
     const std::optional<hlMotion> &endedMotion() const { return ended_; }
 
     tlObjectType type() const { return type_; }
+    void setRelocateDelayMs(double delayMs) { params_.relocateDelayMs = delayMs; }
     tlObject &trackerObject() { return trackerObject_; }
     const tlObject &trackerObject() const { return trackerObject_; }
     const tlPoint &trackLocation() const { return trackLocation_; }
@@ -82,6 +89,8 @@ private:
     Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
     double agitation_ = 0.0;
     double timeMs_ = 0.0;
+    bool searchFailed_ = false;
+    double lastFailedSearchMs_ = 0.0;
     hlMotionSegmenter motions_;
     std::optional<hlMotion> ended_;
     tlObject trackerObject_{};

@@ -1,0 +1,183 @@
+// bench_human.cpp - hlHuman::update() on rendered 640x480 scenes in tracking mode, beside standard tracking of three objects and the seed's 13 Hz.
+#include <hmlib/hlHuman.h>
+#include <hmlib/hlModule.h>
+
+#include <scene/scene.h>
+#include <tracklib/trackLib.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <vector>
+
+namespace {
+
+// The seed's figure for head and both hands tracked on a Pentium III
+// 700 MHz (section 6.1): about 13 Hz, i.e. 76.9 ms a frame.
+constexpr double kSeedMsPerFrame = 1000.0 / 13.0;
+
+// Frames of the waving scene at 640x480 (rendered once, outside timing):
+// the head, a waving right hand beside it and a resting left hand.
+struct Frames {
+    hot::scene::SceneOptions options;
+    std::vector<hot::scene::Frame> frames;
+    tlCalib calib{};
+    Frames()
+    {
+        options.scenario = "waving";
+        options.width = 640;
+        options.height = 480;
+        options.seconds = 2.0;
+        hot::scene::SceneRenderer renderer(options);
+        for (int i = 0; i < renderer.frameCount(); ++i)
+            frames.push_back(renderer.render(i));
+        const auto &rig = renderer.calibration();
+        tlCalibRectifiedPair(&calib, rig.width, rig.height, rig.rectFocalPx, rig.rectBaselineCm,
+                             rig.cameraHeightCm, rig.cameraTiltDeg);
+    }
+};
+
+const Frames &scene()
+{
+    static const Frames instance;
+    return instance;
+}
+
+tlImage view(const cv::Mat &mat)
+{
+    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.channels(), mat.data};
+}
+
+using TrackerPtr = std::unique_ptr<tlTracker, decltype(&tlTrackerDestroy)>;
+
+TrackerPtr makeTracker()
+{
+    TrackerPtr tracker(tlTrackerCreate(nullptr), tlTrackerDestroy);
+    if (!tracker || tlTrackerSetCalib(tracker.get(), &scene().calib) != TL_SUCCESS) {
+        std::fprintf(stderr, "bench_human: tracker setup failed\n");
+        std::exit(2);
+    }
+    return tracker;
+}
+
+int setFrame(tlTracker *tracker, int index, double tMs)
+{
+    const auto &frame = scene().frames[static_cast<std::size_t>(index) % scene().frames.size()];
+    const tlImage left = view(frame.left), right = view(frame.right);
+    return tlTrackerSetImages(tracker, &left, &right, tMs);
+}
+
+// hlHuman::update() alone (tlTrackerSetImages is the app's, outside the
+// timing): head and hands tracked by the hmLib module, plus the model.
+// Arg 0: a lost part is searched for every frame (the default); arg 1: the
+// seed's waits between searches (1 s head, 2 s hands).
+void BM_HumanUpdate(benchmark::State &state)
+{
+    TrackerPtr tracker = makeTracker();
+    hlModule module(tracker.get());
+    hlTrackLibBackend backend(tracker.get(), &module.params());
+    hlParams params;
+    if (state.range(0) == 1) {
+        params.locateHeadDelayMs = 1000.0;
+        params.locateHandDelayMs = 2000.0;
+    }
+    hlHuman human(backend, params);
+    double tMs = 0.0;
+    int frame = 0;
+    // Locate first (untimed): the benchmark is of tracking mode.
+    for (; frame < 5; ++frame, tMs += 66.7) {
+        setFrame(tracker.get(), frame, tMs);
+        human.update(tMs);
+    }
+    long tracked = 0, frames = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        setFrame(tracker.get(), frame++, tMs);
+        state.ResumeTiming();
+        human.update(tMs);
+        tMs += 66.7;
+        state.PauseTiming();
+        for (const hlObject *object : {&human.head(), &human.rightHand(), &human.leftHand()})
+            tracked += object->status() == hlStatus::Ok;
+        ++frames;
+        state.ResumeTiming();
+    }
+    state.counters["objects_ok_per_frame"] = static_cast<double>(tracked) / std::max(1L, frames);
+    state.counters["seed_ms_per_frame"] = kSeedMsPerFrame;
+}
+BENCHMARK(BM_HumanUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(300);
+
+// The peer: three objects (head-, hand-sized) tracked by trackLib's
+// standard routine, no model: what the module's rules cost on top.
+void BM_StdTrackThreeObjects(benchmark::State &state)
+{
+    TrackerPtr tracker = makeTracker();
+    hlModule module(tracker.get()); // only to find the three objects the same way
+    hlTrackLibBackend backend(tracker.get(), &module.params());
+    hlHuman human(backend);
+    double tMs = 0.0;
+    int frame = 0;
+    for (; frame < 5; ++frame, tMs += 66.7) {
+        setFrame(tracker.get(), frame, tMs);
+        human.update(tMs);
+    }
+    tlObject objects[3] = {human.head().trackerObject(), human.rightHand().trackerObject(),
+                           human.leftHand().trackerObject()};
+    for (tlObject &object : objects)
+        object.type = TL_STD;
+    long tracked = 0, frames = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        setFrame(tracker.get(), frame++, tMs);
+        state.ResumeTiming();
+        for (tlObject &object : objects) {
+            tlPoint location;
+            if (object.status == TL_OK || object.status == TL_OCCLUDED)
+                tracked += tlTrackStdObject(tracker.get(), &location, &object) == TL_OK;
+        }
+        tMs += 66.7;
+        ++frames;
+    }
+    state.counters["objects_ok_per_frame"] = static_cast<double>(tracked) / std::max(1L, frames);
+}
+BENCHMARK(BM_StdTrackThreeObjects)->Unit(benchmark::kMillisecond)->Iterations(300);
+
+// The model alone (timer, objects, motions, pose, activity) from a tracker
+// that costs nothing: a backend replaying fixed results.
+class FixedBackend : public hlTrackerBackend {
+public:
+    void initObject(tlObjectType type, tlObject &object) override { tlObjectInit(nullptr, &object, type); }
+    int locate(tlObjectType type, const tlBox *, tlObject &object, tlPoint &location, void *) override
+    {
+        return track(type, object, location, nullptr);
+    }
+    int track(tlObjectType type, tlObject &object, tlPoint &location, void *) override
+    {
+        const double x = type == TL_HL_HEAD ? 0.0 : (type == TL_HL_R_HAND ? -30.0 : 30.0);
+        location = tlPointMake(x + 0.1 * (++calls_ % 7), 130.0, 180.0);
+        object.location = location;
+        object.status = TL_OK;
+        return TL_OK;
+    }
+
+private:
+    long calls_ = 0;
+};
+
+void BM_HumanModelOnly(benchmark::State &state)
+{
+    FixedBackend backend;
+    hlHuman human(backend);
+    double tMs = 0.0;
+    for (auto _ : state) {
+        human.update(tMs);
+        tMs += 66.7;
+    }
+}
+BENCHMARK(BM_HumanModelOnly)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
