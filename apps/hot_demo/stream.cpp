@@ -13,14 +13,14 @@ double round1(double value)
     return std::round(value * 10.0) / 10.0;
 }
 
-nlohmann::json vec3(const Eigen::Vector3d &v)
+nlohmann::ordered_json vec3(const Eigen::Vector3d &v)
 {
-    return nlohmann::json::array({round1(v.x()), round1(v.y()), round1(v.z())});
+    return nlohmann::ordered_json::array({round1(v.x()), round1(v.y()), round1(v.z())});
 }
 
-nlohmann::json objectJson(const ObjectReport &object)
+nlohmann::ordered_json objectJson(const ObjectReport &object)
 {
-    nlohmann::json j;
+    nlohmann::ordered_json j;
     j["status"] = object.status;
     if (object.hasPosition()) {
         j["x"] = round1(object.world.x());
@@ -33,16 +33,16 @@ nlohmann::json objectJson(const ObjectReport &object)
     return j;
 }
 
-nlohmann::json armJson(const ArmReport &arm)
+nlohmann::ordered_json armJson(const ArmReport &arm)
 {
     return {{"radius", round1(arm.radius)},
             {"vert_angle", round1(arm.vertAngle)},
             {"hor_angle", round1(arm.horAngle)}};
 }
 
-nlohmann::json motionJson(const MotionReport &motion, bool ended)
+nlohmann::ordered_json motionJson(const MotionReport &motion, bool ended)
 {
-    nlohmann::json j;
+    nlohmann::ordered_json j;
     if (ended)
         j["type"] = "motion_end";
     j["object"] = motion.object;
@@ -68,9 +68,9 @@ nlohmann::json motionJson(const MotionReport &motion, bool ended)
 
 } // namespace
 
-nlohmann::json toJson(const FrameReport &report)
+nlohmann::ordered_json toJson(const FrameReport &report)
 {
-    nlohmann::json j;
+    nlohmann::ordered_json j;
     j["frame"] = report.frame;
     j["t_ms"] = round1(report.tMs);
     if (!report.skipped.empty()) {
@@ -82,7 +82,7 @@ nlohmann::json toJson(const FrameReport &report)
     j["right_hand"] = objectJson(report.rightHand);
     j["left_hand"] = objectJson(report.leftHand);
     if (report.pose.valid) {
-        nlohmann::json pose = {{"x", round1(report.pose.head.x())},
+        nlohmann::ordered_json pose = {{"x", round1(report.pose.head.x())},
                                {"y", round1(report.pose.head.y())},
                                {"z", round1(report.pose.head.z())}};
         if (report.pose.right)
@@ -91,10 +91,10 @@ nlohmann::json toJson(const FrameReport &report)
             pose["left"] = armJson(*report.pose.left);
         j["pose"] = pose;
     }
-    j["motions"] = nlohmann::json::array();
+    j["motions"] = nlohmann::ordered_json::array();
     for (const MotionReport &motion : report.motions)
         j["motions"].push_back(motionJson(motion, false));
-    j["events"] = nlohmann::json::array();
+    j["events"] = nlohmann::ordered_json::array();
     for (const MotionReport &motion : report.events)
         j["events"].push_back(motionJson(motion, true));
     const ActivityReport &a = report.activity;

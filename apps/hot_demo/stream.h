@@ -10,7 +10,7 @@
 namespace hot::demo {
 
 // The JSON object of one frame, exactly as CONTRACTS.md section 5 spells it.
-nlohmann::json toJson(const FrameReport &report);
+nlohmann::ordered_json toJson(const FrameReport &report);
 
 // Writes `report` as one line and flushes, so a reader (or a crash) never
 // sees half a frame.

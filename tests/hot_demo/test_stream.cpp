@@ -43,7 +43,7 @@ FrameReport trackedFrame()
 
 TEST(Stream, TrackedFrameHasTheContractKeys)
 {
-    const nlohmann::json j = hot::demo::toJson(trackedFrame());
+    const nlohmann::ordered_json j = hot::demo::toJson(trackedFrame());
     EXPECT_EQ(j["frame"], 12);
     EXPECT_DOUBLE_EQ(j["t_ms"].get<double>(), 800.0);
     EXPECT_EQ(j["human"], "ok");
@@ -77,7 +77,7 @@ TEST(Stream, SkippedFrameHasOnlyFrameTimeAndReason)
     r.frame = 17;
     r.tMs = 1133.33;
     r.skipped = "corrupt image right/000017.png";
-    const nlohmann::json j = hot::demo::toJson(r);
+    const nlohmann::ordered_json j = hot::demo::toJson(r);
     EXPECT_EQ(j.size(), 3u);
     EXPECT_EQ(j["skipped"], "corrupt image right/000017.png");
     EXPECT_DOUBLE_EQ(j["t_ms"].get<double>(), 1133.3);
@@ -100,7 +100,7 @@ TEST(Stream, PointingWhenPresent)
 {
     FrameReport r = trackedFrame();
     r.pointing = hot::demo::PointingReport{{10.0, 150.0, -50.0}, true, {0.5, 0.5}};
-    const nlohmann::json j = hot::demo::toJson(r);
+    const nlohmann::ordered_json j = hot::demo::toJson(r);
     EXPECT_EQ(j["pointing"]["on_board"], true);
     EXPECT_DOUBLE_EQ(j["pointing"]["z"].get<double>(), -50.0);
 }
