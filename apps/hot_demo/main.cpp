@@ -233,7 +233,7 @@ int main(int argc, char **argv)
         }
         if (firstMs < 0)
             firstMs = pair.tMs;
-        if (live && opt.seconds > 0 && pair.tMs - firstMs > opt.seconds * 1000.0)
+        if (live && opt.seconds > 0 && pair.tMs - firstMs >= opt.seconds * 1000.0) // as hot_record: 2 s at 15 fps = 30 frames
             break;
 
         FrameReport report;
