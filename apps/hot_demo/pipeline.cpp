@@ -4,6 +4,8 @@
 #include <opencv2/core/persistence.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <numeric>
 
 namespace hot::demo {
@@ -52,7 +54,13 @@ bool loadDemoConfig(const std::string &path, DemoConfig &config, std::string &er
         return false;
     }
     try {
-        cv::FileStorage fs(path, cv::FileStorage::READ);
+        // tlParamsLoad has read this file already; it may lack OpenCV's header line.
+        std::ifstream file(path, std::ios::binary);
+        std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+        if (text.rfind("%YAML", 0) != 0)
+            text = "%YAML:1.0\n" + text;
+        cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY |
+                                     cv::FileStorage::FORMAT_YAML);
         const cv::FileNode board = fs["board"];
         if (!board.empty()) {
             if (!readVector3(board["centre"], config.board.centre))

@@ -4,7 +4,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cerrno>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <cstring>
 #include <string>
 
@@ -161,11 +164,23 @@ int tlCalibLoad(const char *path, tlCalib *calib, char *err, int errLen)
         _tlWriteError(err, errLen, "tlCalibLoad: NULL argument");
         return TL_EINVAL;
     }
+    // Read the text ourselves: OpenCV logs to stderr when it cannot open a
+    // file, and a library must not print.
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        _tlWriteError(err, errLen, "%s: cannot open calibration file (%s)", path,
+                      std::strerror(errno));
+        return TL_EIO;
+    }
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    if (text.rfind("%YAML", 0) != 0)
+        text = "%YAML:1.0\n" + text; // hand-written files often lack OpenCV's header line
     cv::FileStorage fs;
     try {
-        if (!fs.open(path, cv::FileStorage::READ)) {
-            _tlWriteError(err, errLen, "%s: cannot open calibration file", path);
-            return TL_EIO;
+        if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY |
+                               cv::FileStorage::FORMAT_YAML)) {
+            _tlWriteError(err, errLen, "%s: not a FileStorage YAML file", path);
+            return TL_EFORMAT;
         }
     } catch (const cv::Exception &e) {
         _tlWriteError(err, errLen, "%s: not a FileStorage YAML file (%s)", path, e.err.c_str());
