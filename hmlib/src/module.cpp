@@ -30,8 +30,11 @@ struct hlModule::State {
 
 namespace {
 
-// Candidates tried per localisation before giving up (each costs a search).
-constexpr int kMaxCandidates = 4;
+// Searches per localisation before giving up: the head is searched for
+// rarely and may hide among skin-coloured furniture; a hand is searched for
+// often, in a box that holds little else than the face.
+constexpr int kMaxHeadSearches = 12;
+constexpr int kMaxHandSearches = 6;
 
 tlImage maskView(std::vector<unsigned char> &buffer, int width, int height)
 {
@@ -185,29 +188,88 @@ void correctLocation(const hlModuleParams &p, tlTracker *tracker, tlObject *obje
     object->location.wz = location->wz;
 }
 
-// Repeats tlLocateStdObject in `box`, each time behind the last rejected
-// candidate, until `accept` takes one. RETURN TL_OK, TL_LOST or a tlError.
+// Repeats tlLocateStdObject until `accept` takes a candidate. A rejected
+// candidate (a skin-coloured door beside the person, the face when looking
+// for a hand) is searched past in two ways: the rest of the window around
+// it, at the same depths (strips left, right, above and below its blob),
+// and the same window behind it (the disparity range narrowed to what lies
+// farther); the strips only when `searchAround` (for the head: a hand's box
+// holds the face, whose surroundings are the person's own skin, where the
+// strips measured worse: 10 cm instead of 4 under lighting changes).
+// Searches are breadth first, at most `maxSearches`. With
+// `reference` NULL the first accepted candidate (the nearest to the camera)
+// wins; otherwise every search is made and the accepted candidate nearest
+// to *reference (world, cm) wins.
+// RETURN TL_OK, TL_LOST or a tlError.
 template <typename Accept>
-int locateConstrained(tlTracker *tracker, tlPoint *location, tlBox box, tlObject *object,
-                      Accept accept)
+int locateConstrained(tlTracker *tracker, tlPoint *location, const tlBox &box, tlObject *object,
+                      int maxSearches, bool searchAround, const tlPoint *reference, Accept accept)
 {
+    bool haveBest = false;
+    double bestDistance = 0.0;
+    tlPoint best{};
+    tlObject bestObject{};
+    struct Search {
+        double x0, y0, x1, y1;    // image window [px]
+        double nearDisp, farDisp; // disparity range [px]
+    };
     int minDisp, maxDisp;
     fullRange(tracker, minDisp, maxDisp);
-    double nearDisp = box.idisp > 0.0 ? std::min<double>(maxDisp, box.id + box.idisp / 2.0) : maxDisp;
-    double farDisp = box.idisp > 0.0 ? std::max<double>(minDisp, box.id - box.idisp / 2.0) : minDisp;
-    for (int attempt = 0; attempt < kMaxCandidates && nearDisp > farDisp; ++attempt) {
-        box.id = (nearDisp + farDisp) / 2.0;
-        box.idisp = nearDisp - farDisp;
+    std::vector<Search> queue;
+    queue.push_back({box.ix - box.iwidth / 2.0, box.iy - box.iheight / 2.0, box.ix + box.iwidth / 2.0,
+                     box.iy + box.iheight / 2.0,
+                     box.idisp > 0.0 ? std::min<double>(maxDisp, box.id + box.idisp / 2.0) : maxDisp,
+                     box.idisp > 0.0 ? std::max<double>(minDisp, box.id - box.idisp / 2.0) : minDisp});
+    tlRectified geometry;
+    if (int status = tlTrackerGeometry(tracker, &geometry); status != TL_SUCCESS)
+        return status;
+    for (std::size_t next = 0; next < queue.size() && static_cast<int>(next) < maxSearches; ++next) {
+        const Search search = queue[next];
+        if (search.x1 - search.x0 < 2.0 || search.y1 - search.y0 < 2.0 || search.nearDisp <= search.farDisp)
+            continue;
+        tlBox window{};
+        window.ix = (search.x0 + search.x1) / 2.0;
+        window.iy = (search.y0 + search.y1) / 2.0;
+        window.iwidth = search.x1 - search.x0;
+        window.iheight = search.y1 - search.y0;
+        window.id = (search.nearDisp + search.farDisp) / 2.0;
+        window.idisp = search.nearDisp - search.farDisp;
         tlPoint found = *location;
-        const int status = tlLocateStdObject(tracker, &found, &box, object);
-        if (status != TL_OK)
+        const int status = tlLocateStdObject(tracker, &found, &window, object);
+        if (status < 0)
             return status;
+        if (status != TL_OK)
+            continue;
         if (accept(found)) {
-            *location = found;
-            return TL_OK;
+            if (!reference) {
+                *location = found;
+                return TL_OK;
+            }
+            const double distance = distanceCm(found, *reference);
+            if (!haveBest || distance < bestDistance) {
+                haveBest = true;
+                bestDistance = distance;
+                best = found;
+                bestObject = *object;
+            }
         }
-        // Behind the rejected surface, past the object's disparity tolerance.
-        nearDisp = found.id - object->locateDispTolerance - 1.0;
+        const double halfW = tlScaleWorld2Image(&geometry, object->widthCm, found.id) / 2.0;
+        const double halfH = tlScaleWorld2Image(&geometry, object->heightCm, found.id) / 2.0;
+        const double bx0 = found.ix - halfW, bx1 = found.ix + halfW;
+        const double by0 = found.iy - halfH, by1 = found.iy + halfH;
+        if (searchAround) {
+            queue.push_back({search.x0, search.y0, bx0, search.y1, search.nearDisp, search.farDisp});
+            queue.push_back({bx1, search.y0, search.x1, search.y1, search.nearDisp, search.farDisp});
+            queue.push_back({bx0, search.y0, bx1, by0, search.nearDisp, search.farDisp});
+            queue.push_back({bx0, by1, bx1, search.y1, search.nearDisp, search.farDisp});
+        }
+        queue.push_back({search.x0, search.y0, search.x1, search.y1,
+                         found.id - object->locateDispTolerance - 1.0, search.farDisp});
+    }
+    if (haveBest) {
+        *object = bestObject;
+        *location = best;
+        return TL_OK;
     }
     object->status = TL_LOST;
     return TL_LOST;
@@ -229,7 +291,7 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
         searched.iwidth = geometry.width;
         searched.iheight = geometry.height;
     }
-    const int status = locateConstrained(tracker, location, searched, object, [&](const tlPoint &found) {
+    const int status = locateConstrained(tracker, location, searched, object, kMaxHeadSearches, true, nullptr, [&](const tlPoint &found) {
         return found.wy >= state.params.headMinHeightCm && headShapeOk(tracker, state, *object, found, geometry) &&
                torsoBelow(tracker, state, found, geometry);
     });
@@ -266,7 +328,13 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         tlBox2Image(tracker, &box);
         box.idisp = 0.0;
     }
-    const int status = locateConstrained(tracker, location, box, object, [&](const tlPoint &found) {
+    // Among the candidates, the one nearest where this hand was last seen,
+    // or, the first time, where a hand rests beside the body: a
+    // skin-coloured door within arm's reach is farther from either.
+    tlPoint reference = tlPointMake(head.wx + side * 15.0, head.wy - 50.0, head.wz - 20.0);
+    if (object->location.id > 0.0 && distanceCm(object->location, head) <= p.armLengthCm)
+        reference = object->location;
+    const int status = locateConstrained(tracker, location, box, object, kMaxHandSearches, false, &reference, [&](const tlPoint &found) {
         if (distanceCm(found, head) > p.armLengthCm)
             return false;
         // Not the face: a hand blob inside the head's box is the head.

@@ -181,3 +181,32 @@ TEST(hlModule, Crossing)
     report("crossing", e);
     EXPECT_LT(median(e.head), 3.0);
 }
+
+// Real rooms, one hard case at a time and all together (SceneOptions::
+// setHard: skin-coloured furniture and door at the person's depth, bare
+// forearms, a second person behind, lighting changes, JPEG 85, noise,
+// motion blur). The head must be found on the person, never on the
+// furniture, and tracked within 3 cm median. The hands' medians are
+// printed: a skin-coloured door within arm's reach, or bare forearms,
+// still take a hand's label (see docs/HMLIB.md, what is missing).
+TEST(hlModule, HeadInRealRooms)
+{
+    for (int k = 0; k < 6; ++k) {
+        hot::scene::SceneOptions options;
+        options.scenario = "strokes";
+        const char *name = "";
+        switch (k) {
+        case 0: options.jpegQuality = 85; options.noiseSigma = 2; name = "jpeg 85 + noise 2"; break;
+        case 1: options.skinFurniture = true; name = "skin furniture"; break;
+        case 2: options.bareForearms = true; name = "bare forearms"; break;
+        case 3: options.secondPerson = true; name = "second person"; break;
+        case 4: options.lightingChanges = true; options.motionBlur = true; name = "lighting + blur"; break;
+        case 5: options.setHard(); name = "all hard cases"; break;
+        }
+        SCOPED_TRACE(name);
+        const RunErrors e = runScene(options);
+        report(name, e);
+        EXPECT_GT(e.headOk, e.frames / 2);
+        EXPECT_LT(median(e.head), 3.0);
+    }
+}
