@@ -18,17 +18,19 @@ namespace {
 // 700 MHz (section 6.1): about 13 Hz, i.e. 76.9 ms a frame.
 constexpr double kSeedMsPerFrame = 1000.0 / 13.0;
 
-// Frames of the waving scene at 640x480 (rendered once, outside timing):
-// the head, a waving right hand beside it and a resting left hand.
+// Frames of the waving scene (rendered once, outside timing): the head, a
+// waving right hand beside it and a resting left hand. At 640x480 the
+// resting hand's smooth skin gives the stereo matcher too little texture
+// and it is not found (2 objects tracked); at 320x240 all three are.
 struct Frames {
     hot::scene::SceneOptions options;
     std::vector<hot::scene::Frame> frames;
     tlCalib calib{};
-    Frames()
+    explicit Frames(int width)
     {
         options.scenario = "waving";
-        options.width = 640;
-        options.height = 480;
+        options.width = width;
+        options.height = width * 3 / 4;
         options.seconds = 2.0;
         hot::scene::SceneRenderer renderer(options);
         for (int i = 0; i < renderer.frameCount(); ++i)
@@ -39,10 +41,12 @@ struct Frames {
     }
 };
 
+int gWidth = 640; // the scene the current benchmark runs on
+
 const Frames &scene()
 {
-    static const Frames instance;
-    return instance;
+    static const Frames large(640), small(320);
+    return gWidth == 640 ? large : small;
 }
 
 tlImage view(const cv::Mat &mat)
@@ -71,10 +75,11 @@ int setFrame(tlTracker *tracker, int index, double tMs)
 
 // hlHuman::update() alone (tlTrackerSetImages is the app's, outside the
 // timing): head and hands tracked by the hmLib module, plus the model.
-// Arg 0: a lost part is searched for every frame (the default); arg 1: the
-// seed's waits between searches (1 s head, 2 s hands).
+// Args: {0: a lost part is searched for every frame (the default), 1: the
+// seed's waits between searches (1 s head, 2 s hands); image width}.
 void BM_HumanUpdate(benchmark::State &state)
 {
+    gWidth = static_cast<int>(state.range(1));
     TrackerPtr tracker = makeTracker();
     hlModule module(tracker.get());
     hlTrackLibBackend backend(tracker.get(), &module.params());
@@ -107,12 +112,13 @@ void BM_HumanUpdate(benchmark::State &state)
     state.counters["objects_ok_per_frame"] = static_cast<double>(tracked) / std::max(1L, frames);
     state.counters["seed_ms_per_frame"] = kSeedMsPerFrame;
 }
-BENCHMARK(BM_HumanUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(300);
+BENCHMARK(BM_HumanUpdate)->Args({0, 640})->Args({1, 640})->Args({0, 320})->Unit(benchmark::kMillisecond)->Iterations(300);
 
 // The peer: three objects (head-, hand-sized) tracked by trackLib's
 // standard routine, no model: what the module's rules cost on top.
 void BM_StdTrackThreeObjects(benchmark::State &state)
 {
+    gWidth = static_cast<int>(state.range(0));
     TrackerPtr tracker = makeTracker();
     hlModule module(tracker.get()); // only to find the three objects the same way
     hlTrackLibBackend backend(tracker.get(), &module.params());
@@ -142,7 +148,7 @@ void BM_StdTrackThreeObjects(benchmark::State &state)
     }
     state.counters["objects_ok_per_frame"] = static_cast<double>(tracked) / std::max(1L, frames);
 }
-BENCHMARK(BM_StdTrackThreeObjects)->Unit(benchmark::kMillisecond)->Iterations(300);
+BENCHMARK(BM_StdTrackThreeObjects)->Arg(640)->Arg(320)->Unit(benchmark::kMillisecond)->Iterations(300);
 
 // The model alone (timer, objects, motions, pose, activity) from a tracker
 // that costs nothing: a backend replaying fixed results.
