@@ -2,7 +2,8 @@
 //
 // Frames come from the scene library (a person waving in a textured room,
 // skin-coloured furniture behind them, sensor noise, JPEG 85 as from a
-// webcam), rendered before any timing. Three measurements per image size:
+// webcam; second argument 0: the same scene clean), rendered before any
+// timing. Three measurements per image size:
 //   BM_Ours_Tracking     hot::demo::Pipeline::process once everything is
 //                        located: tlTrackerSetImages + hlHuman::update in
 //                        tracking mode (counters say how many timed frames
@@ -32,6 +33,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -69,11 +71,12 @@ tlCalib calibOf(const hot::scene::RigCalibration &rig)
     return calib;
 }
 
-// The frames of one image size, rendered once (a few seconds at 640x480).
-const SceneFrames &sceneFrames(int width)
+// The frames of one image size, hard or clean, rendered once (a few seconds
+// at 640x480).
+const SceneFrames &sceneFrames(int width, bool hard)
 {
-    static std::map<int, SceneFrames> cache;
-    auto found = cache.find(width);
+    static std::map<std::pair<int, bool>, SceneFrames> cache;
+    auto found = cache.find({width, hard});
     if (found != cache.end())
         return found->second;
     hot::scene::SceneOptions options;
@@ -81,9 +84,11 @@ const SceneFrames &sceneFrames(int width)
     options.height = width * 3 / 4;
     options.scenario = "waving";
     options.seconds = kFrames / options.fps;
-    options.skinFurniture = true; // a skin-coloured cabinet and door near the person
-    options.noiseSigma = 2.0;     // grey levels, a webcam's
-    options.jpegQuality = 85;
+    if (hard) {
+        options.skinFurniture = true; // a skin-coloured cabinet and door near the person
+        options.noiseSigma = 2.0;     // grey levels, a webcam's
+        options.jpegQuality = 85;
+    }
     const hot::scene::SceneRenderer renderer(options);
     SceneFrames frames;
     frames.calib = calibOf(renderer.calibration());
@@ -93,7 +98,16 @@ const SceneFrames &sceneFrames(int width)
         frames.left.push_back(frame.left);
         frames.right.push_back(frame.right);
     }
-    return cache.emplace(width, std::move(frames)).first->second;
+    return cache.emplace(std::make_pair(width, hard), std::move(frames)).first->second;
+}
+
+// Arguments: width (320x240, 640x480) and hard (1) or clean (0) scene.
+void sizesAndScenes(benchmark::internal::Benchmark *benchmark)
+{
+    benchmark->ArgNames({"width", "hard"});
+    for (int hard : {1, 0})
+        for (int width : {320, 640})
+            benchmark->Args({width, hard});
 }
 
 // Frame k of an endless run: forwards through the scene, then backwards, so
@@ -135,7 +149,7 @@ bool trackingFrame(const hlHuman &human)
 
 void BM_Ours_Tracking(benchmark::State &state)
 {
-    const SceneFrames &frames = sceneFrames(static_cast<int>(state.range(0)));
+    const SceneFrames &frames = sceneFrames(static_cast<int>(state.range(0)), state.range(1) != 0);
     auto pipeline = makePipeline(frames);
     hot::demo::FrameReport report;
     long k = 0;
@@ -168,11 +182,11 @@ void BM_Ours_Tracking(benchmark::State &state)
     state.counters["objects"] = static_cast<double>(objects) / static_cast<double>(timed);
     state.counters["fps"] = benchmark::Counter(static_cast<double>(timed), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Ours_Tracking)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ours_Tracking)->Apply(sizesAndScenes)->Unit(benchmark::kMillisecond);
 
 void BM_Ours_LocateFrame(benchmark::State &state)
 {
-    const SceneFrames &frames = sceneFrames(static_cast<int>(state.range(0)));
+    const SceneFrames &frames = sceneFrames(static_cast<int>(state.range(0)), state.range(1) != 0);
     hot::demo::FrameReport report;
     long runs = 0, objects = 0;
     for (auto _ : state) {
@@ -188,7 +202,7 @@ void BM_Ours_LocateFrame(benchmark::State &state)
     }
     state.counters["objects"] = static_cast<double>(objects) / static_cast<double>(runs);
 }
-BENCHMARK(BM_Ours_LocateFrame)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ours_LocateFrame)->Apply(sizesAndScenes)->Unit(benchmark::kMillisecond);
 
 // The naive pipeline's per-frame state, allocated once as a user would.
 struct NaivePipeline {
@@ -239,7 +253,7 @@ struct NaivePipeline {
 
 void BM_Naive(benchmark::State &state)
 {
-    const SceneFrames &frames = sceneFrames(static_cast<int>(state.range(0)));
+    const SceneFrames &frames = sceneFrames(static_cast<int>(state.range(0)), state.range(1) != 0);
     NaivePipeline naive;
     std::array<double, 3> median{};
     long k = 0, taken = 0;
@@ -251,7 +265,7 @@ void BM_Naive(benchmark::State &state)
     state.counters["objects"] = static_cast<double>(taken) / static_cast<double>(k);
     state.counters["fps"] = benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Naive)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Naive)->Apply(sizesAndScenes)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
