@@ -10,12 +10,14 @@ add_library(hmLib
   src/human.cpp
   src/backend.cpp
   src/module.cpp
+  src/config.cpp
 )
 add_library(hmLib::hmLib ALIAS hmLib)
 target_include_directories(hmLib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hmLib PUBLIC trackLib::trackLib Eigen3::Eigen)
+target_link_libraries(hmLib PUBLIC trackLib::trackLib Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
+target_include_directories(hmLib PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_features(hmLib PUBLIC cxx_std_17)
 
 install(TARGETS hmLib EXPORT hmLibTargets

@@ -4,6 +4,7 @@
 
 #include "hlActivity.h"
 #include "hlAdvisor.h"
+#include "hlConfig.h"
 #include "hlHuman.h"
 #include "hlModule.h"
 #include "hlMotion.h"

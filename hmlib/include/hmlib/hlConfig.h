@@ -1,0 +1,26 @@
+/// @file hlConfig.h - overriding hmLib's parameters from a YAML file.
+#ifndef HMLIB_HLCONFIG_H
+#define HMLIB_HLCONFIG_H
+
+#include "hlHuman.h"
+#include "hlModule.h"
+
+#include <string>
+
+/// Overrides the members of `params` and `moduleParams` (either may be
+/// NULL) named in the YAML file at `path` (OpenCV FileStorage YAML). Keys
+/// are grouped by section and spelled as the members:
+///
+///     motion:   { startSpeedCmPerS: 25, minPauseMs: 300 }
+///     activity: { activeThreshold: 25 }
+///     module:   { armLengthCm: 80 }
+///
+/// Sections: timer, motion, object, pose, activity, human (the locate
+/// delays), module. Missing keys keep their value; an unknown section or
+/// key, or a value that is not a number, is an error.
+/// RETURN true on success; false with a message for a person in `error`
+/// (may be NULL), and then nothing is changed.
+bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *moduleParams,
+                  std::string *error);
+
+#endif // HMLIB_HLCONFIG_H

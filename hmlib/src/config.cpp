@@ -1,0 +1,136 @@
+/// @file config.cpp - hmLib parameters from YAML (cv::FileStorage), every member by its own name.
+#include <hmlib/hlConfig.h>
+
+#include <opencv2/core.hpp>
+
+#include <map>
+#include <variant>
+
+namespace {
+
+using Field = std::variant<double *, int *>;
+using Section = std::map<std::string, Field>;
+
+// The table of every overridable member; written out by hand because C++
+// has no reflection, and kept beside the structs' order so a new member is
+// easy to add.
+std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
+{
+    return {
+        {"timer",
+         {{"sampleMs", &p.timer.sampleMs},
+          {"samplesPerShort", &p.timer.samplesPerShort},
+          {"shortsPerMedium", &p.timer.shortsPerMedium},
+          {"mediumsKept", &p.timer.mediumsKept}}},
+        {"motion",
+         {{"startSpeedCmPerS", &p.motion.startSpeedCmPerS},
+          {"endSpeedCmPerS", &p.motion.endSpeedCmPerS},
+          {"minStartMs", &p.motion.minStartMs},
+          {"minPauseMs", &p.motion.minPauseMs},
+          {"maxOffAngleDeg", &p.motion.maxOffAngleDeg},
+          {"maxOffCount", &p.motion.maxOffCount},
+          {"minIteration", &p.motion.minIteration},
+          {"localBaselineCm", &p.motion.localBaselineCm},
+          {"minProjectedCm", &p.motion.minProjectedCm},
+          {"minCheckedProjectionCm", &p.motion.minCheckedProjectionCm},
+          {"axyP", &p.motion.axyP}, {"axzP", &p.motion.axzP}, {"ayzP", &p.motion.ayzP},
+          {"axyQ", &p.motion.axyQ}, {"axzQ", &p.motion.axzQ}, {"ayzQ", &p.motion.ayzQ},
+          {"axyR", &p.motion.axyR}, {"axzR", &p.motion.axzR}, {"ayzR", &p.motion.ayzR},
+          {"reversalCm", &p.motion.reversalCm},
+          {"reversalCos", &p.motion.reversalCos},
+          {"minPeriodicLegs", &p.motion.minPeriodicLegs},
+          {"maxLegRatio", &p.motion.maxLegRatio},
+          {"historyLength", &p.motion.historyLength}}},
+        {"object",
+         {{"positionDamp", &p.object.positionDamp},
+          {"velocityDamp", &p.object.velocityDamp},
+          {"agitationDamp", &p.object.agitationDamp},
+          {"maxVelocityGapMs", &p.object.maxVelocityGapMs}}},
+        {"pose",
+         {{"coordDamp", &p.pose.coordDamp},
+          {"headingDamp", &p.pose.headingDamp},
+          {"angleDamp", &p.pose.angleDamp},
+          {"radiusDamp", &p.pose.radiusDamp},
+          {"minHandSpanCm", &p.pose.minHandSpanCm}}},
+        {"activity",
+         {{"agitationFloorPct", &p.activity.agitationFloorPct},
+          {"agitationFullPct", &p.activity.agitationFullPct},
+          {"handMotionFloorCmPerS", &p.activity.handMotionFloorCmPerS},
+          {"handMotionFullCmPerS", &p.activity.handMotionFullCmPerS},
+          {"bodyMotionFloorCmPerS", &p.activity.bodyMotionFloorCmPerS},
+          {"bodyMotionFullCmPerS", &p.activity.bodyMotionFullCmPerS},
+          {"activeThreshold", &p.activity.activeThreshold}}},
+        {"human",
+         {{"locateHeadDelayMs", &p.locateHeadDelayMs}, {"locateHandDelayMs", &p.locateHandDelayMs}}},
+        {"module",
+         {{"headWidthCm", &m.headWidthCm}, {"headHeightCm", &m.headHeightCm},
+          {"torsoWidthCm", &m.torsoWidthCm}, {"torsoHeightCm", &m.torsoHeightCm},
+          {"armLengthCm", &m.armLengthCm}, {"handWidthCm", &m.handWidthCm},
+          {"handHeightCm", &m.handHeightCm},
+          {"headCentreAboveFaceCm", &m.headCentreAboveFaceCm},
+          {"headCentreBehindFaceCm", &m.headCentreBehindFaceCm},
+          {"handCentreBehindSurfaceCm", &m.handCentreBehindSurfaceCm},
+          {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
+          {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},
+          {"headErodeCoeff", &m.headErodeCoeff}, {"headDilateCoeff", &m.headDilateCoeff},
+          {"handErodeCoeff", &m.handErodeCoeff}, {"handDilateCoeff", &m.handDilateCoeff},
+          {"headMinHeightCm", &m.headMinHeightCm},
+          {"locateHeadDispPx", &m.locateHeadDispPx}, {"locateHeadFillPct", &m.locateHeadFillPct},
+          {"locateTorsoDispPx", &m.locateTorsoDispPx}, {"locateTorsoFillPct", &m.locateTorsoFillPct},
+          {"locateHandDispPx", &m.locateHandDispPx}, {"locateHandFillPct", &m.locateHandFillPct},
+          {"headMinRatio", &m.headMinRatio}, {"headMaxRatio", &m.headMaxRatio},
+          {"trackHeadDispPx", &m.trackHeadDispPx}, {"trackHeadFillPct", &m.trackHeadFillPct},
+          {"trackHandDispPx", &m.trackHandDispPx}, {"trackHandFillPct", &m.trackHandFillPct},
+          {"headMaxShapeChangePct", &m.headMaxShapeChangePct},
+          {"minSeparationCm", &m.minSeparationCm}}},
+    };
+}
+
+} // namespace
+
+bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *moduleParams,
+                  std::string *error)
+{
+    auto fail = [error](const std::string &message) {
+        if (error)
+            *error = message;
+        return false;
+    };
+    // Work on copies: a file with an error changes nothing.
+    hlParams newParams = params ? *params : hlParams{};
+    hlModuleParams newModule = moduleParams ? *moduleParams : hlModuleParams{};
+    const auto table = fields(newParams, newModule);
+    try {
+        cv::FileStorage file(path, cv::FileStorage::READ);
+        if (!file.isOpened())
+            return fail(path + ": cannot open");
+        const cv::FileNode root = file.root();
+        for (auto sectionNode = root.begin(); sectionNode != root.end(); ++sectionNode) {
+            const std::string sectionName = (*sectionNode).name();
+            const auto section = table.find(sectionName);
+            if (section == table.end())
+                return fail(path + ": unknown section '" + sectionName + "'");
+            for (auto node = (*sectionNode).begin(); node != (*sectionNode).end(); ++node) {
+                const std::string key = (*node).name();
+                const auto field = section->second.find(key);
+                if (field == section->second.end())
+                    return fail(path + ": unknown key '" + sectionName + "." + key + "'");
+                if (!(*node).isReal() && !(*node).isInt())
+                    return fail(path + ": '" + sectionName + "." + key + "' is not a number");
+                if (double *const *target = std::get_if<double *>(&field->second))
+                    **target = static_cast<double>(*node);
+                else if (!(*node).isInt())
+                    return fail(path + ": '" + sectionName + "." + key + "' must be an integer");
+                else
+                    *std::get<int *>(field->second) = static_cast<int>(*node);
+            }
+        }
+    } catch (const cv::Exception &exception) {
+        return fail(path + ": " + exception.msg);
+    }
+    if (params)
+        *params = newParams;
+    if (moduleParams)
+        *moduleParams = newModule;
+    return true;
+}

@@ -1,0 +1,45 @@
+// test_config.cpp - hlParamsLoad: overrides by section and name, rejects unknown keys and leaves params untouched on error.
+#include <hmlib/hlConfig.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+namespace {
+std::string writeYaml(const std::string &name, const std::string &body)
+{
+    const std::string path = testing::TempDir() + name;
+    std::ofstream(path) << "%YAML:1.0\n---\n" << body;
+    return path;
+}
+} // namespace
+
+TEST(hlParamsLoad, OverridesNamedMembersOnly)
+{
+    const std::string path = writeYaml("hl_ok.yml",
+                                       "motion:\n  startSpeedCmPerS: 25.5\n  minIteration: 8\n"
+                                       "module:\n  armLengthCm: 80\n");
+    hlParams params;
+    hlModuleParams module;
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(path, &params, &module, &error)) << error;
+    EXPECT_DOUBLE_EQ(params.motion.startSpeedCmPerS, 25.5);
+    EXPECT_EQ(params.motion.minIteration, 8);
+    EXPECT_DOUBLE_EQ(module.armLengthCm, 80.0);
+    EXPECT_DOUBLE_EQ(params.motion.endSpeedCmPerS, hlMotionParams{}.endSpeedCmPerS); // untouched
+}
+
+TEST(hlParamsLoad, RejectsUnknownKeysAndChangesNothing)
+{
+    hlParams params;
+    std::string error;
+    const std::string typo = writeYaml("hl_typo.yml", "motion:\n  startSpeedCmPerS: 30\n  startSpeed: 3\n");
+    EXPECT_FALSE(hlParamsLoad(typo, &params, nullptr, &error));
+    EXPECT_NE(error.find("motion.startSpeed"), std::string::npos) << error;
+    EXPECT_DOUBLE_EQ(params.motion.startSpeedCmPerS, 20.0);
+    const std::string badInt = writeYaml("hl_int.yml", "motion:\n  minIteration: 2.5\n");
+    EXPECT_FALSE(hlParamsLoad(badInt, &params, nullptr, &error));
+    EXPECT_FALSE(hlParamsLoad(testing::TempDir() + "no_such_file.yml", &params, nullptr, &error));
+    EXPECT_NE(error.find("cannot open"), std::string::npos);
+}
