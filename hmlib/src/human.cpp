@@ -79,17 +79,21 @@ int hlHuman::update(double tMs)
 void hlHuman::assignSides()
 {
     // Labels follow the hands by continuity while they are tracked (hands
-    // that cross keep their names); only a hand found afresh is labelled by
-    // its side of the head (the right hand towards -X, CONTRACTS.md section 1).
-    if (!rightHand_.justLocated() && !leftHand_.justLocated())
+    // that cross keep their names). A hand found afresh is labelled by its
+    // side of the head (the right hand towards -X, CONTRACTS.md section 1)
+    // only when the other hand gives no continuity: both found afresh, or
+    // the other one absent. Found beside a tracked hand, it takes the label
+    // the tracked one leaves (the hands may be crossed).
+    const bool rightNew = rightHand_.justLocated(), leftNew = leftHand_.justLocated();
+    if (!rightNew && !leftNew)
         return;
     const double headX = head_.location().x();
     bool swap = false;
-    if (rightHand_.present() && leftHand_.present())
+    if (rightNew && leftNew)
         swap = rightHand_.location().x() > leftHand_.location().x();
-    else if (rightHand_.justLocated())
+    else if (rightNew && !leftHand_.present())
         swap = rightHand_.location().x() > headX;
-    else if (leftHand_.justLocated())
+    else if (leftNew && !rightHand_.present())
         swap = leftHand_.location().x() < headX;
     if (swap)
         invertHands();

@@ -164,3 +164,27 @@ TEST(hlHuman, AdvisorReadsThePerson)
     EXPECT_TRUE(advice.deliverNow);
     EXPECT_EQ(advice.modality, hlModalityVisual);
 }
+
+// A hand found again while the other one is tracked takes the label the
+// tracked one leaves, even on the "wrong" side: the hands may be crossed.
+TEST(hlHuman, HandFoundBesideATrackedHandKeepsContinuity)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    // Both hands found on their sides; the right hand then crosses to +X
+    // (tracked) while the left one is lost, and the left one is found again
+    // at -X.
+    tracker.scripts[TL_HL_R_HAND] = [](double t) {
+        return ScriptedResult{TL_OK, Eigen::Vector3d(t < 200.0 ? -20.0 : 20.0, 120, 95), 0.0};
+    };
+    tracker.scripts[TL_HL_L_HAND] = [](double t) {
+        const bool lost = t > 150.0 && t < 600.0;
+        return ScriptedResult{lost ? TL_LOST : TL_OK, Eigen::Vector3d(t < 200.0 ? 25.0 : -20.0, 115, 95), 0.0};
+    };
+    hlHuman human(tracker);
+    runFrames(human, tracker, 15);
+    EXPECT_EQ(human.handSwaps(), 0);
+    EXPECT_EQ(human.leftHand().status(), hlStatus::Ok);
+    EXPECT_NEAR(human.rightHand().location().x(), 20.0, 0.1);
+    EXPECT_NEAR(human.leftHand().location().x(), -20.0, 0.1);
+}
