@@ -1,0 +1,143 @@
+// main.cpp - hot_eval: the end-to-end accuracy table of hot_demo's pipeline over scenarios x scene variants.
+#include "evaluate.h"
+
+#include <progress.h>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::string joined(const std::vector<std::string> &names)
+{
+    std::string text;
+    for (const auto &name : names)
+        text += (text.empty() ? "" : ", ") + name;
+    return text;
+}
+
+std::string format(const char *fmt, double a, double b = 0, double c = 0)
+{
+    char text[96];
+    std::snprintf(text, sizeof text, fmt, a, b, c);
+    return text;
+}
+
+// "97% 1.2/3.4 (skin 2.1)": detection rate, median/p95 error to the centroid, median to the visible skin.
+std::string objectCell(const hot::eval::ObjectMetrics &o)
+{
+    if (o.visibleFrames == 0)
+        return "-";
+    if (o.detectedFrames == 0)
+        return format("%.0f%% -", 0.0);
+    return format("%.0f%% %.1f/%.1f", 100.0 * o.detectionRate, o.medianErrorCm, o.p95ErrorCm) +
+           format(" (%.1f)", o.medianSkinErrorCm);
+}
+
+std::string armCell(const hot::eval::ArmErrors &a)
+{
+    return a.frames == 0 ? "-" : format("%.1f/%.0f/%.0f", a.radiusCm, a.vertDeg, a.horDeg);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    std::vector<std::string> scenarios = hot::scene::scenarioNames();
+    std::vector<std::string> variants = hot::eval::variantNames();
+    hot::scene::SceneOptions base;
+    bool quiet = false;
+
+    CLI::App app{"hot_eval - end-to-end accuracy of the tracking pipeline on rendered scenes with exact truth"};
+    app.add_option("--scenarios", scenarios, "scenarios: " + joined(hot::scene::scenarioNames()))->delimiter(',');
+    app.add_option("--variants", variants, "scene variants: " + joined(hot::eval::variantNames()))->delimiter(',');
+    app.add_option("--width", base.width, "image width [px]");
+    app.add_option("--height", base.height, "image height [px]");
+    app.add_option("--seconds", base.seconds, "length [s] (default: each scenario's own length)");
+    app.add_option("--fps", base.fps, "frame rate");
+    app.add_option("--seed", base.seed, "seed of textures, noise and jitter");
+    app.add_flag("--quiet", quiet, "no progress line");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError &e) {
+        const int code = app.exit(e);
+        return e.get_exit_code() == 0 ? code : 2;
+    }
+    for (const auto &s : scenarios)
+        if (std::find(hot::scene::scenarioNames().begin(), hot::scene::scenarioNames().end(), s) ==
+            hot::scene::scenarioNames().end()) {
+            std::cerr << "hot_eval: unknown scenario '" << s << "' (known: " << joined(hot::scene::scenarioNames())
+                      << ")\n";
+            return 2;
+        }
+    for (const auto &v : variants) {
+        hot::scene::SceneOptions probe;
+        if (!hot::eval::applyVariant(v, probe)) {
+            std::cerr << "hot_eval: unknown variant '" << v << "' (known: " << joined(hot::eval::variantNames())
+                      << ")\n";
+            return 2;
+        }
+    }
+
+    std::cout << "| scenario | variant | frames | head det% med/p95 (skin) cm | right det% med/p95 (skin) cm | "
+                 "left det% med/p95 (skin) cm | swap ms | R arm r/v/h | L arm r/v/h | strokes F1 (cls) | "
+                 "threshold end (L/M/H %) | pointing med/p95 cm | broken promises |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    int broken = 0, runs = 0;
+    for (const auto &scenario : scenarios)
+        for (const auto &variant : variants) {
+            hot::scene::SceneOptions scene = base;
+            scene.scenario = scenario;
+            hot::eval::applyVariant(variant, scene);
+            if (!quiet)
+                std::cerr << "hot_eval: " << scenario << " / " << variant << " (" << ++runs << "/"
+                          << scenarios.size() * variants.size() << ")\n";
+            std::optional<hot::demo::ProgressLine> line; // the frame count is known at the first frame
+            const hot::eval::Metrics m = hot::eval::evaluate(scene, {}, [&](int done, int total) {
+                if (!line)
+                    line.emplace(total, !quiet);
+                line->update(done);
+            });
+            if (line)
+                line->finish(m.frames);
+            if (!m.error.empty()) {
+                std::cout << "| " << scenario << " | " << variant << " | error: " << m.error
+                          << " |||||||||||\n";
+                ++broken;
+                continue;
+            }
+            std::ostringstream row;
+            row << "| " << scenario << " | " << variant << " | " << m.frames << " | " << objectCell(m.head)
+                << " | " << objectCell(m.rightHand) << " | " << objectCell(m.leftHand) << " | "
+                << format("%.0f", m.swaps.longestMs) << " | " << armCell(m.pose.right) << " | "
+                << armCell(m.pose.left) << " | ";
+            row << (m.motion.hasTruth()
+                        ? format("%.2f (%.0f/", m.motion.f1, m.motion.correctlyClassified) +
+                              format("%.0f)", m.motion.matched)
+                        : std::string("-"))
+                << " | " << m.activity.finalThreshold
+                << format(" (%.0f/%.0f/%.0f)", 100 * m.activity.shareLow, 100 * m.activity.shareMedium,
+                          100 * m.activity.shareHigh)
+                << " | "
+                << (m.pointing.truthFrames == 0 ? std::string("-")
+                    : m.pointing.reportedFrames == 0
+                        ? std::string("never")
+                        : format("%.1f/%.1f", m.pointing.medianErrorCm, m.pointing.p95ErrorCm))
+                << " | ";
+            std::string failed;
+            for (const auto &p : hot::eval::checkPromises(m))
+                if (!p.held)
+                    failed += (failed.empty() ? "" : "; ") + p.name + " (" + p.measured + ")";
+            broken += !failed.empty();
+            row << (failed.empty() ? "all hold" : failed) << " |";
+            std::cout << row.str() << std::endl;
+        }
+    return broken == 0 ? 0 : 1;
+}
