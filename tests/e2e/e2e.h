@@ -1,0 +1,71 @@
+// e2e.h - shared helpers of the end-to-end tests: one evaluation per scene and variant, promise checks.
+#pragma once
+
+#include <evaluate.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hot::e2e {
+
+// The metrics of `scenario` with scene `variant` (hot::eval::variantNames) at
+// 320x240, the scenario's own length, evaluated the first time it is asked
+// for in this test program and kept: several tests read one render.
+inline const hot::eval::Metrics &runOnce(const std::string &scenario, const std::string &variant)
+{
+    static std::map<std::pair<std::string, std::string>, hot::eval::Metrics> cache;
+    const auto key = std::make_pair(scenario, variant);
+    auto found = cache.find(key);
+    if (found == cache.end()) {
+        hot::scene::SceneOptions scene;
+        scene.scenario = scenario;
+        EXPECT_TRUE(hot::eval::applyVariant(variant, scene)) << variant;
+        found = cache.emplace(key, hot::eval::evaluate(scene)).first;
+        const hot::eval::Metrics &m = found->second;
+        std::printf("%s/%s: %d frames | head %d/%d %.2f cm | right %d/%d %.2f cm | left %d/%d %.2f cm | "
+                    "swap %.0f ms | F1 %.2f | threshold %s | pointing %.1f cm\n",
+                    scenario.c_str(), variant.c_str(), m.frames, m.head.detectedFrames, m.head.visibleFrames,
+                    m.head.medianErrorCm, m.rightHand.detectedFrames, m.rightHand.visibleFrames,
+                    m.rightHand.medianErrorCm, m.leftHand.detectedFrames, m.leftHand.visibleFrames,
+                    m.leftHand.medianErrorCm, m.swaps.longestMs, m.motion.f1, m.activity.finalThreshold.c_str(),
+                    m.pointing.medianErrorCm);
+    }
+    EXPECT_TRUE(found->second.error.empty()) << found->second.error;
+    return found->second;
+}
+
+// Expects each promise named (hot::eval::checkPromises names) to apply to
+// this run and to hold; the message gives the measured value.
+inline void expectHolds(const hot::eval::Metrics &metrics, const std::vector<std::string> &names)
+{
+    const std::vector<hot::eval::Promise> promises = hot::eval::checkPromises(metrics);
+    for (const std::string &name : names) {
+        bool applies = false;
+        for (const hot::eval::Promise &p : promises)
+            if (p.name == name) {
+                applies = true;
+                EXPECT_TRUE(p.held) << metrics.scenario << ": " << name << ", measured " << p.measured;
+            }
+        EXPECT_TRUE(applies) << metrics.scenario << ": no promise named '" << name << "'";
+    }
+}
+
+// Every promise that applies to the run holds.
+inline void expectAllHold(const hot::eval::Metrics &metrics)
+{
+    for (const hot::eval::Promise &p : hot::eval::checkPromises(metrics))
+        EXPECT_TRUE(p.held) << metrics.scenario << ": " << p.name << ", measured " << p.measured;
+}
+
+// gtest parameter names: the variant itself.
+inline std::string variantName(const testing::TestParamInfo<std::string> &info)
+{
+    return info.param;
+}
+
+} // namespace hot::e2e

@@ -1,0 +1,33 @@
+// test_strokes.cpp - end-to-end promises on the figure 4.13 strokes (a triangle, then an S-curve, right hand).
+#include "e2e.h"
+
+using hot::e2e::runOnce;
+
+// The head, found in >= 98 % of the visible frames within 2 cm median,
+// also in the hard room and under each hard case but the real lens and the
+// tilt (docs/BENCHMARKS.md). Bounds are the promises.
+class StrokesHeadE2E : public testing::TestWithParam<std::string> {};
+
+TEST_P(StrokesHeadE2E, Head)
+{
+    hot::e2e::expectHolds(runOnce("strokes", GetParam()),
+                          {"head detected >= 98%", "head median <= 2 cm", "no swap > 500 ms"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, StrokesHeadE2E,
+                         testing::Values("clean", "hard", "bareForearms", "skinFurniture", "beigeShirt",
+                                         "lightingChanges", "jpeg", "noise", "motionBlur", "secondPerson",
+                                         "weakTexture"),
+                         hot::e2e::variantName);
+
+// The stroking right hand, raised in front of the body, within 4 cm median.
+class StrokesHandE2E : public testing::TestWithParam<std::string> {};
+
+TEST_P(StrokesHandE2E, RightHand)
+{
+    hot::e2e::expectHolds(runOnce("strokes", GetParam()), {"right hand median <= 4 cm"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, StrokesHandE2E,
+                         testing::Values("clean", "beigeShirt", "lightingChanges", "secondPerson", "weakTexture"),
+                         hot::e2e::variantName);

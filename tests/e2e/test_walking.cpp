@@ -1,0 +1,20 @@
+// test_walking.cpp - end-to-end promises on the person walking a figure of eight in the room.
+#include "e2e.h"
+
+using hot::e2e::runOnce;
+
+// Walking is hand motion with body motion and no agitation: table 4.6
+// gives a low priority threshold, at the end of the run and in every frame
+// after the first short period (4 s) - also in the hard room.
+class WalkingE2E : public testing::TestWithParam<std::string> {};
+
+TEST_P(WalkingE2E, PriorityThresholdLow)
+{
+    const hot::eval::Metrics &m = runOnce("walking", GetParam());
+    hot::e2e::expectHolds(m, {"priority threshold low", "no swap > 500 ms"});
+    EXPECT_GT(m.activity.framesAfterWarmup, 0);
+    EXPECT_DOUBLE_EQ(m.activity.shareLow, 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, WalkingE2E, testing::Values("clean", "hard", "lightingChanges", "secondPerson"),
+                         hot::e2e::variantName);

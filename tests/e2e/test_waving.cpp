@@ -1,0 +1,28 @@
+// test_waving.cpp - end-to-end promises on the waving hand (2 Hz beside the head).
+#include "e2e.h"
+
+using hot::e2e::runOnce;
+
+// Head found in >= 98 % of the visible frames within 2 cm median; the
+// waving right hand within 4 cm median, its arm angles within 5 degrees
+// median; no left/right swap longer than 500 ms. Bounds are the promises.
+class WavingE2E : public testing::TestWithParam<std::string> {};
+
+TEST_P(WavingE2E, HeadAndWavingHand)
+{
+    hot::e2e::expectHolds(runOnce("waving", GetParam()),
+                          {"head detected >= 98%", "head median <= 2 cm", "right hand median <= 4 cm",
+                           "right arm angles median <= 5 deg", "no swap > 500 ms"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, WavingE2E,
+                         testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur",
+                                         "secondPerson", "weakTexture"),
+                         hot::e2e::variantName);
+
+// In the hard room the hands are not located reliably (docs/BENCHMARKS.md),
+// but no hand carries the other's label for more than 500 ms.
+TEST(WavingE2E, NoLongSwapInTheHardRoom)
+{
+    hot::e2e::expectHolds(runOnce("waving", "hard"), {"no swap > 500 ms"});
+}
