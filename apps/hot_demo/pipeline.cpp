@@ -1,6 +1,8 @@
 // pipeline.cpp - wires trackLib, the hmLib module and hlHuman, and turns the model into reports.
 #include "pipeline.h"
 
+#include <hmlib/hlConfig.h>
+
 #include <opencv2/core/persistence.hpp>
 
 #include <algorithm>
@@ -61,6 +63,20 @@ bool loadDemoConfig(const std::string &path, DemoConfig &config, std::string &er
             text = "%YAML:1.0\n" + text;
         cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY |
                                      cv::FileStorage::FORMAT_YAML);
+        // Every top-level section must belong to a layer: a misspelt section
+        // would otherwise be ignored by all of them.
+        static const std::vector<std::string> ownSections = {
+            "board", "pointing",                               // hot_demo
+            "stereo", "skin", "locate", "track", "objects"};   // trackLib (docs/CONFIG.md)
+        for (const cv::FileNode &section : fs.root()) {
+            const std::string name = section.name();
+            const auto &hm = hlSections();
+            if (std::find(ownSections.begin(), ownSections.end(), name) == ownSections.end() &&
+                std::find(hm.begin(), hm.end(), name) == hm.end())
+                return error = path + ": unknown section '" + name + "'", false;
+        }
+        if (!hlParamsLoad(path, &config.human, &config.module, &error))
+            return false;
         const cv::FileNode board = fs["board"];
         if (!board.empty()) {
             if (!readVector3(board["centre"], config.board.centre))

@@ -3,6 +3,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <variant>
 
@@ -101,15 +103,26 @@ bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *mod
     hlModuleParams newModule = moduleParams ? *moduleParams : hlModuleParams{};
     const auto table = fields(newParams, newModule);
     try {
-        cv::FileStorage file(path, cv::FileStorage::READ);
-        if (!file.isOpened())
+        // Read the text ourselves: OpenCV logs when it cannot open a file, and
+        // hand-written files often lack its "%YAML:1.0" first line.
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
             return fail(path + ": cannot open");
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (text.rfind("%YAML", 0) != 0)
+            text = "%YAML:1.0\n" + text;
+        cv::FileStorage file(text, cv::FileStorage::READ | cv::FileStorage::MEMORY |
+                                       cv::FileStorage::FORMAT_YAML);
+        if (!file.isOpened())
+            return fail(path + ": not a YAML file");
         const cv::FileNode root = file.root();
         for (auto sectionNode = root.begin(); sectionNode != root.end(); ++sectionNode) {
             const std::string sectionName = (*sectionNode).name();
             const auto section = table.find(sectionName);
+            // One file configures every layer: trackLib's sections (stereo,
+            // skin, ...) and the app's are theirs to check.
             if (section == table.end())
-                return fail(path + ": unknown section '" + sectionName + "'");
+                continue;
             for (auto node = (*sectionNode).begin(); node != (*sectionNode).end(); ++node) {
                 const std::string key = (*node).name();
                 const auto field = section->second.find(key);
@@ -133,4 +146,17 @@ bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *mod
     if (moduleParams)
         *moduleParams = newModule;
     return true;
+}
+
+const std::vector<std::string> &hlSections()
+{
+    static const std::vector<std::string> names = [] {
+        hlParams params;
+        hlModuleParams module;
+        std::vector<std::string> list;
+        for (const auto &entry : fields(params, module))
+            list.push_back(entry.first);
+        return list;
+    }();
+    return names;
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <string>
 
@@ -42,4 +44,18 @@ TEST(hlParamsLoad, RejectsUnknownKeysAndChangesNothing)
     EXPECT_FALSE(hlParamsLoad(badInt, &params, nullptr, &error));
     EXPECT_FALSE(hlParamsLoad(testing::TempDir() + "no_such_file.yml", &params, nullptr, &error));
     EXPECT_NE(error.find("cannot open"), std::string::npos);
+}
+
+TEST(hlParamsLoad, LeavesOtherLayersSectionsToThem)
+{
+    hlParams params;
+    std::string error;
+    // trackLib's and the app's sections share the file; hmLib reads only its own.
+    const std::string shared = writeYaml(
+        "hl_shared.yml", "stereo:\n  block_size: 9\nboard:\n  width_cm: 300\nmotion:\n  minPauseMs: 300\n");
+    ASSERT_TRUE(hlParamsLoad(shared, &params, nullptr, &error)) << error;
+    EXPECT_DOUBLE_EQ(params.motion.minPauseMs, 300.0);
+    const auto &sections = hlSections();
+    EXPECT_NE(std::find(sections.begin(), sections.end(), "module"), sections.end());
+    EXPECT_EQ(std::find(sections.begin(), sections.end(), "stereo"), sections.end());
 }

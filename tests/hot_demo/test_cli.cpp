@@ -133,6 +133,8 @@ TEST_F(DemoCli, BadInputExitsTwoWithOneLine)
     }
     std::ofstream(work_ / "typo.yml") << "locate:\n  widht_cm: 3\n";
     std::ofstream(work_ / "badboard.yml") << "board:\n  width_cm: -4\n";
+    std::ofstream(work_ / "badsection.yml") << "bord:\n  width_cm: 300\n";
+    std::ofstream(work_ / "badmotion.yml") << "motion:\n  startSpeed: 3\n";
     fs::create_directories(work_ / "empty");
     std::ofstream(work_ / "empty" / "calib.yml") << "%YAML:1.0\n";
     const std::vector<Case> cases = {
@@ -148,6 +150,10 @@ TEST_F(DemoCli, BadInputExitsTwoWithOneLine)
          "widht_cm"},
         {"--input '" + seq_.string() + "' --config '" + (work_ / "badboard.yml").string() + "'",
          "board.width_cm"},
+        {"--input '" + seq_.string() + "' --config '" + (work_ / "badsection.yml").string() + "'",
+         "bord"},
+        {"--input '" + seq_.string() + "' --config '" + (work_ / "badmotion.yml").string() + "'",
+         "motion.startSpeed"},
     };
     for (const Case &c : cases) {
         const DemoRun run = runDemo(c.args + " --quiet", work_);
@@ -156,6 +162,17 @@ TEST_F(DemoCli, BadInputExitsTwoWithOneLine)
         EXPECT_NE(run.err.find(c.mustSay), std::string::npos) << c.args << "\n" << run.err;
         EXPECT_TRUE(run.out.empty()) << c.args;
     }
+}
+
+TEST_F(DemoCli, OneConfigFileSetsEveryLayer)
+{
+    std::ofstream(work_ / "all.yml") << "stereo:\n  block_size: 11\nmotion:\n  minPauseMs: 300\n"
+                                        "module:\n  armLengthCm: 85\nboard:\n  width_cm: 300\n";
+    const DemoRun run = runDemo("--input '" + seq_.string() + "' --config '" +
+                                    (work_ / "all.yml").string() + "' --json - --quiet",
+                                work_);
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(lineCount(run.out), 6);
 }
 
 TEST_F(DemoCli, WritesOverlayAndActivityPlot)

@@ -6,6 +6,7 @@
 #include "hlModule.h"
 
 #include <string>
+#include <vector>
 
 /// Overrides the members of `params` and `moduleParams` (either may be
 /// NULL) named in the YAML file at `path` (OpenCV FileStorage YAML). Keys
@@ -16,11 +17,17 @@
 ///     module:   { armLengthCm: 80 }
 ///
 /// Sections: timer, motion, object, pose, activity, human (the locate
-/// delays), module. Missing keys keep their value; an unknown section or
-/// key, or a value that is not a number, is an error.
+/// delays), module. Other top-level sections are left to their owners
+/// (trackLib's tlParamsLoad, the app), so one file can configure every
+/// layer; hlSections() lists hmLib's. Missing keys keep their value; an
+/// unknown key in one of hmLib's sections, or a value that is not a
+/// number, is an error.
 /// RETURN true on success; false with a message for a person in `error`
 /// (may be NULL), and then nothing is changed.
 bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *moduleParams,
                   std::string *error);
+
+/// The top-level section names hlParamsLoad reads.
+const std::vector<std::string> &hlSections();
 
 #endif // HMLIB_HLCONFIG_H
