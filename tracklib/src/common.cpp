@@ -113,6 +113,89 @@ const char *tlTrackerError(const tlTracker *tracker)
     return tracker ? tracker->error.c_str() : "no tracker";
 }
 
+/* Produces the missing tiles of `tiles` that meet `rect` (clipped to
+ * width x height) with `produce(region)`: one call for the whole tile span
+ * when nothing of it exists yet (the usual case, a new window), otherwise one
+ * per run of missing tiles along each tile row. */
+template <typename Produce>
+static void _tlProduceTiles(_tlTiles &tiles, const cv::Rect &rect, int width, int height,
+                            Produce produce)
+{
+    const cv::Rect clipped = rect & cv::Rect(0, 0, width, height);
+    if (clipped.empty())
+        return;
+    const int tx0 = clipped.x / _tlTiles::kWidth, tx1 = (clipped.x + clipped.width - 1) / _tlTiles::kWidth + 1;
+    const int ty0 = clipped.y / _tlTiles::kHeight, ty1 = (clipped.y + clipped.height - 1) / _tlTiles::kHeight + 1;
+    auto flag = [&](int tx, int ty) -> unsigned char & {
+        return tiles.done[static_cast<size_t>(ty) * tiles.cols + tx];
+    };
+    auto region = [&](int x0, int y0, int x1, int y1) {
+        const cv::Rect tilesRect(x0 * _tlTiles::kWidth, y0 * _tlTiles::kHeight,
+                                 (x1 - x0) * _tlTiles::kWidth, (y1 - y0) * _tlTiles::kHeight);
+        return tilesRect & cv::Rect(0, 0, width, height);
+    };
+    bool noneDone = true;
+    for (int ty = ty0; ty < ty1 && noneDone; ++ty)
+        for (int tx = tx0; tx < tx1; ++tx)
+            if (flag(tx, ty)) {
+                noneDone = false;
+                break;
+            }
+    if (noneDone) {
+        produce(region(tx0, ty0, tx1, ty1));
+    } else {
+        for (int ty = ty0; ty < ty1; ++ty)
+            for (int tx = tx0; tx < tx1;) {
+                if (flag(tx, ty)) {
+                    ++tx;
+                    continue;
+                }
+                int runEnd = tx + 1;
+                while (runEnd < tx1 && !flag(runEnd, ty))
+                    ++runEnd;
+                produce(region(tx, ty, runEnd, ty + 1));
+                tx = runEnd;
+            }
+    }
+    for (int ty = ty0; ty < ty1; ++ty)
+        std::fill_n(&flag(tx0, ty), tx1 - tx0, static_cast<unsigned char>(1));
+}
+
+void _tlEnsureBgr(tlTracker *tracker, bool rightView, const cv::Rect &rect)
+{
+    cv::Mat &out = rightView ? tracker->right : tracker->left;
+    const cv::Mat &raw = rightView ? tracker->rawRight : tracker->rawLeft;
+    const cv::Mat &mapA = rightView ? tracker->map2x : tracker->map1x;
+    const cv::Mat &mapB = rightView ? tracker->map2y : tracker->map1y;
+    _tlProduceTiles(rightView ? tracker->rightDone : tracker->leftDone, rect, out.cols, out.rows,
+                    [&](const cv::Rect &region) {
+                        /* Each output pixel depends only on its map entries
+                         * and the whole source: a region of the maps gives
+                         * exactly the full remap's pixels there. */
+                        cv::Mat target = out(region);
+                        cv::remap(raw, target, mapA(region), mapB(region), cv::INTER_LINEAR);
+                    });
+}
+
+void _tlEnsureGray(tlTracker *tracker, bool rightView, const cv::Rect &rect)
+{
+    cv::Mat &bgr = rightView ? tracker->right : tracker->left;
+    cv::Mat &gray = rightView ? tracker->rightGray : tracker->leftGray;
+    _tlProduceTiles(rightView ? tracker->rightGrayDone : tracker->leftGrayDone, rect, gray.cols,
+                    gray.rows, [&](const cv::Rect &region) {
+                        _tlEnsureBgr(tracker, rightView, region);
+                        cv::Mat target = gray(region);
+                        cv::cvtColor(bgr(region), target, cv::COLOR_BGR2GRAY);
+                    });
+}
+
+tlImage _tlLeftView(tlTracker *tracker, const tlWindow *window)
+{
+    const tlWindow clipped = _tlClipWindow(window, tracker->left.cols, tracker->left.rows);
+    _tlEnsureBgr(tracker, false, cv::Rect(clipped.x, clipped.y, clipped.width, clipped.height));
+    return _tlView(tracker->left);
+}
+
 int tlTrackerSetImages(tlTracker *tracker, const tlImage *left, const tlImage *right, double tMs)
 {
     if (!tracker)
@@ -129,42 +212,61 @@ int tlTrackerSetImages(tlTracker *tracker, const tlImage *left, const tlImage *r
         return _tlFail(tracker, TL_ESIZE, "images are %dx%d but the calibration is for %dx%d",
                        left->width, left->height, tracker->calib.imageWidth,
                        tracker->calib.imageHeight);
-    cv::Mat leftIn = _tlMat(*left), rightIn = _tlMat(*right);
-    if (tracker->needsRemap) {
-        cv::remap(leftIn, tracker->left, tracker->map1x, tracker->map1y, cv::INTER_LINEAR);
-        cv::remap(rightIn, tracker->right, tracker->map2x, tracker->map2y, cv::INTER_LINEAR);
+    const int width = geom.width, height = geom.height;
+    /* The caller may reuse its buffers at once, so the pair is copied (one
+     * memcpy per view); everything else waits until a region is read. */
+    const cv::Mat leftIn = _tlMat(*left), rightIn = _tlMat(*right);
+    const bool remap = tracker->needsRemap;
+    leftIn.copyTo(remap ? tracker->rawLeft : tracker->left);
+    rightIn.copyTo(remap ? tracker->rawRight : tracker->right);
+    tracker->left.create(height, width, CV_8UC3);
+    tracker->right.create(height, width, CV_8UC3);
+    tracker->leftGray.create(height, width, CV_8U);
+    tracker->rightGray.create(height, width, CV_8U);
+    tracker->leftDone.reset(width, height, !remap);
+    tracker->rightDone.reset(width, height, !remap);
+    tracker->leftGrayDone.reset(width, height, false);
+    tracker->rightGrayDone.reset(width, height, false);
+
+    /* Empty the disparity cache: only what the last frame wrote needs resetting. */
+    cv::Mat &disparity = tracker->disparity;
+    double writtenArea = 0.0;
+    for (const tlWindow &window : tracker->dispWritten)
+        writtenArea += static_cast<double>(window.width) * window.height;
+    if (disparity.rows != height || disparity.cols != width || disparity.type() != CV_32F ||
+        writtenArea >= static_cast<double>(width) * height) {
+        disparity.create(height, width, CV_32F);
+        disparity.setTo(TL_DISP_INVALID);
     } else {
-        leftIn.copyTo(tracker->left);
-        rightIn.copyTo(tracker->right);
+        for (const tlWindow &window : tracker->dispWritten)
+            disparity(cv::Rect(window.x, window.y, window.width, window.height)).setTo(TL_DISP_INVALID);
     }
-    cv::cvtColor(tracker->left, tracker->leftGray, cv::COLOR_BGR2GRAY);
-    cv::cvtColor(tracker->right, tracker->rightGray, cv::COLOR_BGR2GRAY);
-    tracker->disparity.create(geom.height, geom.width, CV_32F);
-    tracker->disparity.setTo(TL_DISP_INVALID);
+    tracker->dispWritten.clear();
     tracker->dispRegions.clear();
     tracker->timeMs = tMs;
     tracker->hasImages = true;
     return TL_SUCCESS;
 }
 
-static int _tlImageView(tlTracker *tracker, cv::Mat &mat, tlImage *view)
+int tlTrackerLeftImage(tlTracker *tracker, tlImage *view)
 {
     if (!tracker || !view)
         return TL_EINVAL;
     if (!tracker->hasImages)
         return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
-    *view = _tlView(mat);
+    *view = _tlLeftView(tracker, nullptr);
     return TL_SUCCESS;
-}
-
-int tlTrackerLeftImage(tlTracker *tracker, tlImage *view)
-{
-    return tracker ? _tlImageView(tracker, tracker->left, view) : TL_EINVAL;
 }
 
 int tlTrackerRightImage(tlTracker *tracker, tlImage *view)
 {
-    return tracker ? _tlImageView(tracker, tracker->right, view) : TL_EINVAL;
+    if (!tracker || !view)
+        return TL_EINVAL;
+    if (!tracker->hasImages)
+        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
+    _tlEnsureBgr(tracker, true, cv::Rect(0, 0, tracker->right.cols, tracker->right.rows));
+    *view = _tlView(tracker->right);
+    return TL_SUCCESS;
 }
 
 double tlTrackerTime(const tlTracker *tracker)

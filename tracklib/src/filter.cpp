@@ -147,7 +147,7 @@ int tlProcessImages(tlTracker *tracker, tlObject *object, tlImage *nrgMask)
                        : TL_EINVAL;
     if (!tracker->hasImages)
         return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
-    tlImage left = _tlView(tracker->left);
+    tlImage left = _tlLeftView(tracker, &object->window);
     if (tlFilterColor(&left, &object->window, &object->color, nrgMask) != TL_SUCCESS)
         return _tlFail(tracker, TL_EINVAL, "tlProcessImages: mask must be a 1-channel %dx%d image",
                        left.width, left.height);

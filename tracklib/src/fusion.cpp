@@ -181,7 +181,7 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
     return TL_SUCCESS;
 }
 
-double _tlPairCorrelation(const tlTracker *tracker, const tlPoint *location, int width, int height)
+double _tlPairCorrelation(tlTracker *tracker, const tlPoint *location, int width, int height)
 {
     if (!(location->id > 0.0))
         return -1.0;
@@ -197,9 +197,12 @@ double _tlPairCorrelation(const tlTracker *tracker, const tlPoint *location, int
     y1 = std::min(y1, rows);
     if (x1 - x0 < 4 || y1 - y0 < 4)
         return 1.0;
-    const cv::Mat leftPatch = tracker->leftGray(cv::Rect(x0, y0, x1 - x0, y1 - y0));
-    const cv::Mat rightStrip =
-        tracker->rightGray(cv::Rect(x0 - shiftHigh, y0, x1 - x0 + 1, y1 - y0));
+    const cv::Rect leftRect(x0, y0, x1 - x0, y1 - y0);
+    const cv::Rect rightRect(x0 - shiftHigh, y0, x1 - x0 + 1, y1 - y0);
+    _tlEnsureGray(tracker, false, leftRect);
+    _tlEnsureGray(tracker, true, rightRect);
+    const cv::Mat leftPatch = tracker->leftGray(leftRect);
+    const cv::Mat rightStrip = tracker->rightGray(rightRect);
     cv::Mat scores;
     cv::matchTemplate(rightStrip, leftPatch, scores, cv::TM_CCOEFF_NORMED);
     double best = 0.0;

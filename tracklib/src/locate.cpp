@@ -98,7 +98,7 @@ int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, t
     /* colour, then the opening that removes speckle */
     tracker->scratchColor.create(geometry.height, geometry.width, CV_8U);
     tracker->scratchBinary.create(geometry.height, geometry.width, CV_8U);
-    tlImage left = _tlView(tracker->left);
+    tlImage left = _tlLeftView(tracker, &window);
     tlImage colorMask = _tlView(tracker->scratchColor);
     tlImage binaryMask = _tlView(tracker->scratchBinary);
     tlFilterColor(&left, &window, &object->color, &colorMask);

@@ -259,39 +259,65 @@ bool validParams(const tlStereoParams &params)
            params.uniquenessRatio >= 0 && params.uniquenessRatio <= 1000;
 }
 
+/* What the matcher computes and reads for a window (already clipped) of a
+ * width x height pair: output pixels [firstX, outX1) x [outY0, outY1), left
+ * columns [xa, xb) and right columns [rightX0, rightX1) over rows [ya, yb)
+ * (the x-Sobel reads one pixel more around those). */
+struct MatchGeometry {
+    bool empty;
+    int outX0, outX1, outY0, outY1, firstX;
+    int numDisp, lanes;
+    int xa, xb, columns, ya, yb;
+    int rightX0, rightX1;
+};
+
+MatchGeometry matchGeometry(int width, int height, const tlWindow &window, int minDisp, int maxDisp,
+                            int blockSize)
+{
+    MatchGeometry g{};
+    const int radius = blockSize / 2;
+    /* Pixels whose left block stays inside the image. */
+    g.outX0 = std::max(window.x, radius);
+    g.outX1 = std::min(window.x + window.width, width - radius);
+    g.outY0 = std::max(window.y, radius);
+    g.outY1 = std::min(window.y + window.height, height - radius);
+    /* d <= x - radius keeps the right block inside the image: nothing to search left of that. */
+    g.firstX = std::max(g.outX0, radius + minDisp);
+    g.empty = g.firstX >= g.outX1 || g.outY0 >= g.outY1;
+    if (g.empty)
+        return g;
+    g.numDisp = maxDisp - minDisp + 1;
+    g.lanes = (g.numDisp + kLanes - 1) / kLanes * kLanes;
+    /* Columns x' in [xa, xb) feed the block sums of pixels [firstX, outX1). */
+    g.xa = g.firstX - radius;
+    g.xb = g.outX1 + radius;
+    g.columns = g.xb - g.xa;
+    g.ya = g.outY0 - radius;
+    g.yb = g.outY1 + radius;
+    /* Right columns x' - d for d in [minDisp, minDisp + lanes): lanes past
+     * maxDisp or left of the image read zero and are masked before the search. */
+    g.rightX1 = g.xb - minDisp; /* exclusive */
+    g.rightX0 = std::max(g.xa - minDisp - g.lanes + 1, 0);
+    return g;
+}
+
 /* The matcher on cv::Mat: left/right CV_8U of one size, out CV_32F of the
  * same size; writes exactly the pixels of `window` (already clipped). */
 void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow &window,
                       int minDisp, int maxDisp, const tlStereoParams &params, cv::Mat &out)
 {
-    const int width = left.cols, height = left.rows;
-    const int radius = params.blockSize / 2;
     for (int y = window.y; y < window.y + window.height; ++y)
         std::fill_n(out.ptr<float>(y) + window.x, window.width, TL_DISP_INVALID);
-
-    /* Pixels whose left block stays inside the image. */
-    const int outX0 = std::max(window.x, radius);
-    const int outX1 = std::min(window.x + window.width, width - radius);
-    const int outY0 = std::max(window.y, radius);
-    const int outY1 = std::min(window.y + window.height, height - radius);
-    /* d <= x - radius keeps the right block inside the image: nothing to search left of that. */
-    const int firstX = std::max(outX0, radius + minDisp);
-    if (firstX >= outX1 || outY0 >= outY1)
+    const MatchGeometry g = matchGeometry(left.cols, left.rows, window, minDisp, maxDisp, params.blockSize);
+    if (g.empty)
         return;
-
-    const int numDisp = maxDisp - minDisp + 1;
-    const int lanes = (numDisp + kLanes - 1) / kLanes * kLanes;
-    /* Columns x' in [xa, xb) feed the block sums of pixels [firstX, outX1). */
-    const int xa = firstX - radius, xb = outX1 + radius;
-    const int columns = xb - xa;
-    const int ya = outY0 - radius, yb = outY1 + radius;
+    const int radius = params.blockSize / 2;
+    const int outX1 = g.outX1, outY0 = g.outY0, outY1 = g.outY1, firstX = g.firstX;
+    const int numDisp = g.numDisp, lanes = g.lanes;
+    const int xa = g.xa, columns = g.columns, ya = g.ya, yb = g.yb;
+    const int rightX0 = g.rightX0, rightX1 = g.rightX1;
 
     const cv::Mat leftFiltered = prefilter(left, cv::Rect(xa, ya, columns, yb - ya));
-    /* Right columns x' - d for d in [minDisp, minDisp + lanes): lanes past
-     * maxDisp or left of the image read zero and are masked before the search. */
-    const int rightX1 = xb - minDisp;                         /* exclusive */
-    const int rightX0Wanted = xa - minDisp - lanes + 1;
-    const int rightX0 = std::max(rightX0Wanted, 0);
     const cv::Mat rightFiltered = prefilter(right, cv::Rect(rightX0, ya, rightX1 - rightX0, yb - ya));
     /* Reversed right rows: reversed[j] = R(rightX1 - 1 - j), so lane k of
      * column x' (d = minDisp + k) is at j = (xb - 1 - x') + k, contiguous in k. */
@@ -458,8 +484,17 @@ extern "C" int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window, in
         if (contains(region.window, clipped) && region.minDisp <= minDisp && region.maxDisp >= maxDisp)
             return TL_SUCCESS;
 
+    /* The grey pair exists only where something asked for it: make the
+     * matcher's reads (plus the x-Sobel's one-pixel border) valid first. */
+    const MatchGeometry g = matchGeometry(disparity.cols, disparity.rows, clipped, minDisp, maxDisp,
+                                          tracker->params.stereo.blockSize);
+    if (!g.empty) {
+        _tlEnsureGray(tracker, false, cv::Rect(g.xa - 1, g.ya - 1, g.columns + 2, g.yb - g.ya + 2));
+        _tlEnsureGray(tracker, true, cv::Rect(g.rightX0 - 1, g.ya - 1, g.rightX1 - g.rightX0 + 2, g.yb - g.ya + 2));
+    }
     computeDisparity(tracker->leftGray, tracker->rightGray, clipped, minDisp, maxDisp,
                      tracker->params.stereo, disparity);
+    tracker->dispWritten.push_back(clipped);
     /* The new values overwrite part of any overlapping region, which then no
      * longer holds what its range promised: forget it. */
     auto &regions = tracker->dispRegions;

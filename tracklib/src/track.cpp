@@ -105,7 +105,7 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
 
     tracker->scratchColor.create(geometry.height, geometry.width, CV_8U);
     tracker->scratchBinary.create(geometry.height, geometry.width, CV_8U);
-    tlImage left = _tlView(tracker->left);
+    tlImage left = _tlLeftView(tracker, &window);
     tlImage colorMask = _tlView(tracker->scratchColor);
     tlImage binaryMask = _tlView(tracker->scratchBinary);
     tlFilterColor(&left, &window, &object->color, &colorMask);

@@ -16,6 +16,22 @@ struct _tlDispRegion {
     int maxDisp;
 };
 
+/* Which tiles of one lazily produced full-frame image exist this frame:
+ * one flag per kWidth x kHeight px tile (small, so a window costs little
+ * more than itself; the map is cleared once per frame). */
+struct _tlTiles {
+    static constexpr int kWidth = 16, kHeight = 8;
+    int cols = 0, rows = 0;
+    std::vector<unsigned char> done; /* rows x cols, 1 = produced */
+    /* Sizes the map for a width x height image, every tile `produced` or not. */
+    void reset(int width, int height, bool produced)
+    {
+        cols = (width + kWidth - 1) / kWidth;
+        rows = (height + kHeight - 1) / kHeight;
+        done.assign(static_cast<size_t>(cols) * rows, produced ? 1 : 0);
+    }
+};
+
 struct _tlModuleEntry {
     tlLocateFn locate = nullptr;
     tlTrackFn track = nullptr;
@@ -33,15 +49,22 @@ struct tlTracker {
     bool needsRemap = false; /* false for a pair that is already rectified */
     cv::Mat map1x, map1y, map2x, map2y;
 
-    /* current pair (tlTrackerSetImages), rectified */
+    /* current pair (tlTrackerSetImages). Rectification and grey conversion
+     * are lazy: only the regions something reads are produced (a tracking
+     * frame reads a few windows), each once per frame; the tile maps say
+     * what is done. Read these images through _tlEnsure* only. */
     bool hasImages = false;
     double timeMs = 0.0;
-    cv::Mat left, right;         /* BGR */
+    cv::Mat rawLeft, rawRight;   /* BGR as given, kept only when remapping */
+    cv::Mat left, right;         /* BGR, rectified where leftDone/rightDone say */
     cv::Mat leftGray, rightGray; /* 8-bit grey, what the matcher reads */
+    _tlTiles leftDone, rightDone, leftGrayDone, rightGrayDone;
 
     /* disparity cache: full-frame map and what of it this frame computed */
     cv::Mat disparity; /* CV_32F, TL_DISP_INVALID where not computed */
     std::vector<_tlDispRegion> dispRegions;
+    /* every window written this frame: the next frame resets only these */
+    std::vector<tlWindow> dispWritten;
 
     /* registered modules by object type */
     _tlModuleEntry modules[TL_MAX_TYPES];
@@ -49,6 +72,18 @@ struct tlTracker {
     /* scratch masks reused by locate/track (full frame, CV_8U) */
     cv::Mat scratchColor, scratchBinary, scratchPlane;
 };
+
+/* Makes the current rectified images valid over `rect` (clipped to the
+ * image): the BGR left or right view, or their grey versions (which need the
+ * BGR first). Each pixel is produced at most once per frame, with exactly
+ * the values a full-frame cv::remap / cv::cvtColor gives. Needs hasImages. */
+void _tlEnsureBgr(tlTracker *tracker, bool rightView, const cv::Rect &rect);
+void _tlEnsureGray(tlTracker *tracker, bool rightView, const cv::Rect &rect);
+
+/* The rectified left BGR image, full frame, made valid inside `window`
+ * (clipped; NULL: the whole frame); only that part may be read. For the
+ * standard routines' colour filter. Needs hasImages. */
+tlImage _tlLeftView(tlTracker *tracker, const tlWindow *window);
 
 /* Records a message for tlTrackerError and returns `code` (printf format). */
 int _tlFail(tlTracker *tracker, int code, const char *format, ...)
