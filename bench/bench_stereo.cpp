@@ -102,6 +102,15 @@ void BM_OursWindow100PlusMinus8(benchmark::State &state)
     runOurs(state, pair, &window, 20 - 8, 20 + 8);
 }
 
+/* The pipeline's tracking request (bench_pipeline, 640x480): a ~120x115
+ * colour box, the predicted disparity +- 2 rounded out (6 values). */
+void BM_OursWindow120PlusMinus2(benchmark::State &state)
+{
+    const GrayPair &pair = booksPair(640, 480);
+    const tlWindow window{260, 180, 120, 115};
+    runOurs(state, pair, &window, 20 - 2, 20 + 3);
+}
+
 void BM_OursAloeHalf128(benchmark::State &state)
 {
     runOurs(state, aloePair(), nullptr, 0, 127);
@@ -117,6 +126,7 @@ void BM_StereoBMAloeHalf128(benchmark::State &state)
 BENCHMARK(BM_OursFullFrame)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StereoBMFullFrame)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OursWindow100PlusMinus8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OursWindow120PlusMinus2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OursAloeHalf128)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StereoBMAloeHalf128)->Unit(benchmark::kMillisecond);
 

@@ -301,6 +301,184 @@ MatchGeometry matchGeometry(int width, int height, const tlWindow &window, int m
     return g;
 }
 
+#if defined(__GNUC__)
+#define TL_HAVE_NARROW_MATCHER 1
+/* The narrow-range matcher (tracking: a window and a handful of
+ * disparities). The lane layout above keeps one pixel's disparities in a
+ * register, so with 6 disparities most of every register is padding and the
+ * per-pixel winner search dominates. Here the registers run along x instead
+ * (16 pixels of one disparity): column sums, box sums, winner, uniqueness
+ * and sub-pixel are all done 16 pixels at a time, and the work per pixel is
+ * proportional to the number of disparities. Same costs and the same rules
+ * as the lane matcher, so the same output to the bit (checked on 3000
+ * random windows, ranges, block sizes and thresholds of the books pair when
+ * it was written). GCC vector extensions: one source, compiled for SSE2 and
+ * AVX2 (target_clones picks at load time). */
+/* Every vector function here has internal linkage: no ABI to keep. */
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef int16_t I16x16 __attribute__((vector_size(32)));
+typedef uint8_t U8x16 __attribute__((vector_size(16)));
+typedef int32_t I32x16 __attribute__((vector_size(64)));
+typedef uint32_t U32x16 __attribute__((vector_size(64)));
+typedef float F32x16 __attribute__((vector_size(64)));
+constexpr int kNarrowWidth = 16; /* pixels per vector */
+/* Ranges up to this many disparities take the narrow matcher: a 120x115
+ * window costs 123 us at 4 disparities, 139 at 6, 215 at 16 against the lane
+ * matcher's 194, 202, 252 (AVX2 machine); at 17+ the lane matcher is as fast. */
+constexpr int kNarrowMaxDisparities = 16;
+
+template <typename V> inline __attribute__((always_inline)) V loadVec(const void *from)
+{
+    V v;
+    std::memcpy(&v, from, sizeof v);
+    return v;
+}
+template <typename V> inline __attribute__((always_inline)) void storeVec(void *to, const V &v) { std::memcpy(to, &v, sizeof v); }
+
+inline __attribute__((always_inline)) I16x16 absDiffWide(U8x16 a, U8x16 b)
+{
+    const U8x16 diff = a > b ? a - b : b - a;
+    return __builtin_convertvector(diff, I16x16);
+}
+
+/* Sums of `length` consecutive values: out[j] = sum in[j .. j+length-1] for
+ * j in [0, count), by doubling (sums of 1, 2, 4, 8 .. values, then the
+ * binary digits of `length`); `work` holds 5 scratch rows of `stride`
+ * int16 (stride >= count + length + kNarrowWidth). int16 wrap-around is
+ * harmless: the true sums fit. */
+inline __attribute__((always_inline)) void boxSums(const int16_t *in, int count, int length, int16_t *work, int stride, int16_t *out)
+{
+    const int16_t *level[5] = {in, nullptr, nullptr, nullptr, nullptr};
+    int levels = 1, reach = count + length; /* entries needed at level 0 */
+    for (int width = 1; 2 * width <= length; width *= 2, ++levels) {
+        const int16_t *from = level[levels - 1];
+        int16_t *to = work + static_cast<size_t>(levels - 1) * stride;
+        const int n = reach - width;
+        for (int j = 0; j < n; j += kNarrowWidth)
+            storeVec(to + j, loadVec<I16x16>(from + j) + loadVec<I16x16>(from + j + width));
+        level[levels] = to;
+        reach = n;
+    }
+    for (int j = 0; j < count; j += kNarrowWidth) {
+        I16x16 sum = {};
+        int offset = 0;
+        for (int bit = levels - 1; bit >= 0; --bit)
+            if (length & (1 << bit)) {
+                sum += loadVec<I16x16>(level[bit] + j + offset);
+                offset += 1 << bit;
+            }
+        storeVec(out + j, sum);
+    }
+}
+
+__attribute__((target_clones("avx2", "default")))
+void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, const MatchGeometry &g,
+                   int minDisp, const tlStereoParams &params, cv::Mat &out)
+{
+    const int radius = params.blockSize / 2, blockSize = params.blockSize;
+    const int numDisp = g.numDisp, columns = g.columns;
+    const int outputs = g.outX1 - g.firstX; /* block j covers columns j .. j + blockSize - 1 */
+    const int padded = (columns + 2 * kNarrowWidth + blockSize + kNarrowWidth - 1) / kNarrowWidth * kNarrowWidth;
+    std::vector<int16_t> columnCost(static_cast<size_t>(numDisp) * padded, 0);
+    std::vector<int16_t> columnTexture(padded, 0), work(static_cast<size_t>(5) * padded, 0);
+    std::vector<int16_t> blockCost(static_cast<size_t>(numDisp) * padded, 0), blockTexture(padded, 0);
+
+    /* one row of |L - R| entering (and one leaving) the column sums */
+    auto slide = [&](int enterRow, int leaveRow) {
+        const uint8_t *lIn = leftFiltered.ptr<uint8_t>(enterRow);
+        const uint8_t *lOut = leaveRow >= 0 ? leftFiltered.ptr<uint8_t>(leaveRow) : nullptr;
+        const U8x16 cap = U8x16{} + static_cast<uint8_t>(kPrefilterCap);
+        for (int k = 0; k < numDisp; ++k) {
+            const int offset = numDisp - 1 - k; /* right column x' - d in the padded row */
+            const uint8_t *rIn = rightPadded.ptr<uint8_t>(enterRow) + offset;
+            const uint8_t *rOut = lOut ? rightPadded.ptr<uint8_t>(leaveRow) + offset : nullptr;
+            int16_t *cost = columnCost.data() + static_cast<size_t>(k) * padded;
+            for (int c = 0; c < columns; c += kNarrowWidth) {
+                I16x16 v = loadVec<I16x16>(cost + c) + absDiffWide(loadVec<U8x16>(lIn + c), loadVec<U8x16>(rIn + c));
+                if (lOut)
+                    v -= absDiffWide(loadVec<U8x16>(lOut + c), loadVec<U8x16>(rOut + c));
+                storeVec(cost + c, v);
+            }
+        }
+        for (int c = 0; c < columns; c += kNarrowWidth) {
+            I16x16 t = loadVec<I16x16>(columnTexture.data() + c) + absDiffWide(loadVec<U8x16>(lIn + c), cap);
+            if (lOut)
+                t -= absDiffWide(loadVec<U8x16>(lOut + c), cap);
+            storeVec(columnTexture.data() + c, t);
+        }
+    };
+    for (int row = 0; row < blockSize; ++row)
+        slide(row, -1);
+
+    const I16x16 excludedCost = I16x16{} + kCostExcluded;
+    I16x16 laneX; /* 0 .. 15 */
+    for (int i = 0; i < kNarrowWidth; ++i)
+        laneX[i] = static_cast<int16_t>(i);
+    std::vector<int16_t> candidates(static_cast<size_t>(numDisp) * kNarrowWidth);
+    /* block texture sums stay below 21 * 21 * 31: a larger threshold rejects all */
+    const int16_t textureThreshold = static_cast<int16_t>(std::min(params.textureThreshold, 32767));
+    for (int y = g.outY0; y < g.outY1; ++y) {
+        if (y > g.outY0)
+            slide(y + radius - g.ya, y - radius - 1 - g.ya);
+        for (int k = 0; k < numDisp; ++k)
+            boxSums(columnCost.data() + static_cast<size_t>(k) * padded, outputs, blockSize, work.data(), padded,
+                    blockCost.data() + static_cast<size_t>(k) * padded);
+        boxSums(columnTexture.data(), outputs, blockSize, work.data(), padded, blockTexture.data());
+        float *outRow = out.ptr<float>(y) + g.firstX;
+        for (int j = 0; j < outputs; j += kNarrowWidth) {
+            /* lanes a pixel may use: k <= x - radius - minDisp (the right block in the image) */
+            const I16x16 lastUsable = laneX + static_cast<int16_t>(g.firstX + j - radius - minDisp);
+            const bool border = g.firstX + j - radius - minDisp < numDisp - 1;
+            I16x16 best = excludedCost, bestLane = I16x16{} - 1;
+            for (int k = 0; k < numDisp; ++k) {
+                I16x16 cost = loadVec<I16x16>(blockCost.data() + static_cast<size_t>(k) * padded + j);
+                if (border)
+                    cost = static_cast<int16_t>(k) > lastUsable ? excludedCost : cost;
+                storeVec(candidates.data() + static_cast<size_t>(k) * kNarrowWidth, cost);
+                const I16x16 lower = cost < best;
+                best = lower ? cost : best;
+                bestLane = lower ? I16x16{} + static_cast<int16_t>(k) : bestLane;
+            }
+            /* threshold = best + best * ratio / 100, as the lane matcher rounds it */
+            const U32x16 bestWide = __builtin_convertvector(best, U32x16);
+            U32x16 thresholdWide = bestWide + bestWide * static_cast<unsigned>(params.uniquenessRatio) / 100u;
+            thresholdWide = thresholdWide < kCostExcluded - 1u ? thresholdWide : U32x16{} + (kCostExcluded - 1u);
+            const I16x16 threshold = __builtin_convertvector(thresholdWide, I16x16);
+            I16x16 ambiguous = {}, before = {}, after = {};
+            for (int k = 0; k < numDisp; ++k) {
+                const I16x16 cost = loadVec<I16x16>(candidates.data() + static_cast<size_t>(k) * kNarrowWidth);
+                const int16_t lane = static_cast<int16_t>(k);
+                ambiguous |= (cost <= threshold) & ((lane < bestLane - 1) | (lane > bestLane + 1));
+                before = lane == bestLane - 1 ? cost : before;
+                after = lane == bestLane + 1 ? cost : after;
+            }
+            if (params.uniquenessRatio <= 0)
+                ambiguous = I16x16{};
+            /* usable lanes: min(numDisp, x - radius - minDisp + 1) */
+            const I16x16 usable = lastUsable + 1 < static_cast<int16_t>(numDisp) ? lastUsable + 1 : I16x16{} + static_cast<int16_t>(numDisp);
+            /* a minimum on the edge of the searched range is no minimum (d = 0 is the physical edge) */
+            const I16x16 lowEdge = minDisp > 0 ? I16x16(bestLane == 0) : I16x16{};
+            I16x16 onEdge = lowEdge | I16x16(bestLane == usable - 1);
+            if (numDisp == 1)
+                onEdge = I16x16{};
+            const I16x16 textured = loadVec<I16x16>(blockTexture.data() + j) >= textureThreshold;
+            const I16x16 valid = ~ambiguous & ~onEdge & textured;
+            const F32x16 bestF = __builtin_convertvector(best, F32x16);
+            const F32x16 beforeF = __builtin_convertvector(before, F32x16);
+            const F32x16 afterF = __builtin_convertvector(after, F32x16);
+            const F32x16 curvature = beforeF + afterF - 2.0f * bestF;
+            const I32x16 laneWide = __builtin_convertvector(bestLane, I32x16);
+            const I32x16 refine = (laneWide > 0) & (curvature > 0.0f) & (I32x16{} + (params.subpixel ? -1 : 0));
+            const F32x16 offset = refine ? (beforeF - afterF) / (2.0f * curvature) : F32x16{};
+            const F32x16 disparity = __builtin_convertvector(laneWide + minDisp, F32x16) + offset;
+            const F32x16 result = __builtin_convertvector(valid, I32x16) ? disparity : F32x16{} + TL_DISP_INVALID;
+            const int n = std::min(kNarrowWidth, outputs - j);
+            std::memcpy(outRow + j, &result, static_cast<size_t>(n) * sizeof(float));
+        }
+    }
+}
+#endif
+
 /* The matcher on cv::Mat: left/right CV_8U of one size, out CV_32F of the
  * same size; writes exactly the pixels of `window` (already clipped). */
 void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow &window,
@@ -318,6 +496,22 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
     const int rightX0 = g.rightX0, rightX1 = g.rightX1;
 
     const cv::Mat leftFiltered = prefilter(left, cv::Rect(xa, ya, columns, yb - ya));
+#if defined(TL_HAVE_NARROW_MATCHER)
+    if (numDisp <= kNarrowMaxDisparities) {
+        /* Right rows from x' = xa - maxDisp (zero left of the image), padded
+         * on the right so that 16-wide reads stay inside. */
+        const int rightBase = xa - maxDisp;
+        const int firstReal = std::max(rightBase, 0);
+        const int paddedWidth = columns + numDisp - 1 + 2 * kNarrowWidth;
+        cv::Mat rightPadded(yb - ya, paddedWidth, CV_8U, cv::Scalar(0));
+        const cv::Mat rightFiltered = prefilter(right, cv::Rect(firstReal, ya, rightX1 - firstReal, yb - ya));
+        rightFiltered.copyTo(rightPadded(cv::Rect(firstReal - rightBase, 0, rightFiltered.cols, rightFiltered.rows)));
+        cv::Mat leftPadded(yb - ya, columns + 2 * kNarrowWidth, CV_8U, cv::Scalar(kPrefilterCap));
+        leftFiltered.copyTo(leftPadded(cv::Rect(0, 0, columns, yb - ya)));
+        computeNarrow(leftPadded, rightPadded, g, minDisp, params, out);
+        return;
+    }
+#endif
     const cv::Mat rightFiltered = prefilter(right, cv::Rect(rightX0, ya, rightX1 - rightX0, yb - ya));
     /* Reversed right rows: reversed[j] = R(rightX1 - 1 - j), so lane k of
      * column x' (d = minDisp + k) is at j = (xb - 1 - x') + k, contiguous in k. */
