@@ -17,6 +17,8 @@
 #include <tracklib/tlUtility.h>
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +28,12 @@ struct hlModule::State {
     hlModuleParams params;
     std::vector<unsigned char> colour, plane; // full-frame scratch masks, reused
     int width = 0, height = 0;
+    // The rectified pair in grey for the module's own narrow-range matching
+    // (tlStereoCompute), converted once per frame: the tracker's grey images
+    // are not public. `greyTimeMs` and `greySource` say which frame they hold.
+    cv::Mat leftGrey, rightGrey, localDisp;
+    double greyTimeMs = -1.0;
+    const unsigned char *greySource = nullptr;
 };
 
 namespace {
@@ -68,41 +76,91 @@ void fullRange(const tlTracker *tracker, int &minDisp, int &maxDisp)
     maxDisp = params->stereo.minDisparity + params->stereo.numDisparities - 1;
 }
 
-// A torso below the head: the share of the torso's window whose disparity
-// (full range, so a background pixel cannot borrow the torso's) lies within
-// locateTorsoDispPx of the head's. A torso cut off by the image border
-// cannot be judged and passes.
+// Disparity of the current pair inside `window` searched only over
+// [minDisp, maxDisp], with the tracker's matcher settings (block size from
+// `blockSize` when > 0). The tracker's cache cannot give this: a region it
+// already matched over the full range answers a narrower request with the
+// full-range values. RETURN a view of the module's map (valid until the next
+// call), or a map with data NULL on failure.
+tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow &window, int minDisp,
+                            int maxDisp, int blockSize = 0)
+{
+    tlDispImage none{0, 0, 0, nullptr};
+    tlImage left, right;
+    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS || tlTrackerRightImage(tracker, &right) != TL_SUCCESS)
+        return none;
+    const double tMs = tlTrackerTime(tracker);
+    if (tMs != state.greyTimeMs || left.data != state.greySource || state.leftGrey.cols != left.width ||
+        state.leftGrey.rows != left.height) {
+        cv::cvtColor(cv::Mat(left.height, left.width, CV_8UC3, left.data, static_cast<std::size_t>(left.stride)),
+                     state.leftGrey, cv::COLOR_BGR2GRAY);
+        cv::cvtColor(cv::Mat(right.height, right.width, CV_8UC3, right.data, static_cast<std::size_t>(right.stride)),
+                     state.rightGrey, cv::COLOR_BGR2GRAY);
+        state.greyTimeMs = tMs;
+        state.greySource = left.data;
+    }
+    state.localDisp.create(left.height, left.width, CV_32F);
+    tlImage leftView{state.leftGrey.cols, state.leftGrey.rows, static_cast<int>(state.leftGrey.step), 1,
+                     state.leftGrey.data};
+    tlImage rightView{state.rightGrey.cols, state.rightGrey.rows, static_cast<int>(state.rightGrey.step), 1,
+                      state.rightGrey.data};
+    tlDispImage out{state.localDisp.cols, state.localDisp.rows, static_cast<int>(state.localDisp.step),
+                    reinterpret_cast<float *>(state.localDisp.data)};
+    tlStereoParams stereo = tlTrackerParams(tracker)->stereo;
+    if (blockSize > 0)
+        stereo.blockSize = blockSize;
+    minDisp = std::max(minDisp, stereo.minDisparity);
+    if (maxDisp < minDisp || tlStereoCompute(&leftView, &rightView, &window, minDisp, maxDisp, &stereo, &out) != 0)
+        return none;
+    return out;
+}
+
+// A torso below the head: in the chest (the upper half of the torso's
+// window: the lower half holds a desk or the lap when seated, and more of
+// the floor when the camera looks down), the share of the pixels with a
+// valid disparity that lie within locateTorsoDispPx of the head's. The
+// disparity is matched over the head's +- torsoSearchDispPx only: over the
+// full range a quarter of the striped shirt's matches are periodic
+// mismatches; narrowed, a background pixel either matches at its own (far)
+// depth or is rejected. A chest with too few valid pixels (under
+// torsoMinValidPct) is not a torso; one cut off by the image border cannot
+// be judged and passes.
 bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
                 const tlRectified &geometry)
 {
     const hlModuleParams &p = state.params;
-    tlPoint centre = tlPointMake(head.wx, head.wy - p.headHeightCm / 2.0 - p.torsoHeightCm / 2.0,
-                                 head.wz);
+    tlPoint centre = tlPointMake(head.wx, head.wy - p.headHeightCm / 2.0 - p.torsoHeightCm / 4.0, head.wz);
     if (tlWorld2Image(tracker, &centre, &centre) != TL_SUCCESS)
         return false;
     // The torso is no wider than the head's disparity plane says it is
     // (its depth is the head's within a few cm).
     const double widthPx = tlScaleWorld2Image(&geometry, p.torsoWidthCm, head.id);
-    const double heightPx = tlScaleWorld2Image(&geometry, p.torsoHeightCm, head.id);
+    const double heightPx = tlScaleWorld2Image(&geometry, p.torsoHeightCm / 2.0, head.id);
     const tlWindow window = centredWindow(centre.ix, centre.iy, widthPx, heightPx,
                                           geometry.width, geometry.height);
     const double expected = widthPx * heightPx;
     if (window.width * window.height < 0.3 * expected)
         return true;
-    int minDisp, maxDisp;
-    fullRange(tracker, minDisp, maxDisp);
-    tlDispImage disp;
-    if (tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+    const tlDispImage disp =
+        narrowDisparity(tracker, state, window, static_cast<int>(std::floor(head.id - p.torsoSearchDispPx)),
+                        static_cast<int>(std::ceil(head.id + p.torsoSearchDispPx)));
+    if (!disp.data)
         return false;
-    int inPlane = 0;
+    int inPlane = 0, valid = 0;
     for (int y = window.y; y < window.y + window.height; ++y) {
         const float *row = reinterpret_cast<const float *>(
             reinterpret_cast<const unsigned char *>(disp.data) + static_cast<std::size_t>(y) * disp.stride);
-        for (int x = window.x; x < window.x + window.width; ++x)
-            if (row[x] != TL_DISP_INVALID && std::abs(row[x] - head.id) <= p.locateTorsoDispPx)
+        for (int x = window.x; x < window.x + window.width; ++x) {
+            if (row[x] == TL_DISP_INVALID)
+                continue;
+            ++valid;
+            if (std::abs(row[x] - head.id) <= p.locateTorsoDispPx)
                 ++inPlane;
+        }
     }
-    return 100.0 * inPlane / (window.width * window.height) >= p.locateTorsoFillPct;
+    if (100.0 * valid < p.torsoMinValidPct * window.width * window.height)
+        return false;
+    return 100.0 * inPlane / valid >= p.locateTorsoFillPct;
 }
 
 // Head size and ratio: the extent of the skin pixels in the head's

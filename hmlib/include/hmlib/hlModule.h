@@ -48,7 +48,17 @@ struct hlModuleParams {
     // this high above the floor (a seated adult's head is at 115-130 cm).
     double headMinHeightCm = 100.0;
     double locateHeadDispPx = 4.0, locateHeadFillPct = 80.0;
-    double locateTorsoDispPx = 4.0, locateTorsoFillPct = 35.0;
+    double locateTorsoDispPx = 4.0;
+    /// The torso's fill: the share of the chest's (upper half of the torso
+    /// window) valid-disparity pixels within locateTorsoDispPx of the head's.
+    /// The seed's 70 % counted every pixel; a true chest measures 67-92 %
+    /// of its valid pixels on the rendered scenes (realLens, tilt included),
+    /// where the whole window's share of all pixels was 27-43 % (docs/HMLIB.md).
+    double locateTorsoFillPct = 50.0;
+    /// The torso's disparity is matched over the head's +- this [px] only.
+    double torsoSearchDispPx = 8.0;
+    /// A chest with fewer valid-disparity pixels than this share [%] is not judged a torso.
+    double torsoMinValidPct = 25.0;
     double locateHandDispPx = 4.0, locateHandFillPct = 60.0;
     /// Head size ratio bounds: blob height / width in the image.
     double headMinRatio = 0.8, headMaxRatio = 2.0;
