@@ -33,6 +33,7 @@ struct hlModule::State {
     // are not public. `greyTimeMs` and `greySource` say which frame they hold.
     cv::Mat leftGrey, rightGrey, localDisp;
     double greyTimeMs = -1.0;
+    double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     const unsigned char *greySource = nullptr;
 };
 
@@ -254,10 +255,13 @@ void correctLocation(const hlModuleParams &p, tlTracker *tracker, tlObject *obje
 // farther); the strips only when `searchAround` (for the head: a hand's box
 // holds the face, whose surroundings are the person's own skin, where the
 // strips measured worse: 10 cm instead of 4 under lighting changes).
-// Searches are breadth first, at most `maxSearches`. With
-// `reference` NULL the first accepted candidate (the nearest to the camera)
-// wins; otherwise every search is made and the accepted candidate nearest
-// to *reference (world, cm) wins.
+// Searches are breadth first, at most `maxSearches`, and all of them are
+// made. With `reference` NULL the accepted candidate nearest to the camera
+// (largest disparity) wins: the first accepted one in breadth-first order
+// may be a poster on the far wall found in a strip beside a rejected hand
+// before the layer behind the hand, where the head is (jpeg scenes: the
+// head locked 4.5 m away). Otherwise the accepted candidate nearest to
+// *reference (world, cm) wins.
 // RETURN TL_OK, TL_LOST or a tlError.
 template <typename Accept>
 int locateConstrained(tlTracker *tracker, tlPoint *location, const tlBox &box, tlObject *object,
@@ -299,11 +303,8 @@ int locateConstrained(tlTracker *tracker, tlPoint *location, const tlBox &box, t
         if (status != TL_OK)
             continue;
         if (accept(found)) {
-            if (!reference) {
-                *location = found;
-                return TL_OK;
-            }
-            const double distance = distanceCm(found, *reference);
+            // Smaller is better: the distance to the reference, or minus the disparity.
+            const double distance = reference ? distanceCm(found, *reference) : -found.id;
             if (!haveBest || distance < bestDistance) {
                 haveBest = true;
                 bestDistance = distance;
@@ -350,11 +351,13 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
         searched.iheight = geometry.height;
     }
     const int status = locateConstrained(tracker, location, searched, object, kMaxHeadSearches, true, nullptr, [&](const tlPoint &found) {
-        return found.wy >= state.params.headMinHeightCm && headShapeOk(tracker, state, *object, found, geometry) &&
-               torsoBelow(tracker, state, found, geometry);
+        return found.wy >= state.params.headMinHeightCm && found.wz <= state.params.headMaxDistanceCm &&
+               headShapeOk(tracker, state, *object, found, geometry) && torsoBelow(tracker, state, found, geometry);
     });
-    if (status == TL_OK)
+    if (status == TL_OK) {
+        state.lastHeadCheckMs = tlTrackerTime(tracker);
         correctLocation(state.params, tracker, object, location);
+    }
     return status;
 }
 
@@ -433,6 +436,19 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *, v
     // doubles the blob); a hand-sized blob is not the head either.
     if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct)
         return rejectTrack(object, before);
+    // A head tracked onto something else (or located there when the person
+    // was hidden) is dropped: never beyond the room's depth, and, every
+    // headRecheckMs, still above a torso (a poster on the wall has none
+    // standing out at its depth... it has a wall: the distance catches it).
+    if (location->wz > state.params.headMaxDistanceCm)
+        return rejectTrack(object, before);
+    const double now = tlTrackerTime(tracker);
+    if (state.params.headRecheckMs > 0.0 && now - state.lastHeadCheckMs >= state.params.headRecheckMs) {
+        state.lastHeadCheckMs = now;
+        tlRectified geometry;
+        if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS && !torsoBelow(tracker, state, *location, geometry))
+            return rejectTrack(object, before);
+    }
     correctLocation(state.params, tracker, object, location);
     return TL_OK;
 }

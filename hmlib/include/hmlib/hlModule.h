@@ -47,6 +47,13 @@ struct hlModuleParams {
     // 150 image rows from the top; in the world frame: a head is at least
     // this high above the floor (a seated adult's head is at 115-130 cm).
     double headMinHeightCm = 100.0;
+    /// A head is at most this far from the camera (depth Z) [cm]: beyond it
+    /// a skin-coloured blob is on the far wall (a JPEG poster at 450 cm
+    /// passed every other rule); the walking person's head reaches 310 cm.
+    double headMaxDistanceCm = 400.0;
+    /// A tracked head is checked for a torso below it this often [ms]
+    /// (0: never); failing, it is a miss (occluded, then located again).
+    double headRecheckMs = 1000.0;
     double locateHeadDispPx = 4.0, locateHeadFillPct = 80.0;
     double locateTorsoDispPx = 4.0;
     /// The torso's fill: the share of the chest's (upper half of the torso
