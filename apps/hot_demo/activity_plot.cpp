@@ -17,6 +17,7 @@ const cv::Scalar kGrid(225, 225, 225);
 const cv::Scalar kScaleColour[] = {cv::Scalar(30, 30, 220), cv::Scalar(0, 190, 230),
                                    cv::Scalar(200, 80, 20)};
 const char *kScaleName[] = {"short term", "medium term", "long term"};
+const cv::Scalar kCurrentColour(150, 150, 255); // light red: the short term as it builds up
 const int kScaleThickness[] = {1, 2, 3};
 
 // A "nice" tick step (1, 2 or 5 times a power of ten) for a span.
@@ -39,6 +40,18 @@ void ActivityHistory::add(Parameter parameter, Scale scale, double startMs, doub
     lastMs_ = std::max(lastMs_, endMs);
 }
 
+void ActivityHistory::addCurrent(Parameter parameter, double tMs, double value)
+{
+    // One point per frame would grow without bound on a long run: keep a
+    // point when the value or a tenth of a second has changed.
+    std::vector<Sample> &points = current_[parameter];
+    if (!points.empty() && std::abs(points.back().value - value) < 0.5 &&
+        tMs - points.back().endMs < 100.0)
+        return;
+    points.push_back({tMs, tMs, value});
+    lastMs_ = std::max(lastMs_, tMs);
+}
+
 const std::vector<ActivityHistory::Sample> &ActivityHistory::series(Parameter parameter,
                                                                     Scale scale) const
 {
@@ -51,6 +64,9 @@ bool ActivityHistory::empty() const
         for (const auto &samples : scales)
             if (!samples.empty())
                 return false;
+    for (const auto &points : current_)
+        if (!points.empty())
+            return false;
     return true;
 }
 
@@ -111,6 +127,12 @@ cv::Mat renderActivityPlot(const ActivityHistory &history, int width)
         cv::putText(image, ActivityHistory::name(static_cast<ActivityHistory::Parameter>(p)),
                     cv::Point(left + 6, y0 + 16), cv::FONT_HERSHEY_SIMPLEX, 0.5, kAxis, 1,
                     cv::LINE_AA);
+        // The current short-term figure, thin and light, under the steps.
+        const auto &points = history.current(static_cast<ActivityHistory::Parameter>(p));
+        for (size_t i = 1; i < points.size(); ++i)
+            cv::line(image, cv::Point(xOf(points[i - 1].endMs), yOf(points[i - 1].value)),
+                     cv::Point(xOf(points[i].endMs), yOf(points[i].value)), kCurrentColour, 1,
+                     cv::LINE_AA);
         // Each closed period as a horizontal step over the time it covers,
         // joined to the next, longest scale first so the short term stays on top.
         for (int s = ActivityHistory::ScaleCount - 1; s >= 0; --s) {

@@ -25,7 +25,12 @@ public:
     // Records a closed period of `scale` for `parameter`.
     void add(Parameter parameter, Scale scale, double startMs, double endMs, double value);
 
+    // Records the current short-term figure at `tMs` (every frame): the curve
+    // a short replay shows before its first 4-second period closes.
+    void addCurrent(Parameter parameter, double tMs, double value);
+
     const std::vector<Sample> &series(Parameter parameter, Scale scale) const;
+    const std::vector<Sample> &current(Parameter parameter) const { return current_[parameter]; }
     double lastMs() const { return lastMs_; }
     bool empty() const;
 
@@ -33,12 +38,14 @@ public:
 
 private:
     std::array<std::array<std::vector<Sample>, ScaleCount>, ParameterCount> series_;
+    std::array<std::vector<Sample>, ParameterCount> current_;
     double lastMs_ = 0.0;
 };
 
 // Draws one graph per parameter (hand agitation, hand motion, body motion)
-// and one of general activity: short term in red, medium in yellow, long in
-// blue, on a time axis in seconds.
+// and one of general activity: short term in red (closed periods as steps,
+// the current figure as a thin line), medium in yellow, long in blue, on a
+// time axis in seconds.
 cv::Mat renderActivityPlot(const ActivityHistory &history, int width = 960);
 
 } // namespace hot::demo

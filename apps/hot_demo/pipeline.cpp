@@ -197,6 +197,8 @@ void Pipeline::recordActivity()
     const double values[ActivityHistory::ParameterCount] = {
         activity.handAgitation(), activity.handMotion(), activity.bodyMotion(),
         activity.activity()};
+    for (int p = 0; p < ActivityHistory::ParameterCount; ++p)
+        history_.addCurrent(static_cast<ActivityHistory::Parameter>(p), timer.elapsedMs(), values[p]);
     if (timer.doneShort()) {
         const double end = static_cast<double>(timer.shortsDone()) * shortMs;
         for (int p = 0; p < ActivityHistory::ParameterCount; ++p)

@@ -93,3 +93,19 @@ TEST(ActivityPlot, ShortTermDrawnInRedAtItsValue)
             red += isColour(plot, u, v, {30, 30, 220}, 30);
     EXPECT_GT(red, 500); // a 700-px-long line, a few px thick
 }
+
+TEST(ActivityPlot, CurrentFigureShownBeforeTheFirstPeriodCloses)
+{
+    // A 3-second replay closes no 4-second period: the plot must still show something.
+    ActivityHistory history;
+    for (int i = 0; i <= 45; ++i)
+        history.addCurrent(ActivityHistory::BodyMotion, i * 66.7, i < 20 ? 2.0 * i : 40.0);
+    EXPECT_FALSE(history.empty());
+    EXPECT_LT(history.current(ActivityHistory::BodyMotion).size(), 46u); // flat stretch thinned
+    const cv::Mat plot = renderActivityPlot(history, 800);
+    int light = 0;
+    for (int v = 0; v < plot.rows; ++v)
+        for (int u = 0; u < plot.cols; ++u)
+            light += isColour(plot, u, v, {150, 150, 255}, 25);
+    EXPECT_GT(light, 300);
+}
