@@ -20,5 +20,5 @@ TEST_P(StillE2E, HeadAndThreshold)
 INSTANTIATE_TEST_SUITE_P(Variants, StillE2E,
                          testing::Values("clean", "hard", "bareForearms", "skinFurniture", "beigeShirt",
                                          "lightingChanges", "jpeg", "noise", "motionBlur", "secondPerson",
-                                         "weakTexture"),
+                                         "weakTexture", "realLens"),
                          hot::e2e::variantName);

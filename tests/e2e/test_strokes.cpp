@@ -4,8 +4,9 @@
 using hot::e2e::runOnce;
 
 // The head, found in >= 98 % of the visible frames within 2 cm median,
-// also in the hard room and under each hard case but the real lens and the
-// tilt (docs/BENCHMARKS.md). Bounds are the promises.
+// also in the hard room and under each hard case but the tilt (its head is
+// 2.7 cm off: the face-to-centroid offset is fitted at tilt 0;
+// docs/BENCHMARKS.md). Bounds are the promises.
 class StrokesHeadE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesHeadE2E, Head)
@@ -17,7 +18,7 @@ TEST_P(StrokesHeadE2E, Head)
 INSTANTIATE_TEST_SUITE_P(Variants, StrokesHeadE2E,
                          testing::Values("clean", "hard", "bareForearms", "skinFurniture", "beigeShirt",
                                          "lightingChanges", "jpeg", "noise", "motionBlur", "secondPerson",
-                                         "weakTexture"),
+                                         "weakTexture", "realLens"),
                          hot::e2e::variantName);
 
 // The stroking right hand, raised in front of the body, within 4 cm median.
