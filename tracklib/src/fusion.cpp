@@ -96,9 +96,10 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
             mask->data + static_cast<size_t>(roi.y + row) * mask->stride + roi.x;
         const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
         unsigned char *planeRow = plane.ptr<unsigned char>(row);
+        /* bitwise &: no branches, so the loop vectorises */
         for (int col = 0; col < roi.width; ++col) {
             const float d = dispRow[col];
-            planeRow[col] = (maskRow[col] && d >= low && d <= high) ? 1 : 0;
+            planeRow[col] = static_cast<unsigned char>((maskRow[col] != 0) & (d >= low) & (d <= high));
         }
     }
 
@@ -154,27 +155,61 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
     while (lastY + 1 < placementsY && countAt(bestX, lastY + 1) >= nearBest)
         ++lastY;
 
-    /* Centroid and median disparity of the plane pixels in that region. */
-    double sumU = 0.0, sumV = 0.0;
+    /* Centroid and median disparity of the plane pixels in that region:
+     * integer sums (exact, as the doubles were), and the median found in a
+     * histogram of 1/16 px bins first, so only the values of the bin holding
+     * it are partially sorted; the same element nth_element over all would
+     * pick (binning is monotonic in d). */
+    constexpr float kBinsPerPx = 16.0f;
+    const int bins = static_cast<int>((high - low) * kBinsPerPx) + 2;
+    const bool binned = bins > 0 && bins <= 4096;
+    std::vector<int> histogram(binned ? static_cast<size_t>(bins) : 0, 0);
+    auto binOf = [&](float d) { return std::min(static_cast<int>((d - low) * kBinsPerPx), bins - 1); };
+    long long sumU = 0, sumV = 0, pixels = 0;
     std::vector<float> disparities;
-    disparities.reserve(static_cast<size_t>(bestCount));
     for (int row = firstY; row < lastY + blobH; ++row) {
         const unsigned char *planeRow = plane.ptr<unsigned char>(row);
         const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
+        long long rowPixels = 0, rowU = 0;
         for (int col = firstX; col < lastX + blobW; ++col) {
             if (!planeRow[col])
                 continue;
-            sumU += col;
-            sumV += row;
-            disparities.push_back(dispRow[col]);
+            ++rowPixels;
+            rowU += col;
+            if (binned)
+                ++histogram[static_cast<size_t>(binOf(dispRow[col]))];
+            else
+                disparities.push_back(dispRow[col]);
+        }
+        pixels += rowPixels;
+        sumU += rowU;
+        sumV += rowPixels * row;
+    }
+    size_t middle = static_cast<size_t>(pixels / 2);
+    if (binned) {
+        int medianBin = 0;
+        for (size_t below = 0;; ++medianBin) {
+            const size_t count = static_cast<size_t>(histogram[static_cast<size_t>(medianBin)]);
+            if (below + count > middle) {
+                middle -= below;
+                break;
+            }
+            below += count;
+        }
+        disparities.reserve(static_cast<size_t>(histogram[static_cast<size_t>(medianBin)]));
+        for (int row = firstY; row < lastY + blobH; ++row) {
+            const unsigned char *planeRow = plane.ptr<unsigned char>(row);
+            const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
+            for (int col = firstX; col < lastX + blobW; ++col)
+                if (planeRow[col] && binOf(dispRow[col]) == medianBin)
+                    disparities.push_back(dispRow[col]);
         }
     }
-    const double regionCount = static_cast<double>(disparities.size());
-    const size_t middle = disparities.size() / 2;
+    const double regionCount = static_cast<double>(pixels);
     std::nth_element(disparities.begin(), disparities.begin() + static_cast<long>(middle),
                      disparities.end());
-    location->ix = roi.x + sumU / regionCount;
-    location->iy = roi.y + sumV / regionCount;
+    location->ix = roi.x + static_cast<double>(sumU) / regionCount;
+    location->iy = roi.y + static_cast<double>(sumV) / regionCount;
     location->id = disparities[middle];
     if (confidence)
         *confidence = fill;
