@@ -61,8 +61,10 @@ tlImage viewOf(const cv::Mat &mat)
     return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), 3, mat.data};
 }
 
-/* Ours: tlTrackerSetImages with the CV_16SC2 maps of tlTrackerSetCalib
- * (remap both views, grey conversions, disparity cache reset). */
+/* Ours: tlTrackerSetImages with the CV_16SC2 maps of tlTrackerSetCalib:
+ * since rectification is lazy this is the copy of the pair and the cache
+ * reset; then the full-frame views (tlTrackerLeftImage/RightImage, which
+ * remap whatever is not done yet), so it does the peer's work. */
 void BM_SetImages_TrackLib16SC2(benchmark::State &state)
 {
     cv::setNumThreads(1);
@@ -74,13 +76,52 @@ void BM_SetImages_TrackLib16SC2(benchmark::State &state)
         return;
     }
     const tlImage left = viewOf(realPair().left), right = viewOf(realPair().right);
+    tlImage leftView, rightView;
     for (auto _ : state) {
         int status = tlTrackerSetImages(tracker, &left, &right, 0.0);
+        status |= tlTrackerLeftImage(tracker, &leftView) | tlTrackerRightImage(tracker, &rightView);
         benchmark::DoNotOptimize(status);
     }
     tlTrackerDestroy(tracker);
 }
 BENCHMARK(BM_SetImages_TrackLib16SC2)->Unit(benchmark::kMillisecond);
+
+/* A tracking frame with the real lens: tlTrackerSetImages, then what the
+ * pipeline reads of it (head and both hands: three 120x115 disparity
+ * windows of 6 disparities, which rectify and grey-convert only their
+ * regions of both views, and the colour filter's window). Arg 1: the same
+ * calibration without distortion (an already rectified pair, no remap), so
+ * the difference is what rectification costs a tracking frame. */
+void BM_TrackingFrame_TrackLib(benchmark::State &state)
+{
+    cv::setNumThreads(1);
+    tlCalib calib = realLikeCalib();
+    if (state.range(0) == 1)
+        tlCalibRectifiedPair(&calib, calib.imageWidth, calib.imageHeight, calib.M1[0], 8.34, 120.0, 0.0);
+    tlTracker *tracker = tlTrackerCreate(nullptr);
+    if (tlTrackerSetCalib(tracker, &calib) != TL_SUCCESS) {
+        state.SkipWithError(tlTrackerError(tracker));
+        tlTrackerDestroy(tracker);
+        return;
+    }
+    const tlImage left = viewOf(realPair().left), right = viewOf(realPair().right);
+    const tlWindow windows[3] = {{260, 80, 120, 115}, {120, 220, 120, 115}, {420, 220, 120, 115}};
+    cv::Mat mask(calib.imageHeight, calib.imageWidth, CV_8U);
+    tlImage maskView{mask.cols, mask.rows, static_cast<int>(mask.step[0]), 1, mask.data};
+    tlObject *object = tlObjectCreate(tracker, TL_STD);
+    object->status = TL_OK;
+    object->location.id = 30.0;
+    for (auto _ : state) {
+        tlTrackerSetImages(tracker, &left, &right, 0.0);
+        for (const tlWindow &window : windows) {
+            object->window = window; /* colour filter + disparity 28..33 in the window */
+            benchmark::DoNotOptimize(tlProcessImages(tracker, object, &maskView));
+        }
+    }
+    tlObjectDestroy(object);
+    tlTrackerDestroy(tracker);
+}
+BENCHMARK(BM_TrackingFrame_TrackLib)->ArgName("rectified")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 /* Peer: the same work with the float maps of OpenCV's stereo_calib sample
  * (initUndistortRectifyMap CV_32FC1, cv::remap INTER_LINEAR). */
