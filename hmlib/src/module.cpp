@@ -233,12 +233,70 @@ void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindC
     point.wz += ray.z();
 }
 
-void correctLocation(const hlModuleParams &p, tlTracker *tracker, tlObject *object, tlPoint *location)
+// A hand's disparity from its own skin pixels. At 320x240 a resting hand is
+// 8-10 px, under the tracker's 15 px block, whose match is the shirt's
+// behind it (measured 19.1 px against the hand's 20.1: 10-13 cm too deep).
+// The hand's window is matched again with a handBlockPx block over the
+// blob's disparity -2..+6 px (the hand is in front of what the big block
+// saw), and the handNearPercentile of its skin pixels' disparities is the
+// hand's. Only the world members move (trackLib tracks on the image ones),
+// and only nearer: fewer than 6 skin pixels matched, or a percentile behind
+// the blob's disparity, keep the blob's.
+void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
+                     const tlRectified &geometry)
 {
+    const hlModuleParams &p = state.params;
+    if (p.handBlockPx <= 0 || location.id <= 0.0)
+        return;
+    const double sidePx = tlScaleWorld2Image(&geometry, std::max(p.handWidthCm, p.handHeightCm), location.id);
+    const double widthPx = std::max(sidePx, object.sizePx[0]) + 4.0, heightPx = std::max(sidePx, object.sizePx[1]) + 4.0;
+    const tlWindow window = centredWindow(location.ix, location.iy, widthPx, heightPx, geometry.width, geometry.height);
+    if (window.width < 3 || window.height < 3)
+        return;
+    tlImage left;
+    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+        return;
+    tlImage colour = maskView(state.colour, geometry.width, geometry.height);
+    if (tlFilterColor(&left, &window, &object.color, &colour) != TL_SUCCESS)
+        return;
+    const tlDispImage disp = narrowDisparity(tracker, state, window, static_cast<int>(std::floor(location.id - 2.0)),
+                                             static_cast<int>(std::ceil(location.id + 6.0)), p.handBlockPx);
+    if (!disp.data)
+        return;
+    std::vector<float> values;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(
+            reinterpret_cast<const unsigned char *>(disp.data) + static_cast<std::size_t>(y) * disp.stride);
+        const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = window.x; x < window.x + window.width; ++x)
+            if (skin[x] && row[x] != TL_DISP_INVALID)
+                values.push_back(row[x]);
+    }
+    if (values.size() < 6)
+        return;
+    const std::size_t rank = std::min(values.size() - 1, static_cast<std::size_t>(p.handNearPercentile * values.size()));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
+    const double nearDisp = values[rank];
+    if (nearDisp <= location.id)
+        return;
+    tlPoint refined = location;
+    refined.id = nearDisp;
+    if (tlImage2WorldGeom(&geometry, &refined, &refined) != TL_SUCCESS)
+        return;
+    location.wx = refined.wx;
+    location.wy = refined.wy;
+    location.wz = refined.wz;
+}
+
+void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location)
+{
+    const hlModuleParams &p = state.params;
     tlRectified geometry;
     if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
         return;
     const bool head = object->type == TL_HL_HEAD;
+    if (!head)
+        refineHandDepth(tracker, state, *object, *location, geometry);
     const double above = head ? p.headCentreAboveFaceCm : 0.0;
     const double behind = head ? p.headCentreBehindFaceCm : p.handCentreBehindSurfaceCm;
     surfaceToCentre(geometry, above, behind, *location);
@@ -356,7 +414,7 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
     });
     if (status == TL_OK) {
         state.lastHeadCheckMs = tlTrackerTime(tracker);
-        correctLocation(state.params, tracker, object, location);
+        correctLocation(state, tracker, object, location);
     }
     return status;
 }
@@ -408,7 +466,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         return true;
     });
     if (status == TL_OK)
-        correctLocation(p, tracker, object, location);
+        correctLocation(state, tracker, object, location);
     return status;
 }
 
@@ -449,7 +507,7 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *, v
         if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS && !torsoBelow(tracker, state, *location, geometry))
             return rejectTrack(object, before);
     }
-    correctLocation(state.params, tracker, object, location);
+    correctLocation(state, tracker, object, location);
     return TL_OK;
 }
 
@@ -477,7 +535,7 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     if (other.present() && other.trackerObject().status == TL_OK &&
         distanceCm(*location, other.trackerObject().location) < p.minSeparationCm)
         return rejectTrack(object, before);
-    correctLocation(p, tracker, object, location);
+    correctLocation(state, tracker, object, location);
     return TL_OK;
 }
 

@@ -34,6 +34,12 @@ struct hlModuleParams {
     /// Likewise a hand's centroid lies behind its visible surface (about
     /// half a hand's 4 cm thickness; measured -2.1 cm in depth).
     double handCentreBehindSurfaceCm = 2.0;
+    /// A hand's depth is re-measured on its own skin pixels with a block of
+    /// this side [px] (0: keep the tracker's; its 15 px block gives a small
+    /// hand the disparity of the shirt behind it), taking this percentile
+    /// (0-1) of their disparities: the hand is the nearest skin there.
+    int handBlockPx = 7;
+    double handNearPercentile = 0.75;
 
     // tracking window margins around the object (TL_*_TRACKWIN_X/Y)
     double headTrackWinXCm = 15.0, headTrackWinYCm = 10.0;
