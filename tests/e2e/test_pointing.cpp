@@ -12,8 +12,7 @@ class PointingE2E : public testing::TestWithParam<std::string> {};
 TEST_P(PointingE2E, PointingOnTheBoard)
 {
     const hot::eval::Metrics &m = runOnce("pointing", GetParam());
-    hot::e2e::expectHolds(m, {"pointing median < 20 cm", "head median <= 2 cm", "right hand median <= 4 cm",
-                              "right arm angles median <= 5 deg"});
+    hot::e2e::expectAllHold(m); // also the resting left hand within 4 cm, no swap
     // reported in most frames the truth points: a pointing reported rarely would say little
     EXPECT_GE(m.pointing.reportedFrames, m.pointing.truthFrames / 2);
 }

@@ -21,14 +21,16 @@ INSTANTIATE_TEST_SUITE_P(Variants, StrokesHeadE2E,
                                          "weakTexture", "realLens"),
                          hot::e2e::variantName);
 
-// The stroking right hand, raised in front of the body, within 4 cm median.
+// The stroking right hand, raised in front of the body, and the resting
+// left one, within 4 cm median.
 class StrokesHandE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesHandE2E, RightHand)
 {
-    hot::e2e::expectHolds(runOnce("strokes", GetParam()), {"right hand median <= 4 cm"});
+    hot::e2e::expectHolds(runOnce("strokes", GetParam()), {"right hand median <= 4 cm", "left hand median <= 4 cm"});
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, StrokesHandE2E,
-                         testing::Values("clean", "beigeShirt", "lightingChanges", "secondPerson", "weakTexture"),
+                         testing::Values("clean", "beigeShirt", "lightingChanges", "secondPerson", "weakTexture",
+                                         "noise", "motionBlur", "realLens", "tilt"),
                          hot::e2e::variantName);

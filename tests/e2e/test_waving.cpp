@@ -3,16 +3,15 @@
 
 using hot::e2e::runOnce;
 
-// Head found in >= 98 % of the visible frames within 2 cm median; the
-// waving right hand within 4 cm median, its arm angles within 5 degrees
-// median; no left/right swap longer than 500 ms. Bounds are the promises.
+// Every promise: head found in >= 98 % of the visible frames within 2 cm
+// median; the waving right hand and the resting left one within 4 cm
+// median, their arm angles within 5 degrees median; no left/right swap
+// longer than 500 ms. Bounds are the promises.
 class WavingE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(WavingE2E, HeadAndWavingHand)
 {
-    hot::e2e::expectHolds(runOnce("waving", GetParam()),
-                          {"head detected >= 98%", "head median <= 2 cm", "right hand median <= 4 cm",
-                           "right arm angles median <= 5 deg", "no swap > 500 ms"});
+    hot::e2e::expectAllHold(runOnce("waving", GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, WavingE2E,
