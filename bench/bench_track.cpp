@@ -111,8 +111,9 @@ void BM_FilterColor_Window100(benchmark::State &state)
 }
 BENCHMARK(BM_FilterColor_Window100)->Unit(benchmark::kMicrosecond);
 
-// The per-frame cost every step pays once: copying the pair in, grey
-// conversion, emptying the disparity cache (an already rectified pair).
+// The per-frame cost every step pays once (an already rectified pair):
+// copying the pair in and emptying the disparity cache; grey conversion
+// (and remapping, with a real lens) happens later, per window read.
 void BM_TrackerSetImages(benchmark::State &state)
 {
     tlTracker *tracker = trackerWithFrame();
