@@ -288,17 +288,133 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     location.wz = refined.wz;
 }
 
-void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location)
+// A bare forearm is skin at the hand's depth, joined to the hand: the blob
+// found may lie anywhere along it (bareForearms: hands 13-25 cm off). The
+// hand is the end of that skin farthest from the shoulder (estimated from
+// the head: shoulderOffsetXCm to the hand's side, shoulderBelowHeadCm
+// down). Among the skin pixels at the blob's depth (+- 6 px) connected to
+// the blob, when they reach over more than forearmMinExtentCm away from
+// the shoulder, the image point moves to the mean of those within
+// handEndBandCm of the farthest (98th percentile, so a stray match does
+// not decide), unless that end is too wide to be a hand. Only `measured`'s
+// image members change.
+void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
+                 const tlRectified &geometry, tlPoint &measured)
+{
+    const hlModuleParams &p = state.params;
+    if (p.forearmMinExtentCm <= 0.0 || measured.id <= 0.0)
+        return;
+    const double side = object.type == TL_HL_R_HAND ? -1.0 : 1.0;
+    const Eigen::Vector3d shoulder(head.wx + side * p.shoulderOffsetXCm, head.wy - p.shoulderBelowHeadCm, head.wz);
+    const double sidePx = tlScaleWorld2Image(&geometry, 2.0 * p.forearmMinExtentCm + 10.0, measured.id);
+    const tlWindow window = centredWindow(measured.ix, measured.iy, sidePx, sidePx, geometry.width, geometry.height);
+    if (window.width < 4 || window.height < 4)
+        return;
+    tlImage left;
+    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+        return;
+    tlImage colour = maskView(state.colour, geometry.width, geometry.height);
+    tlDispImage disp;
+    const int nearDisp = static_cast<int>(std::ceil(measured.id + 6.0));
+    const int farDisp = std::max(0, static_cast<int>(std::floor(measured.id - 6.0)));
+    if (tlFilterColor(&left, &window, &object.color, &colour) != TL_SUCCESS ||
+        tlTrackerDisparity(tracker, &window, farDisp, nearDisp, &disp) != TL_SUCCESS)
+        return;
+    cv::Mat mask(window.height, window.width, CV_8U, cv::Scalar(0));
+    cv::Mat dispRoi(window.height, window.width, CV_32F);
+    for (int y = 0; y < window.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                                           static_cast<std::size_t>(window.y + y) * disp.stride) + window.x;
+        const unsigned char *skin = colour.data + static_cast<std::size_t>(window.y + y) * colour.stride + window.x;
+        for (int x = 0; x < window.width; ++x) {
+            dispRoi.at<float>(y, x) = row[x];
+            if (skin[x] && row[x] != TL_DISP_INVALID && std::abs(row[x] - measured.id) <= 6.0)
+                mask.at<unsigned char>(y, x) = 255;
+        }
+    }
+    cv::Mat labels;
+    if (cv::connectedComponents(mask, labels, 8, CV_32S) < 2)
+        return;
+    // The component under the blob's centre, or the one nearest it.
+    const int cx = static_cast<int>(std::lround(measured.ix)) - window.x, cy = static_cast<int>(std::lround(measured.iy)) - window.y;
+    int label = 0;
+    double nearest = 1e9;
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x)
+            if (const int l = labels.at<int>(y, x); l > 0) {
+                const double d2 = double(x - cx) * (x - cx) + double(y - cy) * (y - cy);
+                if (d2 < nearest) {
+                    nearest = d2;
+                    label = l;
+                }
+            }
+    struct Pixel {
+        double u, v, distanceCm;
+    };
+    std::vector<Pixel> pixels;
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x)
+            if (labels.at<int>(y, x) == label) {
+                tlPoint point{};
+                point.ix = window.x + x;
+                point.iy = window.y + y;
+                point.id = dispRoi.at<float>(y, x);
+                if (tlImage2WorldGeom(&geometry, &point, &point) != TL_SUCCESS)
+                    continue;
+                pixels.push_back({point.ix, point.iy, (Eigen::Vector3d(point.wx, point.wy, point.wz) - shoulder).norm()});
+            }
+    if (pixels.size() < 6)
+        return;
+    std::vector<double> distances;
+    for (const Pixel &pixel : pixels)
+        distances.push_back(pixel.distanceCm);
+    std::sort(distances.begin(), distances.end());
+    const double farthest = distances[static_cast<std::size_t>(0.98 * (distances.size() - 1))];
+    const double nearest2 = distances[static_cast<std::size_t>(0.02 * (distances.size() - 1))];
+    if (farthest - nearest2 < p.forearmMinExtentCm)
+        return;
+
+    double sumU = 0.0, sumV = 0.0;
+    int count = 0;
+    for (const Pixel &pixel : pixels)
+        if (pixel.distanceCm >= farthest - p.handEndBandCm && pixel.distanceCm <= farthest + 2.0) {
+            sumU += pixel.u;
+            sumV += pixel.v;
+            ++count;
+        }
+    // A hand is narrow: an end wider on average than handEndMaxWidthCm is
+    // skin-coloured furniture joined to the arm at its depth, whose far
+    // edge is no hand (typing in the hard room: 2 -> 19 cm without this).
+    const double pixelCm = tlScaleImage2World(&geometry, 1.0, measured.id);
+    if (count == 0 || count * pixelCm * pixelCm > p.handEndMaxWidthCm * p.handEndBandCm)
+        return;
+    measured.ix = sumU / count;
+    measured.iy = sumV / count;
+}
+
+void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location,
+                     const tlPoint *head = nullptr)
 {
     const hlModuleParams &p = state.params;
     tlRectified geometry;
     if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
         return;
-    const bool head = object->type == TL_HL_HEAD;
-    if (!head)
-        refineHandDepth(tracker, state, *object, *location, geometry);
-    const double above = head ? p.headCentreAboveFaceCm : 0.0;
-    const double behind = head ? p.headCentreBehindFaceCm : p.handCentreBehindSurfaceCm;
+    const bool isHead = object->type == TL_HL_HEAD;
+    if (!isHead) {
+        // The measurement moves (image point to the hand's end, depth to
+        // its skin); the tracker's image members stay where trackLib put them.
+        tlPoint measured = *location;
+        if (head) {
+            findHandEnd(tracker, state, *object, *head, geometry, measured);
+            tlImage2WorldGeom(&geometry, &measured, &measured);
+        }
+        refineHandDepth(tracker, state, *object, measured, geometry);
+        location->wx = measured.wx;
+        location->wy = measured.wy;
+        location->wz = measured.wz;
+    }
+    const double above = isHead ? p.headCentreAboveFaceCm : 0.0;
+    const double behind = isHead ? p.headCentreBehindFaceCm : p.handCentreBehindSurfaceCm;
     surfaceToCentre(geometry, above, behind, *location);
     object->location.wx = location->wx;
     object->location.wy = location->wy;
@@ -466,7 +582,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         return true;
     });
     if (status == TL_OK)
-        correctLocation(state, tracker, object, location);
+        correctLocation(state, tracker, object, location, &head);
     return status;
 }
 
@@ -535,7 +651,7 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     if (other.present() && other.trackerObject().status == TL_OK &&
         distanceCm(*location, other.trackerObject().location) < p.minSeparationCm)
         return rejectTrack(object, before);
-    correctLocation(state, tracker, object, location);
+    correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr);
     return TL_OK;
 }
 

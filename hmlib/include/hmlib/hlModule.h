@@ -40,6 +40,17 @@ struct hlModuleParams {
     /// (0-1) of their disparities: the hand is the nearest skin there.
     int handBlockPx = 7;
     double handNearPercentile = 0.75;
+    /// Bare forearms: skin joined to the hand and reaching more than this
+    /// far [cm] (farthest minus nearest from the shoulder) is a forearm, and
+    /// the hand is its last handEndBandCm [cm] away from the shoulder, which
+    /// is shoulderOffsetXCm to the hand's side of the head's centre and
+    /// shoulderBelowHeadCm below it. forearmMinExtentCm 0: off.
+    double forearmMinExtentCm = 16.0;
+    double handEndBandCm = 8.0;
+    /// A hand's end wider on average than this [cm] is furniture joined to the arm.
+    double handEndMaxWidthCm = 12.0;
+    double shoulderOffsetXCm = 18.0;
+    double shoulderBelowHeadCm = 28.0;
 
     // tracking window margins around the object (TL_*_TRACKWIN_X/Y)
     double headTrackWinXCm = 15.0, headTrackWinYCm = 10.0;
