@@ -34,6 +34,10 @@ struct hlModule::State {
     cv::Mat leftGrey, rightGrey, localDisp;
     double greyTimeMs = -1.0;
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
+    // The hands' colour bounds centred on the face's chromaticity
+    // (hlModuleParams::handSkinFromFace), once a face has been measured.
+    bool haveFaceColour = false;
+    tlColorBounds handColour{};
     const unsigned char *greySource = nullptr;
 };
 
@@ -392,6 +396,51 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     measured.iy = sumV / count;
 }
 
+// The face's mean normalised chromaticity (nr, ng on the 0-255 scale of
+// tlColorBounds) over its blob's skin pixels gives the hands' bounds: the
+// seed's box, moved to be centred there, at most handSkinMaxShift from
+// the seed's centre. Under a gain drift the desk entered the fixed box
+// (typing hands 22-35 cm off); skin stays where the face is. Off by
+// default (hlModuleParams::handSkinFromFace says why).
+void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    if (!p.handSkinFromFace)
+        return;
+    tlImage left;
+    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+        return;
+    const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
+                                          std::max(4.0, head.sizePx[1]), left.width, left.height);
+    const tlColorBounds &box = head.color;
+    double sumR = 0.0, sumG = 0.0;
+    int count = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *row = left.data + static_cast<std::size_t>(y) * left.stride;
+        for (int x = window.x; x < window.x + window.width; ++x) {
+            const unsigned char *bgr = row + 3 * x;
+            const int sum = bgr[0] + bgr[1] + bgr[2];
+            if (sum == 0)
+                continue;
+            const double nr = 255.0 * bgr[2] / sum, ng = 255.0 * bgr[1] / sum;
+            if (nr >= box.nrMin && nr <= box.nrMax && ng >= box.ngMin && ng <= box.ngMax) {
+                sumR += nr;
+                sumG += ng;
+                ++count;
+            }
+        }
+    }
+    if (count < 20)
+        return;
+    const tlColorBounds &seed = tlTrackerParams(tracker)->skin;
+    const double seedR = (seed.nrMin + seed.nrMax) / 2.0, seedG = (seed.ngMin + seed.ngMax) / 2.0;
+    const double shiftR = std::clamp(sumR / count - seedR, -p.handSkinMaxShift, p.handSkinMaxShift);
+    const double shiftG = std::clamp(sumG / count - seedG, -p.handSkinMaxShift, p.handSkinMaxShift);
+    const int dr = static_cast<int>(std::lround(shiftR)), dg = static_cast<int>(std::lround(shiftG));
+    state.handColour = tlColorBounds{seed.nrMin + dr, seed.nrMax + dr, seed.ngMin + dg, seed.ngMax + dg};
+    state.haveFaceColour = true;
+}
+
 void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location,
                      const tlPoint *head = nullptr)
 {
@@ -400,6 +449,8 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
     if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
         return;
     const bool isHead = object->type == TL_HL_HEAD;
+    if (isHead)
+        measureFaceColour(tracker, state, *object, *location);
     if (!isHead) {
         // The measurement moves (image point to the hand's end, depth to
         // its skin); the tracker's image members stay where trackLib put them.
@@ -548,6 +599,8 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
     }
     const tlPoint &head = human->head().trackerObject().location;
     const bool right = object->type == TL_HL_R_HAND;
+    if (p.handSkinFromFace && state.haveFaceColour)
+        object->color = state.handColour;
     const hlObject &other = right ? human->leftHand() : human->rightHand();
     // Within arm's reach, on the hand's side of the head (the person faces
     // the camera: the right hand towards -X), from behind the head's plane
@@ -633,6 +686,8 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     auto &state = *static_cast<hlModule::State *>(moduleData);
     const hlModuleParams &p = state.params;
     const auto *human = static_cast<const hlHuman *>(objectParam);
+    if (p.handSkinFromFace && state.haveFaceColour)
+        object->color = state.handColour;
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
     if (status != TL_OK || !human)

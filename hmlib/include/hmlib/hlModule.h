@@ -49,6 +49,16 @@ struct hlModuleParams {
     double handEndBandCm = 8.0;
     /// A hand's end wider on average than this [cm] is furniture joined to the arm.
     double handEndMaxWidthCm = 12.0;
+    /// The hands' skin bounds follow the face: the seed's box centred on the
+    /// located face's mean chromaticity, moved at most handSkinMaxShift
+    /// (0-255 nr/ng units) from the seed's centre. Off by default: on the
+    /// rendered scenes it makes typing under lightingChanges hold every
+    /// promise (hands 33/23 -> 2.1/0.9 cm) but under JPEG, whose chroma blur
+    /// moves the face's mean, the resting left hand is lost (waving, pointing,
+    /// strokes jpeg). Moving the box by the face's drift since its first
+    /// measurement instead fixed neither.
+    bool handSkinFromFace = false;
+    double handSkinMaxShift = 8.0;
     double shoulderOffsetXCm = 18.0;
     double shoulderBelowHeadCm = 28.0;
 
