@@ -110,10 +110,11 @@ void report(const char *name, const RunErrors &e)
 // scene's default, 3 s). The head is located in the first frame and
 // tracked to within 3 cm of its centroid (the bound; the face's
 // offset from the centroid is corrected by hlModuleParams). The resting
-// hands are found but lie against the shirt: at 320x240 a hand is 8-10 px,
-// smaller than the 15 px stereo block, whose disparity is the shirt's
-// behind it (measured: about 10 cm too deep). That is trackLib's stereo
-// resolution, not the model; those hands are checked for presence only.
+// hands lie against the shirt: at 320x240 a hand is 8-10 px, smaller than
+// the 15 px stereo block, whose disparity is the shirt's behind it (10-13 cm
+// too deep); the module re-measures them on their own skin pixels with a
+// 7 px block (hlModuleParams::handBlockPx), and they are within the 4 cm
+// of the end-to-end promise (measured 2.8 and 1.1 cm).
 TEST(hlModule, StillPerson)
 {
     hot::scene::SceneOptions options;
@@ -125,6 +126,8 @@ TEST(hlModule, StillPerson)
     EXPECT_LT(median(e.head), 3.0);
     EXPECT_GT(e.rightOk, e.frames * 9 / 10);
     EXPECT_GT(e.leftOk, e.frames * 9 / 10);
+    EXPECT_LT(median(e.rightHand), 4.0);
+    EXPECT_LT(median(e.leftHand), 4.0);
     EXPECT_EQ(e.wrongLabels, 0);
 }
 
