@@ -10,7 +10,7 @@
 
 namespace {
 
-using Field = std::variant<double *, int *>;
+using Field = std::variant<double *, int *, bool *>; // bools are written 0 or 1
 using Section = std::map<std::string, Field>;
 
 // The table of every overridable member; written out by hand because C++
@@ -84,7 +84,15 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"trackHeadDispPx", &m.trackHeadDispPx}, {"trackHeadFillPct", &m.trackHeadFillPct},
           {"trackHandDispPx", &m.trackHandDispPx}, {"trackHandFillPct", &m.trackHandFillPct},
           {"headMaxShapeChangePct", &m.headMaxShapeChangePct},
-          {"minSeparationCm", &m.minSeparationCm}}},
+          {"minSeparationCm", &m.minSeparationCm},
+          {"headMaxDistanceCm", &m.headMaxDistanceCm}, {"headRecheckMs", &m.headRecheckMs},
+          {"torsoSearchDispPx", &m.torsoSearchDispPx}, {"torsoMinValidPct", &m.torsoMinValidPct},
+          {"handBlockPx", &m.handBlockPx}, {"handNearPercentile", &m.handNearPercentile},
+          {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
+          {"handEndMaxWidthCm", &m.handEndMaxWidthCm},
+          {"shoulderOffsetXCm", &m.shoulderOffsetXCm},
+          {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
+          {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift}}},
     };
 }
 
@@ -134,7 +142,12 @@ bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *mod
                     **target = static_cast<double>(*node);
                 else if (!(*node).isInt())
                     return fail(path + ": '" + sectionName + "." + key + "' must be an integer");
-                else
+                else if (bool *const *flag = std::get_if<bool *>(&field->second)) {
+                    const int value = static_cast<int>(*node);
+                    if (value != 0 && value != 1)
+                        return fail(path + ": '" + sectionName + "." + key + "' must be 0 or 1");
+                    **flag = value == 1;
+                } else
                     *std::get<int *>(field->second) = static_cast<int>(*node);
             }
         }

@@ -59,3 +59,16 @@ TEST(hlParamsLoad, LeavesOtherLayersSectionsToThem)
     EXPECT_NE(std::find(sections.begin(), sections.end(), "module"), sections.end());
     EXPECT_EQ(std::find(sections.begin(), sections.end(), "stereo"), sections.end());
 }
+
+TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
+{
+    hlModuleParams module;
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_on.yml", "module:\n  handSkinFromFace: 1\n  handBlockPx: 9\n"),
+                             nullptr, &module, &error)) << error;
+    EXPECT_TRUE(module.handSkinFromFace);
+    EXPECT_EQ(module.handBlockPx, 9);
+    EXPECT_FALSE(hlParamsLoad(writeYaml("hl_two.yml", "module:\n  handSkinFromFace: 2\n"), nullptr,
+                              &module, &error));
+    EXPECT_NE(error.find("handSkinFromFace"), std::string::npos) << error;
+}
