@@ -28,17 +28,13 @@ struct hlModule::State {
     hlModuleParams params;
     std::vector<unsigned char> colour, plane; // full-frame scratch masks, reused
     int width = 0, height = 0;
-    // The rectified pair in grey for the module's own narrow-range matching
-    // (tlStereoCompute), converted once per frame: the tracker's grey images
-    // are not public. `greyTimeMs` and `greySource` say which frame they hold.
-    cv::Mat leftGrey, rightGrey, localDisp;
-    double greyTimeMs = -1.0;
+    // The module's own narrow-range matching (tlTrackerMatchWindow) writes here.
+    cv::Mat localDisp;
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.
     bool haveFaceColour = false;
     tlColorBounds handColour{};
-    const unsigned char *greySource = nullptr;
 };
 
 namespace {
@@ -91,31 +87,18 @@ tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tl
                             int maxDisp, int blockSize = 0)
 {
     tlDispImage none{0, 0, 0, nullptr};
-    tlImage left, right;
-    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS || tlTrackerRightImage(tracker, &right) != TL_SUCCESS)
+    tlRectified geometry;
+    if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
         return none;
-    const double tMs = tlTrackerTime(tracker);
-    if (tMs != state.greyTimeMs || left.data != state.greySource || state.leftGrey.cols != left.width ||
-        state.leftGrey.rows != left.height) {
-        cv::cvtColor(cv::Mat(left.height, left.width, CV_8UC3, left.data, static_cast<std::size_t>(left.stride)),
-                     state.leftGrey, cv::COLOR_BGR2GRAY);
-        cv::cvtColor(cv::Mat(right.height, right.width, CV_8UC3, right.data, static_cast<std::size_t>(right.stride)),
-                     state.rightGrey, cv::COLOR_BGR2GRAY);
-        state.greyTimeMs = tMs;
-        state.greySource = left.data;
-    }
-    state.localDisp.create(left.height, left.width, CV_32F);
-    tlImage leftView{state.leftGrey.cols, state.leftGrey.rows, static_cast<int>(state.leftGrey.step), 1,
-                     state.leftGrey.data};
-    tlImage rightView{state.rightGrey.cols, state.rightGrey.rows, static_cast<int>(state.rightGrey.step), 1,
-                      state.rightGrey.data};
+    state.localDisp.create(geometry.height, geometry.width, CV_32F);
     tlDispImage out{state.localDisp.cols, state.localDisp.rows, static_cast<int>(state.localDisp.step),
                     reinterpret_cast<float *>(state.localDisp.data)};
     tlStereoParams stereo = tlTrackerParams(tracker)->stereo;
     if (blockSize > 0)
         stereo.blockSize = blockSize;
     minDisp = std::max(minDisp, stereo.minDisparity);
-    if (maxDisp < minDisp || tlStereoCompute(&leftView, &rightView, &window, minDisp, maxDisp, &stereo, &out) != 0)
+    // Uncached and window-only: trackLib rectifies and greys just this window.
+    if (maxDisp < minDisp || tlTrackerMatchWindow(tracker, &window, minDisp, maxDisp, &stereo, &out) != 0)
         return none;
     return out;
 }
@@ -181,7 +164,7 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     if (window.width < 4 || window.height < 4)
         return false;
     tlImage left;
-    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS)
         return false;
     tlImage colour = maskView(state.colour, geometry.width, geometry.height);
     tlImage plane = maskView(state.plane, geometry.width, geometry.height);
@@ -258,7 +241,7 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     if (window.width < 3 || window.height < 3)
         return;
     tlImage left;
-    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS)
         return;
     tlImage colour = maskView(state.colour, geometry.width, geometry.height);
     if (tlFilterColor(&left, &window, &object.color, &colour) != TL_SUCCESS)
@@ -315,7 +298,7 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     if (window.width < 4 || window.height < 4)
         return;
     tlImage left;
-    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS)
         return;
     tlImage colour = maskView(state.colour, geometry.width, geometry.height);
     tlDispImage disp;

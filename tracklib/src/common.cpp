@@ -258,6 +258,16 @@ int tlTrackerLeftImage(tlTracker *tracker, tlImage *view)
     return TL_SUCCESS;
 }
 
+int tlTrackerLeftWindow(tlTracker *tracker, const tlWindow *window, tlImage *view)
+{
+    if (!tracker || !view)
+        return TL_EINVAL;
+    if (!tracker->hasImages)
+        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
+    *view = _tlLeftView(tracker, window);
+    return TL_SUCCESS;
+}
+
 int tlTrackerRightImage(tlTracker *tracker, tlImage *view)
 {
     if (!tracker || !view)

@@ -698,3 +698,34 @@ extern "C" int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window, in
     regions.push_back(_tlDispRegion{clipped, minDisp, maxDisp});
     return TL_SUCCESS;
 }
+
+extern "C" int tlTrackerMatchWindow(tlTracker *tracker, const tlWindow *window, int minDisp,
+                                    int maxDisp, const tlStereoParams *params, tlDispImage *out)
+{
+    if (!tracker || !out)
+        return TL_EINVAL;
+    if (!tracker->hasImages)
+        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
+    const tlStereoParams &stereo = params ? *params : tracker->params.stereo;
+    if (!_tlValidDisp(out) || out->width != tracker->geometry.width ||
+        out->height != tracker->geometry.height)
+        return _tlFail(tracker, TL_EINVAL, "tlTrackerMatchWindow: output must be a full-frame map");
+    if (!validParams(stereo) || minDisp < 0 || maxDisp < minDisp ||
+        maxDisp - minDisp + 1 > kMaxDisparities)
+        return _tlFail(tracker, TL_EINVAL, "tlTrackerMatchWindow: block %d, range [%d, %d] invalid",
+                       stereo.blockSize, minDisp, maxDisp);
+    if (window && (window->width < 0 || window->height < 0))
+        return _tlFail(tracker, TL_EINVAL, "window has a negative size");
+    const tlWindow clipped = _tlClipWindow(window, out->width, out->height);
+    if (clipped.width == 0 || clipped.height == 0)
+        return TL_SUCCESS;
+    const MatchGeometry g = matchGeometry(out->width, out->height, clipped, minDisp, maxDisp,
+                                          stereo.blockSize);
+    if (!g.empty) {
+        _tlEnsureGray(tracker, false, cv::Rect(g.xa - 1, g.ya - 1, g.columns + 2, g.yb - g.ya + 2));
+        _tlEnsureGray(tracker, true, cv::Rect(g.rightX0 - 1, g.ya - 1, g.rightX1 - g.rightX0 + 2, g.yb - g.ya + 2));
+    }
+    cv::Mat outMat = _tlMat(*out);
+    computeDisparity(tracker->leftGray, tracker->rightGray, clipped, minDisp, maxDisp, stereo, outMat);
+    return TL_SUCCESS;
+}

@@ -84,6 +84,11 @@ int tlTrackerSetImages(tlTracker *tracker, const tlImage *left,
 int tlTrackerLeftImage(tlTracker *tracker, tlImage *view);
 int tlTrackerRightImage(tlTracker *tracker, tlImage *view);
 
+/* Like tlTrackerLeftImage, but only `window` (NULL: all) is rectified for
+ * the call: the view spans the frame, and only that part may be read. What a
+ * module's colour filter on one window needs, at the cost of that window. */
+int tlTrackerLeftWindow(tlTracker *tracker, const tlWindow *window, tlImage *view);
+
 /* Timestamp of the current pair [ms]. */
 double tlTrackerTime(const tlTracker *tracker);
 

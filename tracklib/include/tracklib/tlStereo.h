@@ -32,6 +32,14 @@ int tlStereoCompute(const tlImage *left, const tlImage *right,
 int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window,
                        int minDisp, int maxDisp, tlDispImage *view);
 
+/* A module's own matching of the tracker's current pair: disparity inside
+ * `window` for d in [minDisp, maxDisp] with `params` (NULL: the tracker's),
+ * written into the caller's full-frame `out` and NOT cached (the cache keeps
+ * the tracker's own block size and ranges). Only the window's pixels are
+ * rectified and converted to grey. RETURN 0, TL_ENOIMAGES or TL_EINVAL. */
+int tlTrackerMatchWindow(tlTracker *tracker, const tlWindow *window, int minDisp,
+                         int maxDisp, const tlStereoParams *params, tlDispImage *out);
+
 #ifdef __cplusplus
 }
 #endif
