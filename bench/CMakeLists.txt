@@ -11,5 +11,5 @@ hot_add_bench(bench_stereo SOURCES bench_stereo.cpp LIBS trackLib::trackLib ${Op
 hot_add_bench(bench_track SOURCES bench_track.cpp LIBS trackLib::trackLib ${OpenCV_LIBS})
 hot_add_bench(bench_calib SOURCES bench_calib.cpp LIBS trackLib::trackLib ${OpenCV_LIBS})
 hot_add_bench(bench_scene SOURCES bench_scene.cpp LIBS hot::scene ${OpenCV_LIBS})
-hot_add_bench(bench_pipeline SOURCES bench_pipeline.cpp LIBS hotDemoPipeline hot::scene ${OpenCV_LIBS})
+hot_add_bench(bench_pipeline SOURCES bench_pipeline.cpp LIBS hotEval hotDemoPipeline hot::scene ${OpenCV_LIBS})
 hot_add_bench(bench_human SOURCES bench_human.cpp LIBS hmLib::hmLib hot::scene ${OpenCV_LIBS})

@@ -18,6 +18,7 @@
 //                        cv::connectedComponentsWithStats, taking the
 //                        3 largest components as head and hands with their
 //                        median disparity.
+#include "evaluate.h"
 #include "pipeline.h"
 
 #include <scene/scene.h>
@@ -47,30 +48,6 @@ struct SceneFrames {
     double periodMs = 0.0;
 };
 
-void copyMat(const cv::Mat &from, double *to, int count)
-{
-    std::fill(to, to + count, 0.0);
-    cv::Mat flat = from.reshape(1, 1);
-    for (int i = 0; i < std::min(count, flat.cols); ++i)
-        to[i] = flat.at<double>(0, i);
-}
-
-tlCalib calibOf(const hot::scene::RigCalibration &rig)
-{
-    tlCalib calib{};
-    calib.imageWidth = rig.width;
-    calib.imageHeight = rig.height;
-    copyMat(rig.M1, calib.M1, 9);
-    copyMat(rig.D1, calib.D1, 14);
-    copyMat(rig.M2, calib.M2, 9);
-    copyMat(rig.D2, calib.D2, 14);
-    copyMat(rig.R, calib.R, 9);
-    copyMat(rig.T, calib.T, 3);
-    calib.cameraHeightCm = rig.cameraHeightCm;
-    calib.cameraTiltDeg = rig.cameraTiltDeg;
-    return calib;
-}
-
 // The frames of one image size, hard or clean, rendered once (a few seconds
 // at 640x480).
 const SceneFrames &sceneFrames(int width, bool hard)
@@ -91,7 +68,7 @@ const SceneFrames &sceneFrames(int width, bool hard)
     }
     const hot::scene::SceneRenderer renderer(options);
     SceneFrames frames;
-    frames.calib = calibOf(renderer.calibration());
+    frames.calib = hot::eval::calibOf(renderer.calibration());
     frames.periodMs = 1000.0 / options.fps;
     for (int i = 0; i < renderer.frameCount(); ++i) {
         hot::scene::Frame frame = renderer.render(i);
