@@ -1,4 +1,5 @@
 // bench_calib.cpp - rectifying a stereo pair with trackLib's fixed-point maps beside OpenCV's float-map remap, single-threaded.
+#include "../tests/tracklib/distorted_rig.h"
 #include <tracklib/trackLib.h>
 
 #include <benchmark/benchmark.h>
@@ -14,29 +15,6 @@
 #include <string>
 
 namespace {
-
-/* A rig like data/real/calib's (640x480, ~8.3 cm baseline, real distortion),
- * so the maps do real work. */
-tlCalib realLikeCalib()
-{
-    tlCalib calib;
-    std::memset(&calib, 0, sizeof calib);
-    calib.imageWidth = 640;
-    calib.imageHeight = 480;
-    const double M1[9] = {536.0, 0, 342.4, 0, 535.9, 235.1, 0, 0, 1};
-    const double M2[9] = {539.6, 0, 328.2, 0, 539.1, 248.8, 0, 0, 1};
-    std::memcpy(calib.M1, M1, sizeof M1);
-    std::memcpy(calib.M2, M2, sizeof M2);
-    calib.D1[0] = -0.278, calib.D1[1] = 0.0624, calib.D1[2] = 0.0018, calib.D1[3] = -0.0003;
-    calib.D2[0] = -0.279, calib.D2[1] = 0.0905, calib.D2[2] = -0.0004, calib.D2[3] = 0.0011;
-    cv::Mat rotation;
-    cv::Rodrigues(cv::Vec3d(0.0045, 0.0032, -0.0038), rotation);
-    for (int i = 0; i < 9; ++i)
-        calib.R[i] = rotation.at<double>(i / 3, i % 3);
-    calib.T[0] = -8.34, calib.T[1] = 0.096, calib.T[2] = -0.0027;
-    calib.cameraHeightCm = 120.0;
-    return calib;
-}
 
 struct Pair {
     cv::Mat left, right;
@@ -68,7 +46,7 @@ tlImage viewOf(const cv::Mat &mat)
 void BM_SetImages_TrackLib16SC2(benchmark::State &state)
 {
     cv::setNumThreads(1);
-    const tlCalib calib = realLikeCalib();
+    const tlCalib calib = distortedRig();
     tlTracker *tracker = tlTrackerCreate(nullptr);
     if (tlTrackerSetCalib(tracker, &calib) != TL_SUCCESS) {
         state.SkipWithError(tlTrackerError(tracker));
@@ -95,7 +73,7 @@ BENCHMARK(BM_SetImages_TrackLib16SC2)->Unit(benchmark::kMillisecond);
 void BM_TrackingFrame_TrackLib(benchmark::State &state)
 {
     cv::setNumThreads(1);
-    tlCalib calib = realLikeCalib();
+    tlCalib calib = distortedRig();
     if (state.range(0) == 1)
         tlCalibRectifiedPair(&calib, calib.imageWidth, calib.imageHeight, calib.M1[0], 8.34, 120.0, 0.0);
     tlTracker *tracker = tlTrackerCreate(nullptr);
@@ -128,7 +106,7 @@ BENCHMARK(BM_TrackingFrame_TrackLib)->ArgName("rectified")->Arg(0)->Arg(1)->Unit
 void BM_SetImages_OpenCvFloatMaps(benchmark::State &state)
 {
     cv::setNumThreads(1);
-    const tlCalib calib = realLikeCalib();
+    const tlCalib calib = distortedRig();
     const cv::Size size(calib.imageWidth, calib.imageHeight);
     cv::Mat M1(3, 3, CV_64F, const_cast<double *>(calib.M1)), M2(3, 3, CV_64F, const_cast<double *>(calib.M2));
     cv::Mat D1(1, 14, CV_64F, const_cast<double *>(calib.D1)), D2(1, 14, CV_64F, const_cast<double *>(calib.D2));
@@ -154,7 +132,7 @@ BENCHMARK(BM_SetImages_OpenCvFloatMaps)->Unit(benchmark::kMillisecond);
 void remapOnly(benchmark::State &state, int mapType)
 {
     cv::setNumThreads(1);
-    const tlCalib calib = realLikeCalib();
+    const tlCalib calib = distortedRig();
     const cv::Size size(calib.imageWidth, calib.imageHeight);
     cv::Mat M1(3, 3, CV_64F, const_cast<double *>(calib.M1)), M2(3, 3, CV_64F, const_cast<double *>(calib.M2));
     cv::Mat D1(1, 14, CV_64F, const_cast<double *>(calib.D1)), D2(1, 14, CV_64F, const_cast<double *>(calib.D2));

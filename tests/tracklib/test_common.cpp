@@ -1,4 +1,5 @@
 // test_common.cpp - tlTrackerSetImages: the lazily rectified and grey-converted pair equals the full-frame conversion exactly, and frames never leak into each other.
+#include "distorted_rig.h"
 #include <tracklib/trackLib.h>
 
 #include <gtest/gtest.h>
@@ -15,29 +16,6 @@ struct TrackerDeleter {
     void operator()(tlTracker *tracker) const { tlTrackerDestroy(tracker); }
 };
 using TrackerPtr = std::unique_ptr<tlTracker, TrackerDeleter>;
-
-// A 320x240 rig with real lens distortion and a small rotation (the values
-// of data/real/calib's rig at half size), so the maps move every pixel.
-tlCalib distortedCalib()
-{
-    tlCalib calib;
-    std::memset(&calib, 0, sizeof calib);
-    calib.imageWidth = 320;
-    calib.imageHeight = 240;
-    const double M1[9] = {268.0, 0, 171.2, 0, 267.9, 117.5, 0, 0, 1};
-    const double M2[9] = {269.8, 0, 164.1, 0, 269.5, 124.4, 0, 0, 1};
-    std::memcpy(calib.M1, M1, sizeof M1);
-    std::memcpy(calib.M2, M2, sizeof M2);
-    calib.D1[0] = -0.278, calib.D1[1] = 0.0624, calib.D1[2] = 0.0018, calib.D1[3] = -0.0003;
-    calib.D2[0] = -0.279, calib.D2[1] = 0.0905, calib.D2[2] = -0.0004, calib.D2[3] = 0.0011;
-    cv::Mat rotation;
-    cv::Rodrigues(cv::Vec3d(0.0045, 0.0032, -0.0038), rotation);
-    for (int i = 0; i < 9; ++i)
-        calib.R[i] = rotation.at<double>(i / 3, i % 3);
-    calib.T[0] = -8.34, calib.T[1] = 0.096, calib.T[2] = -0.0027;
-    calib.cameraHeightCm = 120.0;
-    return calib;
-}
 
 // The full-frame rectification tlTrackerSetCalib documents: stereoRectify
 // with CALIB_ZERO_DISPARITY, alpha 0, CV_16SC2 maps, bilinear remap.
@@ -110,7 +88,7 @@ int disparityMismatches(tlTracker *tracker, const tlWindow &window, int minDisp,
  * see the grey of exactly those pixels. */
 TEST(TrackerImages, LazyRectificationEqualsFullFrameRemap)
 {
-    const tlCalib calib = distortedCalib();
+    const tlCalib calib = distortedRig(0.5);
     TrackerPtr tracker(tlTrackerCreate(nullptr));
     ASSERT_EQ(tlTrackerSetCalib(tracker.get(), &calib), TL_SUCCESS) << tlTrackerError(tracker.get());
     cv::Mat left = texture(cv::Size(320, 240), 1), right = texture(cv::Size(320, 240), 2);
