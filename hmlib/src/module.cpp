@@ -30,6 +30,7 @@ struct hlModule::State {
     int width = 0, height = 0;
     // The module's own narrow-range matching (tlTrackerMatchWindow) writes here.
     cv::Mat localDisp;
+    std::vector<float> handDepths; // refineHandDepth's per-frame scratch, reused
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.
@@ -62,6 +63,17 @@ tlWindow centredWindow(double u, double v, double widthPx, double heightPx, int 
     x1 = std::min(x1, width);
     y1 = std::min(y1, height);
     return tlWindow{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+// The object's colour filtered into the module's colour mask inside `window`
+// (only that window is rectified). RETURN false when trackLib refused.
+bool skinInWindow(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
+                  const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour)
+{
+    tlImage left;
+    colour = maskView(state.colour, geometry.width, geometry.height);
+    return tlTrackerLeftWindow(tracker, &window, &left) == TL_SUCCESS &&
+           tlFilterColor(&left, &window, &bounds, &colour) == TL_SUCCESS;
 }
 
 double distanceCm(const tlPoint &a, const tlPoint &b)
@@ -163,15 +175,12 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     const tlWindow window = centredWindow(head.ix, head.iy, sidePx, sidePx, geometry.width, geometry.height);
     if (window.width < 4 || window.height < 4)
         return false;
-    tlImage left;
-    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS)
-        return false;
-    tlImage colour = maskView(state.colour, geometry.width, geometry.height);
+    tlImage colour;
     tlImage plane = maskView(state.plane, geometry.width, geometry.height);
     int minDisp, maxDisp;
     fullRange(tracker, minDisp, maxDisp);
     tlDispImage disp;
-    if (tlFilterColor(&left, &window, &object.color, &colour) != TL_SUCCESS ||
+    if (!skinInWindow(tracker, state, window, object.color, geometry, colour) ||
         tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
         return false;
     if (tlExtractPlane(&disp, &colour, head.id - p.locateHeadDispPx, head.id + p.locateHeadDispPx,
@@ -240,17 +249,15 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     const tlWindow window = centredWindow(location.ix, location.iy, widthPx, heightPx, geometry.width, geometry.height);
     if (window.width < 3 || window.height < 3)
         return;
-    tlImage left;
-    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS)
-        return;
-    tlImage colour = maskView(state.colour, geometry.width, geometry.height);
-    if (tlFilterColor(&left, &window, &object.color, &colour) != TL_SUCCESS)
+    tlImage colour;
+    if (!skinInWindow(tracker, state, window, object.color, geometry, colour))
         return;
     const tlDispImage disp = narrowDisparity(tracker, state, window, static_cast<int>(std::floor(location.id - 2.0)),
                                              static_cast<int>(std::ceil(location.id + 6.0)), p.handBlockPx);
     if (!disp.data)
         return;
-    std::vector<float> values;
+    std::vector<float> &values = state.handDepths;
+    values.clear();
     for (int y = window.y; y < window.y + window.height; ++y) {
         const float *row = reinterpret_cast<const float *>(
             reinterpret_cast<const unsigned char *>(disp.data) + static_cast<std::size_t>(y) * disp.stride);
@@ -297,14 +304,11 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     const tlWindow window = centredWindow(measured.ix, measured.iy, sidePx, sidePx, geometry.width, geometry.height);
     if (window.width < 4 || window.height < 4)
         return;
-    tlImage left;
-    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS)
-        return;
-    tlImage colour = maskView(state.colour, geometry.width, geometry.height);
+    tlImage colour;
     tlDispImage disp;
     const int nearDisp = static_cast<int>(std::ceil(measured.id + 6.0));
     const int farDisp = std::max(0, static_cast<int>(std::floor(measured.id - 6.0)));
-    if (tlFilterColor(&left, &window, &object.color, &colour) != TL_SUCCESS ||
+    if (!skinInWindow(tracker, state, window, object.color, geometry, colour) ||
         tlTrackerDisparity(tracker, &window, farDisp, nearDisp, &disp) != TL_SUCCESS)
         return;
     cv::Mat mask(window.height, window.width, CV_8U, cv::Scalar(0));
