@@ -10,6 +10,9 @@ add_library(hmLib
   src/human.cpp
   src/backend.cpp
   src/module.cpp
+  src/module_window.cpp
+  src/module_head.cpp
+  src/module_hand.cpp
   src/config.cpp
 )
 add_library(hmLib::hmLib ALIAS hmLib)

@@ -126,7 +126,7 @@ public:
     int status() const { return status_; }
     const hlModuleParams &params() const;
 
-    struct State; ///< scratch masks and counters (module.cpp)
+    struct State; ///< scratch masks and counters (src/module_internal.h)
 
 private:
     tlTracker *tracker_;

@@ -1,0 +1,136 @@
+/// @file module_head.cpp - hmLib module: the head's rules (torso below, size and ratio) and the face's colour.
+#include "module_internal.h"
+
+#include <tracklib/tlFilter.h>
+#include <tracklib/tlUtility.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hlmodule {
+
+bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
+                const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    tlPoint centre = tlPointMake(head.wx, head.wy - p.headHeightCm / 2.0 - p.torsoHeightCm / 4.0, head.wz);
+    if (tlWorld2Image(tracker, &centre, &centre) != TL_SUCCESS)
+        return false;
+    // The torso is no wider than the head's disparity plane says it is
+    // (its depth is the head's within a few cm).
+    const double widthPx = tlScaleWorld2Image(&geometry, p.torsoWidthCm, head.id);
+    const double heightPx = tlScaleWorld2Image(&geometry, p.torsoHeightCm / 2.0, head.id);
+    const tlWindow window = centredWindow(centre.ix, centre.iy, widthPx, heightPx,
+                                          geometry.width, geometry.height);
+    const double expected = widthPx * heightPx;
+    if (window.width * window.height < 0.3 * expected)
+        return true;
+    const tlDispImage disp =
+        narrowDisparity(tracker, state, window, static_cast<int>(std::floor(head.id - p.torsoSearchDispPx)),
+                        static_cast<int>(std::ceil(head.id + p.torsoSearchDispPx)));
+    if (!disp.data)
+        return false;
+    int inPlane = 0, valid = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(
+            reinterpret_cast<const unsigned char *>(disp.data) + static_cast<std::size_t>(y) * disp.stride);
+        for (int x = window.x; x < window.x + window.width; ++x) {
+            if (row[x] == TL_DISP_INVALID)
+                continue;
+            ++valid;
+            if (std::abs(row[x] - head.id) <= p.locateTorsoDispPx)
+                ++inPlane;
+        }
+    }
+    if (100.0 * valid < p.torsoMinValidPct * window.width * window.height)
+        return false;
+    return 100.0 * inPlane / valid >= p.locateTorsoFillPct;
+}
+
+bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &object,
+                 const tlPoint &head, const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, std::max(p.headWidthCm, p.headHeightCm), head.id);
+    const tlWindow window = centredWindow(head.ix, head.iy, sidePx, sidePx, geometry.width, geometry.height);
+    if (window.width < 4 || window.height < 4)
+        return false;
+    tlImage colour;
+    tlImage plane = maskView(state.plane, geometry.width, geometry.height);
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    tlDispImage disp;
+    if (!skinInWindow(tracker, state, window, object.color, geometry, colour) ||
+        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+        return false;
+    if (tlExtractPlane(&disp, &colour, head.id - p.locateHeadDispPx, head.id + p.locateHeadDispPx,
+                       &window, &plane) <= 0)
+        return false;
+    std::vector<int> columns(static_cast<std::size_t>(window.width), 0), rows(static_cast<std::size_t>(window.height), 0);
+    for (int y = 0; y < window.height; ++y) {
+        const unsigned char *row = plane.data + static_cast<std::size_t>(window.y + y) * plane.stride + window.x;
+        for (int x = 0; x < window.width; ++x)
+            if (row[x]) {
+                ++columns[static_cast<std::size_t>(x)];
+                ++rows[static_cast<std::size_t>(y)];
+            }
+    }
+    auto extent = [](const std::vector<int> &counts) {
+        const int peak = *std::max_element(counts.begin(), counts.end());
+        int first = -1, last = -1;
+        for (int i = 0; i < static_cast<int>(counts.size()); ++i)
+            if (counts[static_cast<std::size_t>(i)] * 5 >= peak) {
+                if (first < 0)
+                    first = i;
+                last = i;
+            }
+        return first < 0 ? 0 : last - first + 1;
+    };
+    const double widthCm = tlScaleImage2World(&geometry, extent(columns), head.id);
+    const double heightCm = tlScaleImage2World(&geometry, extent(rows), head.id);
+    if (widthCm < 0.5 * p.headWidthCm || widthCm > 2.0 * p.headWidthCm)
+        return false;
+    const double ratio = heightCm / widthCm;
+    return ratio >= p.headMinRatio && ratio <= p.headMaxRatio;
+}
+
+void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    if (!p.handSkinFromFace)
+        return;
+    tlImage left;
+    if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+        return;
+    const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
+                                          std::max(4.0, head.sizePx[1]), left.width, left.height);
+    const tlColorBounds &box = head.color;
+    double sumR = 0.0, sumG = 0.0;
+    int count = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *row = left.data + static_cast<std::size_t>(y) * left.stride;
+        for (int x = window.x; x < window.x + window.width; ++x) {
+            const unsigned char *bgr = row + 3 * x;
+            const int sum = bgr[0] + bgr[1] + bgr[2];
+            if (sum == 0)
+                continue;
+            const double nr = 255.0 * bgr[2] / sum, ng = 255.0 * bgr[1] / sum;
+            if (nr >= box.nrMin && nr <= box.nrMax && ng >= box.ngMin && ng <= box.ngMax) {
+                sumR += nr;
+                sumG += ng;
+                ++count;
+            }
+        }
+    }
+    if (count < 20)
+        return;
+    const tlColorBounds &seed = tlTrackerParams(tracker)->skin;
+    const double seedR = (seed.nrMin + seed.nrMax) / 2.0, seedG = (seed.ngMin + seed.ngMax) / 2.0;
+    const double shiftR = std::clamp(sumR / count - seedR, -p.handSkinMaxShift, p.handSkinMaxShift);
+    const double shiftG = std::clamp(sumG / count - seedG, -p.handSkinMaxShift, p.handSkinMaxShift);
+    const int dr = static_cast<int>(std::lround(shiftR)), dg = static_cast<int>(std::lround(shiftG));
+    state.handColour = tlColorBounds{seed.nrMin + dr, seed.nrMax + dr, seed.ngMin + dg, seed.ngMax + dg};
+    state.haveFaceColour = true;
+}
+
+} // namespace hlmodule

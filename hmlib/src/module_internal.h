@@ -1,0 +1,110 @@
+/// @file module_internal.h - hmLib module internals shared by its files: the state and the window/disparity helpers.
+#ifndef HMLIB_MODULE_INTERNAL_H
+#define HMLIB_MODULE_INTERNAL_H
+
+#include <hmlib/hlModule.h>
+
+#include <tracklib/tlCalib.h>
+#include <tracklib/tlCommon.h>
+#include <tracklib/tlStereo.h>
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+struct hlModule::State {
+    hlModuleParams params;
+    std::vector<unsigned char> colour, plane; // full-frame scratch masks, reused
+    int width = 0, height = 0;
+    // The module's own narrow-range matching (tlTrackerMatchWindow) writes here.
+    cv::Mat localDisp;
+    std::vector<float> handDepths; // refineHandDepth's per-frame scratch, reused
+    double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
+    // The hands' colour bounds centred on the face's chromaticity
+    // (hlModuleParams::handSkinFromFace), once a face has been measured.
+    bool haveFaceColour = false;
+    tlColorBounds handColour{};
+};
+
+namespace hlmodule {
+
+/// A full-frame mask image over `buffer` (resized to width x height).
+tlImage maskView(std::vector<unsigned char> &buffer, int width, int height);
+/// The window of widthPx x heightPx centred on (u, v), clipped to the image.
+tlWindow centredWindow(double u, double v, double widthPx, double heightPx, int width, int height);
+// The object's colour filtered into the module's colour mask inside `window`
+// (only that window is rectified). RETURN false when trackLib refused.
+bool skinInWindow(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
+                  const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour);
+/// Euclidean distance of two world points [cm].
+double distanceCm(const tlPoint &a, const tlPoint &b);
+/// The tracker's full disparity search range [px].
+void fullRange(const tlTracker *tracker, int &minDisp, int &maxDisp);
+// Disparity of the current pair inside `window` searched only over
+// [minDisp, maxDisp], with the tracker's matcher settings (block size from
+// `blockSize` when > 0). The tracker's cache cannot give this: a region it
+// already matched over the full range answers a narrower request with the
+// full-range values. RETURN a view of the module's map (valid until the next
+// call), or a map with data NULL on failure.
+tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow &window, int minDisp,
+                            int maxDisp, int blockSize = 0);
+// A part's centroid from its measured surface point: `aboveCm` up, and
+// `behindCm` away from the camera along the ray through the point (the
+// camera's centre is at world (0, h, 0)). Only the world members move;
+// trackLib's tracking works on the image members.
+void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindCm, tlPoint &point);
+
+// Head rules (module_head.cpp).
+// A torso below the head: in the chest (the upper half of the torso's
+// window: the lower half holds a desk or the lap when seated, and more of
+// the floor when the camera looks down), the share of the pixels with a
+// valid disparity that lie within locateTorsoDispPx of the head's. The
+// disparity is matched over the head's +- torsoSearchDispPx only: over the
+// full range a quarter of the striped shirt's matches are periodic
+// mismatches; narrowed, a background pixel either matches at its own (far)
+// depth or is rejected. A chest with too few valid pixels (under
+// torsoMinValidPct) is not a torso; one cut off by the image border cannot
+// be judged and passes.
+bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head, const tlRectified &geometry);
+// Head size and ratio: the extent of the skin pixels in the head's
+// disparity plane around the candidate, rows and columns counting only
+// where they hold at least a fifth of the fullest one (speckle and a thin
+// neck do not stretch it).
+bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
+                 const tlRectified &geometry);
+// The face's mean normalised chromaticity (nr, ng on the 0-255 scale of
+// tlColorBounds) over its blob's skin pixels gives the hands' bounds: the
+// seed's box, moved to be centred there, at most handSkinMaxShift from
+// the seed's centre. Under a gain drift the desk entered the fixed box
+// (typing hands 22-35 cm off); skin stays where the face is. Off by
+// default (hlModuleParams::handSkinFromFace says why).
+void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location);
+
+// Hand measurements (module_hand.cpp).
+// A hand's disparity from its own skin pixels. At 320x240 a resting hand is
+// 8-10 px, under the tracker's 15 px block, whose match is the shirt's
+// behind it (measured 19.1 px against the hand's 20.1: 10-13 cm too deep).
+// The hand's window is matched again with a handBlockPx block over the
+// blob's disparity -2..+6 px (the hand is in front of what the big block
+// saw), and the handNearPercentile of its skin pixels' disparities is the
+// hand's. Only the world members move (trackLib tracks on the image ones),
+// and only nearer: fewer than 6 skin pixels matched, or a percentile behind
+// the blob's disparity, keep the blob's.
+void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
+                     const tlRectified &geometry);
+// A bare forearm is skin at the hand's depth, joined to the hand: the blob
+// found may lie anywhere along it (bareForearms: hands 13-25 cm off). The
+// hand is the end of that skin farthest from the shoulder (estimated from
+// the head: shoulderOffsetXCm to the hand's side, shoulderBelowHeadCm
+// down). Among the skin pixels at the blob's depth (+- 6 px) connected to
+// the blob, when they reach over more than forearmMinExtentCm away from
+// the shoulder, the image point moves to the mean of those within
+// handEndBandCm of the farthest (98th percentile, so a stray match does
+// not decide), unless that end is too wide to be a hand. Only `measured`'s
+// image members change.
+void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
+                 const tlRectified &geometry, tlPoint &measured);
+
+} // namespace hlmodule
+
+#endif // HMLIB_MODULE_INTERNAL_H

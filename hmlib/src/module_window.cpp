@@ -1,0 +1,93 @@
+/// @file module_window.cpp - hmLib module helpers: windows, skin masks and narrow-range disparity in a window.
+#include "module_internal.h"
+
+#include <tracklib/tlFilter.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hlmodule {
+
+tlImage maskView(std::vector<unsigned char> &buffer, int width, int height)
+{
+    buffer.resize(static_cast<std::size_t>(width) * height);
+    return tlImage{width, height, width, 1, buffer.data()};
+}
+
+tlWindow centredWindow(double u, double v, double widthPx, double heightPx, int width, int height)
+{
+    int x0 = static_cast<int>(std::floor(u - widthPx / 2.0));
+    int y0 = static_cast<int>(std::floor(v - heightPx / 2.0));
+    int x1 = static_cast<int>(std::ceil(u + widthPx / 2.0));
+    int y1 = static_cast<int>(std::ceil(v + heightPx / 2.0));
+    x0 = std::max(x0, 0);
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, width);
+    y1 = std::min(y1, height);
+    return tlWindow{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+// The object's colour filtered into the module's colour mask inside `window`
+// (only that window is rectified). RETURN false when trackLib refused.
+bool skinInWindow(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
+                  const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour)
+{
+    tlImage left;
+    colour = maskView(state.colour, geometry.width, geometry.height);
+    return tlTrackerLeftWindow(tracker, &window, &left) == TL_SUCCESS &&
+           tlFilterColor(&left, &window, &bounds, &colour) == TL_SUCCESS;
+}
+
+double distanceCm(const tlPoint &a, const tlPoint &b)
+{
+    return std::sqrt((a.wx - b.wx) * (a.wx - b.wx) + (a.wy - b.wy) * (a.wy - b.wy) +
+                     (a.wz - b.wz) * (a.wz - b.wz));
+}
+
+void fullRange(const tlTracker *tracker, int &minDisp, int &maxDisp)
+{
+    const tlParams *params = tlTrackerParams(const_cast<tlTracker *>(tracker));
+    minDisp = params->stereo.minDisparity;
+    maxDisp = params->stereo.minDisparity + params->stereo.numDisparities - 1;
+}
+
+// Disparity of the current pair inside `window` searched only over
+// [minDisp, maxDisp], with the tracker's matcher settings (block size from
+// `blockSize` when > 0). The tracker's cache cannot give this: a region it
+// already matched over the full range answers a narrower request with the
+// full-range values. RETURN a view of the module's map (valid until the next
+// call), or a map with data NULL on failure.
+tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow &window, int minDisp,
+                            int maxDisp, int blockSize)
+{
+    tlDispImage none{0, 0, 0, nullptr};
+    tlRectified geometry;
+    if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
+        return none;
+    state.localDisp.create(geometry.height, geometry.width, CV_32F);
+    tlDispImage out{state.localDisp.cols, state.localDisp.rows, static_cast<int>(state.localDisp.step),
+                    reinterpret_cast<float *>(state.localDisp.data)};
+    tlStereoParams stereo = tlTrackerParams(tracker)->stereo;
+    if (blockSize > 0)
+        stereo.blockSize = blockSize;
+    minDisp = std::max(minDisp, stereo.minDisparity);
+    // Uncached and window-only: trackLib rectifies and greys just this window.
+    if (maxDisp < minDisp || tlTrackerMatchWindow(tracker, &window, minDisp, maxDisp, &stereo, &out) != 0)
+        return none;
+    return out;
+}
+
+void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindCm, tlPoint &point)
+{
+    Eigen::Vector3d ray(point.wx, point.wy - geometry.cameraHeightCm, point.wz);
+    if (ray.norm() <= 0.0)
+        return;
+    ray *= behindCm / ray.norm();
+    point.wx += ray.x();
+    point.wy += ray.y() + aboveCm;
+    point.wz += ray.z();
+}
+
+} // namespace hlmodule
