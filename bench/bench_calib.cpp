@@ -1,5 +1,6 @@
 // bench_calib.cpp - rectifying a stereo pair with trackLib's fixed-point maps beside OpenCV's float-map remap, single-threaded.
 #include "../tests/tracklib/distorted_rig.h"
+#include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
 
 #include <benchmark/benchmark.h>
@@ -34,11 +35,6 @@ const Pair &realPair()
     return pair;
 }
 
-tlImage viewOf(const cv::Mat &mat)
-{
-    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), 3, mat.data};
-}
-
 /* Ours: tlTrackerSetImages with the CV_16SC2 maps of tlTrackerSetCalib:
  * since rectification is lazy this is the copy of the pair and the cache
  * reset; then the full-frame views (tlTrackerLeftImage/RightImage, which
@@ -53,7 +49,7 @@ void BM_SetImages_TrackLib16SC2(benchmark::State &state)
         tlTrackerDestroy(tracker);
         return;
     }
-    const tlImage left = viewOf(realPair().left), right = viewOf(realPair().right);
+    const tlImage left = tlImageView(realPair().left), right = tlImageView(realPair().right);
     tlImage leftView, rightView;
     for (auto _ : state) {
         int status = tlTrackerSetImages(tracker, &left, &right, 0.0);
@@ -82,7 +78,7 @@ void BM_TrackingFrame_TrackLib(benchmark::State &state)
         tlTrackerDestroy(tracker);
         return;
     }
-    const tlImage left = viewOf(realPair().left), right = viewOf(realPair().right);
+    const tlImage left = tlImageView(realPair().left), right = tlImageView(realPair().right);
     const tlWindow windows[3] = {{260, 80, 120, 115}, {120, 220, 120, 115}, {420, 220, 120, 115}};
     cv::Mat mask(calib.imageHeight, calib.imageWidth, CV_8U);
     tlImage maskView{mask.cols, mask.rows, static_cast<int>(mask.step[0]), 1, mask.data};

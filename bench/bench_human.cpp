@@ -3,6 +3,7 @@
 #include <hmlib/hlModule.h>
 
 #include <scene/scene.h>
+#include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
 
 #include <benchmark/benchmark.h>
@@ -49,11 +50,6 @@ const Frames &scene()
     return gWidth == 640 ? large : small;
 }
 
-tlImage view(const cv::Mat &mat)
-{
-    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.channels(), mat.data};
-}
-
 using TrackerPtr = std::unique_ptr<tlTracker, decltype(&tlTrackerDestroy)>;
 
 TrackerPtr makeTracker()
@@ -69,7 +65,7 @@ TrackerPtr makeTracker()
 int setFrame(tlTracker *tracker, int index, double tMs)
 {
     const auto &frame = scene().frames[static_cast<std::size_t>(index) % scene().frames.size()];
-    const tlImage left = view(frame.left), right = view(frame.right);
+    const tlImage left = tlImageView(frame.left), right = tlImageView(frame.right);
     return tlTrackerSetImages(tracker, &left, &right, tMs);
 }
 

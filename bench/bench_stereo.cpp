@@ -1,4 +1,5 @@
 // bench_stereo.cpp - our block matcher beside cv::StereoBM, single-threaded: full frame, tracking window, Aloe.
+#include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
 
 #include <benchmark/benchmark.h>
@@ -51,18 +52,13 @@ const GrayPair &aloePair()
     return pair;
 }
 
-tlImage viewOf(const cv::Mat &mat)
-{
-    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), 1, const_cast<uchar *>(mat.data)};
-}
-
 void runOurs(benchmark::State &state, const GrayPair &pair, const tlWindow *window, int minDisp, int maxDisp)
 {
     cv::setNumThreads(1);
     tlStereoParams params;
     tlStereoParamsDefault(&params);
     cv::Mat disparity(pair.left.size(), CV_32F);
-    tlImage left = viewOf(pair.left), right = viewOf(pair.right);
+    tlImage left = tlImageView(pair.left), right = tlImageView(pair.right);
     tlDispImage out{disparity.cols, disparity.rows, static_cast<int>(disparity.step[0]), disparity.ptr<float>()};
     for (auto _ : state) {
         if (tlStereoCompute(&left, &right, window, minDisp, maxDisp, &params, &out) != TL_SUCCESS)

@@ -80,7 +80,7 @@ tlTracker *trackerWithFrame()
 int setFrame(tlTracker *tracker, double tMs)
 {
     cv::Mat left = frame().left, right = frame().right; // headers only
-    tlImage leftView = hot_test::imageView(left), rightView = hot_test::imageView(right);
+    tlImage leftView = tlImageView(left), rightView = tlImageView(right);
     return tlTrackerSetImages(tracker, &leftView, &rightView, tMs);
 }
 
@@ -88,7 +88,7 @@ void BM_FilterColor_FullFrame(benchmark::State &state)
 {
     cv::Mat bgr = frame().left.clone();
     cv::Mat mask(bgr.size(), CV_8U);
-    tlImage bgrView = hot_test::imageView(bgr), maskView = hot_test::imageView(mask);
+    tlImage bgrView = tlImageView(bgr), maskView = tlImageView(mask);
     const tlColorBounds skin{TL_SKIN_NR_MIN, TL_SKIN_NR_MAX, TL_SKIN_NG_MIN, TL_SKIN_NG_MAX};
     for (auto _ : state) {
         tlFilterColor(&bgrView, nullptr, &skin, &maskView);
@@ -101,7 +101,7 @@ void BM_FilterColor_Window100(benchmark::State &state)
 {
     cv::Mat bgr = frame().left.clone();
     cv::Mat mask(bgr.size(), CV_8U);
-    tlImage bgrView = hot_test::imageView(bgr), maskView = hot_test::imageView(mask);
+    tlImage bgrView = tlImageView(bgr), maskView = tlImageView(mask);
     const tlColorBounds skin{TL_SKIN_NR_MIN, TL_SKIN_NR_MAX, TL_SKIN_NG_MIN, TL_SKIN_NG_MAX};
     const tlWindow window{250, 210, 100, 100};
     for (auto _ : state) {

@@ -2,6 +2,7 @@
 #include "pipeline.h"
 
 #include <hmlib/hlConfig.h>
+#include <tracklib/tlOpenCV.h>
 
 #include <opencv2/core/persistence.hpp>
 
@@ -12,17 +13,6 @@
 
 namespace hot::demo {
 namespace {
-
-tlImage viewOf(const cv::Mat &mat)
-{
-    tlImage view;
-    view.width = mat.cols;
-    view.height = mat.rows;
-    view.stride = static_cast<int>(mat.step[0]);
-    view.channels = mat.channels();
-    view.data = mat.data;
-    return view;
-}
 
 bool readVector3(const cv::FileNode &node, Eigen::Vector3d &out)
 {
@@ -231,7 +221,7 @@ void Pipeline::recordActivity()
 bool Pipeline::process(long frame, double tMs, const cv::Mat &left, const cv::Mat &right,
                        FrameReport &report)
 {
-    const tlImage leftView = viewOf(left), rightView = viewOf(right);
+    const tlImage leftView = tlImageView(left), rightView = tlImageView(right);
     if (tlTrackerSetImages(tracker_, &leftView, &rightView, tMs) != 0) {
         error_ = tlTrackerError(tracker_);
         return false;

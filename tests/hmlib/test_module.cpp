@@ -3,6 +3,7 @@
 #include <hmlib/hlModule.h>
 
 #include <scene/scene.h>
+#include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
 
 #include <gtest/gtest.h>
@@ -20,11 +21,6 @@ double median(std::vector<double> values)
         return 1e9;
     std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
     return values[values.size() / 2];
-}
-
-tlImage view(cv::Mat &mat)
-{
-    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.channels(), mat.data};
 }
 
 // Errors of one run: 3D distance of each tracked part's measured location
@@ -54,7 +50,7 @@ RunErrors runScene(const hot::scene::SceneOptions &options)
     RunErrors errors;
     for (int i = 0; i < renderer.frameCount(); ++i) {
         hot::scene::Frame frame = renderer.render(i);
-        tlImage left = view(frame.left), right = view(frame.right);
+        tlImage left = tlImageView(frame.left), right = tlImageView(frame.right);
         EXPECT_EQ(tlTrackerSetImages(tracker.get(), &left, &right, frame.tMs), 0);
         EXPECT_EQ(human.update(frame.tMs), 0) << tlTrackerError(tracker.get());
         ++errors.frames;

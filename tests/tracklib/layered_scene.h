@@ -10,6 +10,7 @@
 #ifndef HOT_TESTS_TRACKLIB_LAYERED_SCENE_H
 #define HOT_TESTS_TRACKLIB_LAYERED_SCENE_H
 
+#include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
 
 #include <opencv2/core.hpp>
@@ -154,28 +155,6 @@ inline void renderPair(const LayeredScene &scene, cv::Mat &left, cv::Mat &right)
     detail::degrade(scene, right, 1);
 }
 
-// A trackLib view of a BGR or grey cv::Mat (no copy; the Mat owns the pixels).
-inline tlImage imageView(cv::Mat &mat)
-{
-    tlImage view;
-    view.width = mat.cols;
-    view.height = mat.rows;
-    view.stride = static_cast<int>(mat.step[0]);
-    view.channels = mat.channels();
-    view.data = mat.data;
-    return view;
-}
-
-inline tlDispImage dispView(cv::Mat &mat)
-{
-    tlDispImage view;
-    view.width = mat.cols;
-    view.height = mat.rows;
-    view.stride = static_cast<int>(mat.step[0]);
-    view.data = mat.ptr<float>();
-    return view;
-}
-
 // The rig every scene test uses unless it says otherwise.
 struct Rig {
     double focalPx = 300.0;
@@ -206,7 +185,7 @@ inline int setScene(tlTracker *tracker, const LayeredScene &scene, double tMs)
 {
     cv::Mat left, right;
     renderPair(scene, left, right);
-    tlImage leftView = imageView(left), rightView = imageView(right);
+    tlImage leftView = tlImageView(left), rightView = tlImageView(right);
     return tlTrackerSetImages(tracker, &leftView, &rightView, tMs);
 }
 

@@ -1,5 +1,6 @@
 // test_common.cpp - tlTrackerSetImages: the lazily rectified and grey-converted pair equals the full-frame conversion exactly, and frames never leak into each other.
 #include "distorted_rig.h"
+#include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
 
 #include <gtest/gtest.h>
@@ -45,11 +46,6 @@ cv::Mat texture(cv::Size size, uint64_t seed)
     return image;
 }
 
-tlImage viewOf(cv::Mat &mat)
-{
-    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.channels(), mat.data};
-}
-
 cv::Mat matOf(const tlImage &view)
 {
     return cv::Mat(view.height, view.width, CV_8UC(view.channels), view.data, static_cast<size_t>(view.stride));
@@ -71,7 +67,7 @@ int disparityMismatches(tlTracker *tracker, const tlWindow &window, int minDisp,
     cv::cvtColor(leftRect, leftGray, cv::COLOR_BGR2GRAY);
     cv::cvtColor(rightRect, rightGray, cv::COLOR_BGR2GRAY);
     cv::Mat expected(leftGray.size(), CV_32F, cv::Scalar(TL_DISP_INVALID));
-    tlImage l = viewOf(leftGray), r = viewOf(rightGray);
+    tlImage l = tlImageView(leftGray), r = tlImageView(rightGray);
     tlDispImage e{expected.cols, expected.rows, static_cast<int>(expected.step[0]), expected.ptr<float>()};
     EXPECT_EQ(tlStereoCompute(&l, &r, &window, minDisp, maxDisp, &tlTrackerParams(tracker)->stereo, &e),
               TL_SUCCESS);
@@ -99,7 +95,7 @@ TEST(TrackerImages, LazyRectificationEqualsFullFrameRemap)
     cv::Mat leftRect, rightRect;
     fullRemap(calib, left, right, leftRect, rightRect);
 
-    tlImage l = viewOf(left), r = viewOf(right);
+    tlImage l = tlImageView(left), r = tlImageView(right);
     ASSERT_EQ(tlTrackerSetImages(tracker.get(), &l, &r, 0.0), TL_SUCCESS);
     // The caller may reuse its buffers at once.
     left.setTo(cv::Scalar(7, 7, 7));
@@ -118,7 +114,7 @@ TEST(TrackerImages, LazyRectificationEqualsFullFrameRemap)
     tlObject *object = tlObjectCreate(tracker.get(), TL_STD);
     object->window = tlWindow{30, 20, 64, 48};
     cv::Mat mask(240, 320, CV_8U, cv::Scalar(0));
-    tlImage maskView = viewOf(mask);
+    tlImage maskView = tlImageView(mask);
     EXPECT_EQ(tlProcessImages(tracker.get(), object, &maskView), TL_SUCCESS);
     tlObjectDestroy(object);
     tlImage leftView, rightView;
@@ -132,7 +128,7 @@ TEST(TrackerImages, LazyRectificationEqualsFullFrameRemap)
     left2(cv::Rect(9, 0, 311, 240)).copyTo(right2(cv::Rect(0, 0, 311, 240)));
     cv::Mat leftRect2, rightRect2;
     fullRemap(calib, left2, right2, leftRect2, rightRect2);
-    l = viewOf(left2), r = viewOf(right2);
+    l = tlImageView(left2), r = tlImageView(right2);
     ASSERT_EQ(tlTrackerSetImages(tracker.get(), &l, &r, 66.7), TL_SUCCESS);
     EXPECT_EQ(disparityMismatches(tracker.get(), tlWindow{120, 80, 60, 60}, 4, 14, leftRect2, rightRect2), 0);
     tlDispImage disp;
@@ -155,7 +151,7 @@ TEST(TrackerImages, RectifiedPairIsCopiedAndCacheEmptied)
     cv::Mat left = texture(cv::Size(320, 240), 5), right = left.clone();
     left(cv::Rect(10, 0, 310, 240)).copyTo(right(cv::Rect(0, 0, 310, 240)));
     const cv::Mat leftCopy = left.clone(), rightCopy = right.clone();
-    tlImage l = viewOf(left), r = viewOf(right);
+    tlImage l = tlImageView(left), r = tlImageView(right);
     ASSERT_EQ(tlTrackerSetImages(tracker.get(), &l, &r, 0.0), TL_SUCCESS);
     EXPECT_EQ(disparityMismatches(tracker.get(), tlWindow{40, 40, 100, 100}, 5, 15, leftCopy, rightCopy), 0);
     EXPECT_EQ(disparityMismatches(tracker.get(), tlWindow{200, 120, 100, 100}, 0, 63, leftCopy, rightCopy), 0);

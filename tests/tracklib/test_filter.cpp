@@ -8,7 +8,6 @@
 #include <opencv2/imgproc.hpp>
 
 using hot_test::colourFromChromaticity;
-using hot_test::imageView;
 
 namespace {
 
@@ -36,7 +35,7 @@ unsigned char filterOne(const cv::Vec3b &pixel, const tlColorBounds &bounds)
 {
     cv::Mat bgr(1, 1, CV_8UC3, cv::Scalar(pixel[0], pixel[1], pixel[2]));
     cv::Mat mask(1, 1, CV_8U, cv::Scalar(99));
-    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+    tlImage bgrView = tlImageView(bgr), maskView = tlImageView(mask);
     EXPECT_EQ(tlFilterColor(&bgrView, nullptr, &bounds, &maskView), TL_SUCCESS);
     return mask.at<unsigned char>(0, 0);
 }
@@ -106,7 +105,7 @@ TEST(FilterColor, MatchesDefinitionOnRandomColours)
     const tlColorBounds boundsCases[] = {kSkin, {140, 160, 78, 92}, {-5, 300, 60, 255}};
     for (const tlColorBounds &bounds : boundsCases) {
         cv::Mat mask(bgr.size(), CV_8U, cv::Scalar(99));
-        tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+        tlImage bgrView = tlImageView(bgr), maskView = tlImageView(mask);
         ASSERT_EQ(tlFilterColor(&bgrView, nullptr, &bounds, &maskView), TL_SUCCESS);
         int mismatches = 0, passes = 0;
         for (int row = 0; row < bgr.rows; ++row)
@@ -143,13 +142,13 @@ TEST(ProcessImages, FiltersTheWindowAndComputesItsDisparity)
     object->status = TL_OK; // tracked: disparity only within 24 +- 2
     object->location.id = 24.0;
     cv::Mat nrg(240, 320, CV_8U, cv::Scalar(99)), binary(240, 320, CV_8U, cv::Scalar(99));
-    tlImage nrgView = imageView(nrg), binaryView = imageView(binary);
+    tlImage nrgView = tlImageView(nrg), binaryView = tlImageView(binary);
     ASSERT_EQ(tlProcessImagesMorph(tracker, object, &nrgView, &binaryView, 2, 4), TL_SUCCESS);
     // the reference: tlFilterColor + tlMorph on the tracker's own left image
     tlImage left;
     ASSERT_EQ(tlTrackerLeftImage(tracker, &left), TL_SUCCESS);
     cv::Mat expected(240, 320, CV_8U, cv::Scalar(99));
-    tlImage expectedView = imageView(expected);
+    tlImage expectedView = tlImageView(expected);
     tlFilterColor(&left, &object->window, &object->color, &expectedView);
     EXPECT_EQ(cv::countNonZero(nrg != expected), 0);
     tlMorph(&expectedView, &object->window, 2, 4);
@@ -175,7 +174,7 @@ TEST(FilterColor, WritesOnlyInsideTheWindowAndHonoursStride)
     bgr(cv::Rect(20, 10, 30, 30)).setTo(cv::Scalar(skin[0], skin[1], skin[2]));
     cv::Mat bigMask(100, 120, CV_8U, cv::Scalar(99));
     cv::Mat mask = bigMask(cv::Rect(3, 7, 80, 60));
-    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+    tlImage bgrView = tlImageView(bgr), maskView = tlImageView(mask);
     const tlWindow window{15, 5, 40, 40};
     ASSERT_EQ(tlFilterColor(&bgrView, &window, &kSkin, &maskView), TL_SUCCESS);
     for (int row = 0; row < mask.rows; ++row)
@@ -191,7 +190,7 @@ TEST(FilterColor, WritesOnlyInsideTheWindowAndHonoursStride)
 TEST(FilterColor, RejectsBadArguments)
 {
     cv::Mat bgr(10, 10, CV_8UC3), mask(10, 11, CV_8U);
-    tlImage bgrView = imageView(bgr), maskView = imageView(mask);
+    tlImage bgrView = tlImageView(bgr), maskView = tlImageView(mask);
     EXPECT_EQ(tlFilterColor(&bgrView, nullptr, &kSkin, &maskView), TL_EINVAL);
     EXPECT_EQ(tlFilterColor(&bgrView, nullptr, nullptr, &maskView), TL_EINVAL);
     EXPECT_EQ(tlFilterColor(&maskView, nullptr, &kSkin, &bgrView), TL_EINVAL);
@@ -211,7 +210,7 @@ TEST(Morph, RemovesSpeckleAndKeepsTheShapeCentred)
             continue; // keep speckle off the square so the truth stays exact
         mask.at<unsigned char>(row, col) = 255;
     }
-    tlImage view = imageView(mask);
+    tlImage view = tlImageView(mask);
     ASSERT_EQ(tlMorph(&view, nullptr, 2, 4), TL_SUCCESS);
     EXPECT_EQ(cv::countNonZero(mask), 23 * 23); // all 200 isolated specks gone
     const cv::Moments moments = cv::moments(mask, true);
@@ -225,7 +224,7 @@ TEST(Morph, TouchesOnlyTheWindow)
     mask(cv::Rect(0, 0, 80, 60)).setTo(255);
     mask.at<unsigned char>(30, 70) = 0; // a hole outside the window stays
     mask.at<unsigned char>(30, 20) = 0; // a one-pixel hole inside is closed
-    tlImage view = imageView(mask);
+    tlImage view = tlImageView(mask);
     const tlWindow window{5, 5, 40, 40};
     ASSERT_EQ(tlMorph(&view, &window, 0, 3), TL_SUCCESS);
     EXPECT_EQ(mask.at<unsigned char>(30, 70), 0);

@@ -7,8 +7,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-using hot_test::dispView;
-using hot_test::imageView;
 
 namespace {
 
@@ -25,8 +23,8 @@ Maps makeMaps(int width = 160, int height = 120)
     Maps maps;
     maps.mask = cv::Mat::zeros(height, width, CV_8U);
     maps.disp = cv::Mat(height, width, CV_32F, cv::Scalar(TL_DISP_INVALID));
-    maps.maskView = imageView(maps.mask);
-    maps.dispView = dispView(maps.disp);
+    maps.maskView = tlImageView(maps.mask);
+    maps.dispView = tlDispView(maps.disp);
     return maps;
 }
 
@@ -90,7 +88,7 @@ TEST(ExtractPlane, KeepsMaskPixelsInTheDisparityRange)
     paintBlob(maps, cv::Rect(60, 10, 30, 30), 20.0f);
     paintBlob(maps, cv::Rect(110, 10, 30, 30), 34.5f); // just outside [28, 34]
     cv::Mat plane(maps.mask.size(), CV_8U, cv::Scalar(77));
-    tlImage planeView = imageView(plane);
+    tlImage planeView = tlImageView(plane);
     EXPECT_EQ(tlExtractPlane(&maps.dispView, &maps.maskView, 28.0, 34.0, nullptr, &planeView), near);
     EXPECT_EQ(near, 675);
     EXPECT_EQ(cv::countNonZero(plane(cv::Rect(10, 10, 30, 30))), near);

@@ -1,4 +1,5 @@
 // test_stereo.cpp - block-matching disparity against exact synthetic truth, Middlebury Aloe beside cv::StereoBM, and the tracker's cache.
+#include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
 
 #include <gtest/gtest.h>
@@ -15,16 +16,6 @@
 
 namespace {
 
-tlImage viewOf(cv::Mat &mat)
-{
-    return tlImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.channels(), mat.data};
-}
-
-tlDispImage dispViewOf(cv::Mat &mat)
-{
-    return tlDispImage{mat.cols, mat.rows, static_cast<int>(mat.step[0]), mat.ptr<float>()};
-}
-
 tlStereoParams defaultParams()
 {
     tlStereoParams params;
@@ -37,8 +28,8 @@ cv::Mat ourDisparity(cv::Mat left, cv::Mat right, int minDisp, int maxDisp,
                      const tlStereoParams &params, const tlWindow *window = nullptr)
 {
     cv::Mat disparity(left.size(), CV_32F, cv::Scalar(TL_DISP_INVALID));
-    tlImage l = viewOf(left), r = viewOf(right);
-    tlDispImage d = dispViewOf(disparity);
+    tlImage l = tlImageView(left), r = tlImageView(right);
+    tlDispImage d = tlDispView(disparity);
     EXPECT_EQ(tlStereoCompute(&l, &r, window, minDisp, maxDisp, &params, &d), TL_SUCCESS);
     return disparity;
 }
@@ -186,8 +177,8 @@ TEST(Stereo, RejectsBadArguments)
     cv::Mat left(40, 60, CV_8U, cv::Scalar(0)), right(40, 60, CV_8U, cv::Scalar(0));
     cv::Mat narrow(40, 50, CV_8U, cv::Scalar(0)), colour(40, 60, CV_8UC3, cv::Scalar(0));
     cv::Mat disparity(40, 60, CV_32F);
-    tlImage l = viewOf(left), r = viewOf(right), n = viewOf(narrow), c = viewOf(colour);
-    tlDispImage d = dispViewOf(disparity);
+    tlImage l = tlImageView(left), r = tlImageView(right), n = tlImageView(narrow), c = tlImageView(colour);
+    tlDispImage d = tlDispView(disparity);
     tlStereoParams params = defaultParams();
     EXPECT_EQ(tlStereoCompute(nullptr, &r, nullptr, 0, 16, &params, &d), TL_EINVAL);
     EXPECT_EQ(tlStereoCompute(&l, &r, nullptr, 0, 16, nullptr, &d), TL_EINVAL);
@@ -358,8 +349,8 @@ TEST(Stereo, WindowMatchesFullFrameAndTouchesNothingElse)
     const float sentinel = 1234.5f;
     cv::Mat windowed(kSize, CV_32F, cv::Scalar(sentinel));
     const tlWindow window{125, 70, 100, 100};
-    tlImage l = viewOf(const_cast<cv::Mat &>(pair.left)), r = viewOf(const_cast<cv::Mat &>(pair.right));
-    tlDispImage d = dispViewOf(windowed);
+    tlImage l = tlImageView(const_cast<cv::Mat &>(pair.left)), r = tlImageView(const_cast<cv::Mat &>(pair.right));
+    tlDispImage d = tlDispView(windowed);
     ASSERT_EQ(tlStereoCompute(&l, &r, &window, 26 - 8, 26 + 8, &params, &d), TL_SUCCESS);
 
     const cv::Rect rect(window.x, window.y, window.width, window.height);
@@ -444,7 +435,7 @@ TEST(Stereo, TrackerDisparityIsComputedOncePerFrame)
     cv::Mat leftBgr, rightBgr;
     cv::cvtColor(pair.left, leftBgr, cv::COLOR_GRAY2BGR);
     cv::cvtColor(pair.right, rightBgr, cv::COLOR_GRAY2BGR);
-    tlImage l = viewOf(leftBgr), r = viewOf(rightBgr);
+    tlImage l = tlImageView(leftBgr), r = tlImageView(rightBgr);
     ASSERT_EQ(tlTrackerSetImages(tracker, &l, &r, 0.0), TL_SUCCESS) << tlTrackerError(tracker);
 
     ASSERT_EQ(tlTrackerDisparity(tracker, nullptr, 0, 63, &view), TL_SUCCESS);

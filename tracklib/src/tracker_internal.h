@@ -3,6 +3,7 @@
 #define TRACKLIB_TRACKER_INTERNAL_H
 
 #include <tracklib/trackLib.h>
+#include <tracklib/tlOpenCV.h>
 
 #include <opencv2/core.hpp>
 
@@ -93,39 +94,12 @@ int _tlFail(tlTracker *tracker, int code, const char *format, ...)
 void _tlWriteError(char *err, int errLen, const char *format, ...)
     __attribute__((format(printf, 3, 4)));
 
-/* A cv::Mat header over a caller's view (no copy); built with the view's
- * stride, so windows and ROIs stay correct. */
-inline cv::Mat _tlMat(const tlImage &image)
-{
-    return cv::Mat(image.height, image.width, CV_8UC(image.channels), image.data,
-                   static_cast<size_t>(image.stride));
-}
-inline cv::Mat _tlMat(const tlDispImage &image)
-{
-    return cv::Mat(image.height, image.width, CV_32F, image.data,
-                   static_cast<size_t>(image.stride));
-}
-
-/* A view of a cv::Mat (8-bit or float); the Mat keeps the ownership. */
-inline tlImage _tlView(cv::Mat &mat)
-{
-    tlImage view;
-    view.width = mat.cols;
-    view.height = mat.rows;
-    view.stride = static_cast<int>(mat.step[0]);
-    view.channels = mat.channels();
-    view.data = mat.data;
-    return view;
-}
-inline tlDispImage _tlDispView(cv::Mat &mat)
-{
-    tlDispImage view;
-    view.width = mat.cols;
-    view.height = mat.rows;
-    view.stride = static_cast<int>(mat.step[0]);
-    view.data = reinterpret_cast<float *>(mat.data);
-    return view;
-}
+/* Views between cv::Mat and trackLib images, no copy (tlOpenCV.h, the
+ * public C++ helpers; these are the spellings src/ uses). */
+inline cv::Mat _tlMat(const tlImage &image) { return tlMatView(image); }
+inline cv::Mat _tlMat(const tlDispImage &image) { return tlMatView(image); }
+inline tlImage _tlView(cv::Mat &mat) { return tlImageView(mat); }
+inline tlDispImage _tlDispView(cv::Mat &mat) { return tlDispView(mat); }
 
 /* True when the view is non-NULL, has data, a positive size and a stride
  * that holds a row. */
