@@ -3,13 +3,44 @@
 
 #include <tracklib/tlUtility.h>
 
-#include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 namespace hlmodule {
+
+namespace {
+
+// The bounding box of the set pixels of `mask` inside `window` (empty when
+// none): the matching around a hand only ever reads disparities at skin
+// pixels, and a pixel's disparity does not depend on the window it is
+// matched in, so the rest of the window need not be matched.
+tlWindow skinBox(const tlImage &mask, const tlWindow &window)
+{
+    const cv::Mat roi(window.height, window.width, CV_8U,
+                      mask.data + static_cast<std::size_t>(window.y) * mask.stride + window.x,
+                      static_cast<std::size_t>(mask.stride));
+    const cv::Rect box = cv::boundingRect(roi);
+    return tlWindow{window.x + box.x, window.y + box.y, box.width, box.height};
+}
+
+// The pixels 8-connected to `seed` through non-zero pixels of `image`
+// (OpenCV's scanline fill: it costs what the component holds, where
+// labelling every component costs the whole image), marked 1 in `marks`
+// (resized to image + 1 px all round). RETURN their bounding box.
+cv::Rect fillFrom(const cv::Mat &image, cv::Point seed, cv::Mat &marks)
+{
+    marks.create(image.rows + 2, image.cols + 2, CV_8U);
+    marks.setTo(0);
+    cv::Rect box;
+    cv::Mat unchanged = image; // FLOODFILL_MASK_ONLY: only `marks` is written
+    cv::floodFill(unchanged, marks, seed, cv::Scalar(255), &box, cv::Scalar(254), cv::Scalar(0),
+                  8 | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE | (1 << 8));
+    return box;
+}
+
+} // namespace
 
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
                      const tlRectified &geometry)
@@ -25,17 +56,20 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     tlImage colour;
     if (!skinInWindow(tracker, state, window, object.color, geometry, colour))
         return;
-    const tlDispImage disp = narrowDisparity(tracker, state, window, static_cast<int>(std::floor(location.id - 2.0)),
+    const tlWindow box = skinBox(colour, window);
+    if (box.width == 0)
+        return;
+    const tlDispImage disp = narrowDisparity(tracker, state, box, static_cast<int>(std::floor(location.id - 2.0)),
                                              static_cast<int>(std::ceil(location.id + 6.0)), p.handBlockPx);
     if (!disp.data)
         return;
     std::vector<float> &values = state.handDepths;
     values.clear();
-    for (int y = window.y; y < window.y + window.height; ++y) {
+    for (int y = box.y; y < box.y + box.height; ++y) {
         const float *row = reinterpret_cast<const float *>(
             reinterpret_cast<const unsigned char *>(disp.data) + static_cast<std::size_t>(y) * disp.stride);
         const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
-        for (int x = window.x; x < window.x + window.width; ++x)
+        for (int x = box.x; x < box.x + box.width; ++x)
             if (skin[x] && row[x] != TL_DISP_INVALID)
                 values.push_back(row[x]);
     }
@@ -62,88 +96,163 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     if (p.forearmMinExtentCm <= 0.0 || measured.id <= 0.0)
         return;
     const double side = object.type == TL_HL_R_HAND ? -1.0 : 1.0;
-    const Eigen::Vector3d shoulder(head.wx + side * p.shoulderOffsetXCm, head.wy - p.shoulderBelowHeadCm, head.wz);
+    const double shoulderX = head.wx + side * p.shoulderOffsetXCm, shoulderY = head.wy - p.shoulderBelowHeadCm,
+                 shoulderZ = head.wz;
     const double sidePx = tlScaleWorld2Image(&geometry, 2.0 * p.forearmMinExtentCm + 10.0, measured.id);
     const tlWindow window = centredWindow(measured.ix, measured.iy, sidePx, sidePx, geometry.width, geometry.height);
     if (window.width < 4 || window.height < 4)
         return;
     tlImage colour;
+    if (!skinInWindow(tracker, state, window, object.color, geometry, colour))
+        return;
+    // Only skin pixels count, so the disparity is matched over the bounding
+    // box of the skin joined in the image to the blob's centre pixel (often
+    // the hand and its arm alone, not the furniture beside it): the skin
+    // joined to the blob at its depth is part of that. When the centre
+    // pixel itself is not at the blob's depth, the component nearest it may
+    // lie anywhere in the window: all of the window's skin is matched.
+    const int centreX = static_cast<int>(std::lround(measured.ix)), centreY = static_cast<int>(std::lround(measured.iy));
+    const bool centreInWindow = centreX >= window.x && centreX < window.x + window.width && centreY >= window.y &&
+                                centreY < window.y + window.height;
     tlDispImage disp;
     const int nearDisp = static_cast<int>(std::ceil(measured.id + 6.0));
     const int farDisp = std::max(0, static_cast<int>(std::floor(measured.id - 6.0)));
-    if (!skinInWindow(tracker, state, window, object.color, geometry, colour) ||
-        tlTrackerDisparity(tracker, &window, farDisp, nearDisp, &disp) != TL_SUCCESS)
-        return;
-    cv::Mat mask(window.height, window.width, CV_8U, cv::Scalar(0));
-    cv::Mat dispRoi(window.height, window.width, CV_32F);
-    for (int y = 0; y < window.height; ++y) {
-        const float *row = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
-                                                           static_cast<std::size_t>(window.y + y) * disp.stride) + window.x;
-        const unsigned char *skin = colour.data + static_cast<std::size_t>(window.y + y) * colour.stride + window.x;
-        for (int x = 0; x < window.width; ++x) {
-            dispRoi.at<float>(y, x) = row[x];
-            if (skin[x] && row[x] != TL_DISP_INVALID && std::abs(row[x] - measured.id) <= 6.0)
-                mask.at<unsigned char>(y, x) = 255;
+    auto skinAt = [&](int x, int y) { return colour.data[static_cast<std::size_t>(y) * colour.stride + x] != 0; };
+    auto dispAt = [&](int x, int y) {
+        return reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                               static_cast<std::size_t>(y) * disp.stride)[x];
+    };
+    auto atDepth = [&](int x, int y) {
+        if (!skinAt(x, y))
+            return false;
+        const float d = dispAt(x, y);
+        return d != TL_DISP_INVALID && std::abs(d - measured.id) <= 6.0;
+    };
+    // The arm's pixels: where marks(y - markY + 1, x - markX + 1) is set
+    // (fillFrom's frame) or labels(y - markY, x - markX) == label.
+    cv::Mat &marks = state.handEndMarks;
+    cv::Mat labels;
+    int label = 0, markX = 0, markY = 0;
+    tlWindow box{};
+    bool filled = false;
+    if (centreInWindow && skinAt(centreX, centreY)) {
+        const cv::Mat skin(window.height, window.width, CV_8U,
+                           colour.data + static_cast<std::size_t>(window.y) * colour.stride + window.x,
+                           static_cast<std::size_t>(colour.stride));
+        const cv::Rect joined = fillFrom(skin, cv::Point(centreX - window.x, centreY - window.y), marks);
+        box = tlWindow{window.x + joined.x, window.y + joined.y, joined.width, joined.height};
+        if (tlTrackerDisparity(tracker, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
+            return;
+        // Everything reachable from the centre through skin at its depth is
+        // in the skin joined to it, so inside `box`.
+        if (atDepth(centreX, centreY)) {
+            cv::Mat &mask = state.handEndMask;
+            mask.create(box.height, box.width, CV_8U);
+            for (int y = 0; y < box.height; ++y) {
+                unsigned char *out = mask.ptr<unsigned char>(y);
+                for (int x = 0; x < box.width; ++x)
+                    out[x] = atDepth(box.x + x, box.y + y) ? 255 : 0;
+            }
+            fillFrom(mask, cv::Point(centreX - box.x, centreY - box.y), marks);
+            markX = box.x;
+            markY = box.y;
+            filled = true;
         }
     }
-    cv::Mat labels;
-    if (cv::connectedComponents(mask, labels, 8, CV_32S) < 2)
-        return;
-    // The component under the blob's centre, or the one nearest it.
-    const int cx = static_cast<int>(std::lround(measured.ix)) - window.x, cy = static_cast<int>(std::lround(measured.iy)) - window.y;
-    int label = 0;
-    double nearest = 1e9;
-    for (int y = 0; y < labels.rows; ++y)
-        for (int x = 0; x < labels.cols; ++x)
-            if (const int l = labels.at<int>(y, x); l > 0) {
-                const double d2 = double(x - cx) * (x - cx) + double(y - cy) * (y - cy);
-                if (d2 < nearest) {
-                    nearest = d2;
-                    label = l;
+    if (!filled) {
+        box = skinBox(colour, window);
+        if (box.width == 0 || tlTrackerDisparity(tracker, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
+            return;
+        cv::Mat mask(box.height, box.width, CV_8U, cv::Scalar(0));
+        for (int y = 0; y < box.height; ++y) {
+            unsigned char *out = mask.ptr<unsigned char>(y);
+            for (int x = 0; x < box.width; ++x)
+                if (atDepth(box.x + x, box.y + y))
+                    out[x] = 255;
+        }
+        if (cv::connectedComponents(mask, labels, 8, CV_32S) < 2)
+            return;
+        // The component nearest the blob's centre (the first in row order
+        // among equally near ones).
+        const int cx = centreX - box.x, cy = centreY - box.y;
+        double nearest = 1e9;
+        for (int y = 0; y < labels.rows; ++y) {
+            const int *row = labels.ptr<int>(y);
+            for (int x = 0; x < labels.cols; ++x)
+                if (const int l = row[x]; l > 0) {
+                    const double d2 = double(x - cx) * (x - cx) + double(y - cy) * (y - cy);
+                    if (d2 < nearest) {
+                        nearest = d2;
+                        label = l;
+                    }
                 }
-            }
-    struct Pixel {
-        double u, v, distanceCm;
-    };
-    std::vector<Pixel> pixels;
-    for (int y = 0; y < labels.rows; ++y)
-        for (int x = 0; x < labels.cols; ++x)
-            if (labels.at<int>(y, x) == label) {
-                tlPoint point{};
-                point.ix = window.x + x;
-                point.iy = window.y + y;
-                point.id = dispRoi.at<float>(y, x);
-                if (tlImage2WorldGeom(&geometry, &point, &point) != TL_SUCCESS)
-                    continue;
-                pixels.push_back({point.ix, point.iy, (Eigen::Vector3d(point.wx, point.wy, point.wz) - shoulder).norm()});
-            }
-    if (pixels.size() < 6)
+        }
+        markX = box.x;
+        markY = box.y;
+    }
+    // Each pixel's distance from the shoulder, as tlImage2WorldGeom places
+    // it (the same arithmetic, with the tilt's cosine and sine once, not
+    // once a pixel).
+    constexpr double kPi = 3.14159265358979323846;
+    const double tilt = geometry.cameraTiltDeg * kPi / 180.0;
+    const double c = std::cos(tilt), s = std::sin(tilt);
+    std::vector<double> &distances = state.handEndDistances;
+    std::vector<float> &us = state.handEndU, &vs = state.handEndV;
+    distances.clear();
+    us.clear();
+    vs.clear();
+    for (int y = box.y; y < box.y + box.height; ++y) {
+        const unsigned char *marked = filled ? marks.ptr<unsigned char>(y - markY + 1) + 1 - markX : nullptr;
+        const int *labelled = filled ? nullptr : labels.ptr<int>(y - markY) - markX;
+        for (int x = box.x; x < box.x + box.width; ++x) {
+            if (filled ? !marked[x] : labelled[x] != label)
+                continue;
+            const float d = dispAt(x, y);
+            if (!(d > 0.0f))
+                continue;
+            const double u = x, v = y;
+            const double z = geometry.focalPx * geometry.baselineCm / d;
+            const double camX = (u - geometry.cx) * z / geometry.focalPx;
+            const double camY = (v - geometry.cy) * z / geometry.focalPx;
+            const double dx = camX - shoulderX;
+            const double dy = geometry.cameraHeightCm - (camY * c + z * s) - shoulderY;
+            const double dz = z * c - camY * s - shoulderZ;
+            distances.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
+            us.push_back(static_cast<float>(u));
+            vs.push_back(static_cast<float>(v));
+        }
+    }
+    const std::size_t count = distances.size();
+    if (count < 6)
         return;
-    std::vector<double> distances;
-    for (const Pixel &pixel : pixels)
-        distances.push_back(pixel.distanceCm);
-    std::sort(distances.begin(), distances.end());
-    const double farthest = distances[static_cast<std::size_t>(0.98 * (distances.size() - 1))];
-    const double nearest2 = distances[static_cast<std::size_t>(0.02 * (distances.size() - 1))];
+    // The 98th and 2nd percentiles (so a stray match does not decide),
+    // selected rather than sorted.
+    state.handEndOrder.assign(distances.begin(), distances.end());
+    std::vector<double> &order = state.handEndOrder;
+    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1)), low = static_cast<std::size_t>(0.02 * (count - 1));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
+    const double farthest = order[high];
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
+    const double nearest2 = low < high ? order[low] : farthest;
     if (farthest - nearest2 < p.forearmMinExtentCm)
         return;
 
     double sumU = 0.0, sumV = 0.0;
-    int count = 0;
-    for (const Pixel &pixel : pixels)
-        if (pixel.distanceCm >= farthest - p.handEndBandCm && pixel.distanceCm <= farthest + 2.0) {
-            sumU += pixel.u;
-            sumV += pixel.v;
-            ++count;
+    int inBand = 0;
+    for (std::size_t i = 0; i < count; ++i)
+        if (distances[i] >= farthest - p.handEndBandCm && distances[i] <= farthest + 2.0) {
+            sumU += us[i];
+            sumV += vs[i];
+            ++inBand;
         }
     // A hand is narrow: an end wider on average than handEndMaxWidthCm is
     // skin-coloured furniture joined to the arm at its depth, whose far
     // edge is no hand (typing in the hard room: 2 -> 19 cm without this).
     const double pixelCm = tlScaleImage2World(&geometry, 1.0, measured.id);
-    if (count == 0 || count * pixelCm * pixelCm > p.handEndMaxWidthCm * p.handEndBandCm)
+    if (inBand == 0 || inBand * pixelCm * pixelCm > p.handEndMaxWidthCm * p.handEndBandCm)
         return;
-    measured.ix = sumU / count;
-    measured.iy = sumV / count;
+    measured.ix = sumU / inBand;
+    measured.iy = sumV / inBand;
 }
 
 } // namespace hlmodule

@@ -19,6 +19,11 @@ struct hlModule::State {
     // The module's own narrow-range matching (tlTrackerMatchWindow) writes here.
     cv::Mat localDisp;
     std::vector<float> handDepths; // refineHandDepth's per-frame scratch, reused
+    // findHandEnd's per-frame scratch, reused: the arm's pixels (image point,
+    // distance from the shoulder [cm]) and the distances to select from.
+    std::vector<float> handEndU, handEndV;
+    std::vector<double> handEndDistances, handEndOrder;
+    cv::Mat handEndMarks, handEndMask; // its flood fill's marks and the skin at the hand's depth
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.

@@ -36,19 +36,44 @@ constexpr int kMaxDisparities = 1024;
 /* A lane that may not win: above any real block cost. */
 constexpr int16_t kCostExcluded = 0x7FFF;
 
-/* x-Sobel of `gray` over `roi`, clipped to [-cap, cap] and shifted by cap
- * (so 0..2cap in a uint8). The ROI reads real neighbours outside itself
- * (OpenCV filters look into the parent image), so a window gives exactly
- * the full-frame values. */
+/* x-Sobel of `gray` over `roi` (3x3: [-1 0 1] across, [1 2 1] down),
+ * clipped to [-cap, cap] and shifted by cap (so 0..2cap in a uint8),
+ * written to `out` (roi.height rows of roi.width bytes, `outStride` apart).
+ * Neighbours outside the ROI are the image's own pixels, and beyond the
+ * image's edges reflected without repeating the edge (BORDER_REFLECT_101),
+ * so a window gives exactly the full-frame values. Integer arithmetic,
+ * identical to cv::Sobel(CV_16S) then clipping; written out because the
+ * four OpenCV calls and their temporaries cost more than the filter itself
+ * on a tracking window. */
+void prefilter(const cv::Mat &gray, const cv::Rect &roi, uint8_t *out, size_t outStride)
+{
+    const int cols = gray.cols, rows = gray.rows;
+    auto reflect = [](int i, int n) { return n == 1 ? 0 : i < 0 ? -i : i >= n ? 2 * n - 2 - i : i; };
+    for (int y = roi.y; y < roi.y + roi.height; ++y) {
+        const uint8_t *above = gray.ptr<uint8_t>(reflect(y - 1, rows));
+        const uint8_t *row = gray.ptr<uint8_t>(y);
+        const uint8_t *below = gray.ptr<uint8_t>(reflect(y + 1, rows));
+        uint8_t *dst = out + static_cast<size_t>(y - roi.y) * outStride - roi.x;
+        auto filtered = [&](int left, int right) {
+            int v = (above[right] - above[left]) + 2 * (row[right] - row[left]) + (below[right] - below[left]);
+            v = std::min(std::max(v, -kPrefilterCap), kPrefilterCap);
+            return static_cast<uint8_t>(v + kPrefilterCap);
+        };
+        const int x0 = roi.x, x1 = roi.x + roi.width;
+        const int inner0 = std::max(x0, 1), inner1 = std::min(x1, cols - 1);
+        for (int x = x0; x < std::min(inner0, x1); ++x)
+            dst[x] = filtered(reflect(x - 1, cols), reflect(x + 1, cols));
+        for (int x = inner0; x < inner1; ++x) /* the vectorised interior */
+            dst[x] = filtered(x - 1, x + 1);
+        for (int x = std::max(inner1, x0); x < x1; ++x)
+            dst[x] = filtered(reflect(x - 1, cols), reflect(x + 1, cols));
+    }
+}
+
 cv::Mat prefilter(const cv::Mat &gray, const cv::Rect &roi)
 {
-    cv::Mat sobel;
-    cv::Sobel(gray(roi), sobel, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REFLECT_101);
-    /* clip to [-cap, cap], then shift by cap into uint8 (OpenCV's vectorised ops) */
-    cv::min(sobel, kPrefilterCap, sobel);
-    cv::max(sobel, -kPrefilterCap, sobel);
-    cv::Mat clipped;
-    sobel.convertTo(clipped, CV_8U, 1.0, kPrefilterCap);
+    cv::Mat clipped(roi.height, roi.width, CV_8U);
+    prefilter(gray, roi, clipped.data, clipped.step);
     return clipped;
 }
 
@@ -495,23 +520,31 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
     const int xa = g.xa, columns = g.columns, ya = g.ya, yb = g.yb;
     const int rightX0 = g.rightX0, rightX1 = g.rightX1;
 
-    const cv::Mat leftFiltered = prefilter(left, cv::Rect(xa, ya, columns, yb - ya));
 #if defined(TL_HAVE_NARROW_MATCHER)
     if (numDisp <= kNarrowMaxDisparities) {
         /* Right rows from x' = xa - maxDisp (zero left of the image), padded
-         * on the right so that 16-wide reads stay inside. */
+         * on the right so that 16-wide reads stay inside; both prefiltered
+         * straight into their padded rows. */
         const int rightBase = xa - maxDisp;
         const int firstReal = std::max(rightBase, 0);
         const int paddedWidth = columns + numDisp - 1 + 2 * kNarrowWidth;
-        cv::Mat rightPadded(yb - ya, paddedWidth, CV_8U, cv::Scalar(0));
-        const cv::Mat rightFiltered = prefilter(right, cv::Rect(firstReal, ya, rightX1 - firstReal, yb - ya));
-        rightFiltered.copyTo(rightPadded(cv::Rect(firstReal - rightBase, 0, rightFiltered.cols, rightFiltered.rows)));
-        cv::Mat leftPadded(yb - ya, columns + 2 * kNarrowWidth, CV_8U, cv::Scalar(kPrefilterCap));
-        leftFiltered.copyTo(leftPadded(cv::Rect(0, 0, columns, yb - ya)));
+        cv::Mat rightPadded(yb - ya, paddedWidth, CV_8U);
+        for (int row = 0; row < rightPadded.rows; ++row) {
+            uint8_t *r = rightPadded.ptr<uint8_t>(row);
+            std::fill(r, r + (firstReal - rightBase), uint8_t{0});
+            std::fill(r + (firstReal - rightBase) + (rightX1 - firstReal), r + paddedWidth, uint8_t{0});
+        }
+        prefilter(right, cv::Rect(firstReal, ya, rightX1 - firstReal, yb - ya),
+                  rightPadded.data + (firstReal - rightBase), rightPadded.step);
+        cv::Mat leftPadded(yb - ya, columns + 2 * kNarrowWidth, CV_8U);
+        for (int row = 0; row < leftPadded.rows; ++row)
+            std::fill_n(leftPadded.ptr<uint8_t>(row) + columns, 2 * kNarrowWidth, static_cast<uint8_t>(kPrefilterCap));
+        prefilter(left, cv::Rect(xa, ya, columns, yb - ya), leftPadded.data, leftPadded.step);
         computeNarrow(leftPadded, rightPadded, g, minDisp, params, out);
         return;
     }
 #endif
+    const cv::Mat leftFiltered = prefilter(left, cv::Rect(xa, ya, columns, yb - ya));
     const cv::Mat rightFiltered = prefilter(right, cv::Rect(rightX0, ya, rightX1 - rightX0, yb - ya));
     /* Reversed right rows: reversed[j] = R(rightX1 - 1 - j), so lane k of
      * column x' (d = minDisp + k) is at j = (xb - 1 - x') + k, contiguous in k. */
