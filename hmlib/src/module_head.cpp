@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hlmodule {
 
@@ -131,6 +132,115 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
     const int dr = static_cast<int>(std::lround(shiftR)), dg = static_cast<int>(std::lround(shiftG));
     state.handColour = tlColorBounds{seed.nrMin + dr, seed.nrMax + dr, seed.ngMin + dg, seed.ngMax + dg};
     state.haveFaceColour = true;
+}
+
+namespace {
+
+// Catmull-Rom interpolation of `row` (n samples) at x; false outside [1, n - 3].
+bool sampleRow(const std::vector<float> &row, double x, double &value)
+{
+    const int i = static_cast<int>(std::floor(x));
+    if (i < 1 || i + 2 >= static_cast<int>(row.size()))
+        return false;
+    const double t = x - i;
+    const double p0 = row[i - 1], p1 = row[i], p2 = row[i + 1], p3 = row[i + 2];
+    value = p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
+    return true;
+}
+
+} // namespace
+
+bool refineHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                     tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    if (p.headRefineRangePx <= 0.0 || location.id <= 0.0)
+        return false;
+    const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
+                                          std::max(4.0, head.sizePx[1]), geometry.width, geometry.height);
+    tlImage colour, right;
+    if (window.width < 4 || window.height < 4 ||
+        !skinInWindow(tracker, state, window, head.color, geometry, colour) ||
+        tlTrackerRightImage(tracker, &right) != TL_SUCCESS)
+        return false;
+    tlImage left;
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    tlDispImage disp;
+    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS ||
+        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+        return false;
+    const auto grey = [](const unsigned char *bgr) { return 0.114f * bgr[0] + 0.587f * bgr[1] + 0.299f * bgr[2]; };
+    // The face's pixels: skin, and matched within headRefinePlanePx of the
+    // median (a pixel of the wall or hair that passes the skin filter, as
+    // JPEG's chroma blur lets the face's edge do, pulls the shift towards
+    // its own depth: the head 3.3 cm off). Their left grey values, and the
+    // right image's rows, whole (the shifted face may reach any column).
+    struct Sample {
+        int row, x;
+        float value;
+    };
+    std::vector<Sample> samples;
+    std::vector<std::vector<float>> rightRows(static_cast<std::size_t>(window.height));
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *mask = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        const unsigned char *l = left.data + static_cast<std::size_t>(y) * left.stride;
+        const float *d = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                                         static_cast<std::size_t>(y) * disp.stride);
+        for (int x = window.x; x < window.x + window.width; ++x)
+            if (mask[x] && d[x] != TL_DISP_INVALID && std::abs(d[x] - location.id) <= p.headRefinePlanePx)
+                samples.push_back({y - window.y, x, grey(l + 3 * x)});
+        std::vector<float> &row = rightRows[static_cast<std::size_t>(y - window.y)];
+        row.resize(static_cast<std::size_t>(right.width));
+        const unsigned char *r = right.data + static_cast<std::size_t>(y) * right.stride;
+        for (int x = 0; x < right.width; ++x)
+            row[static_cast<std::size_t>(x)] = grey(r + 3 * x);
+    }
+    if (static_cast<int>(samples.size()) < p.headRefineMinPx)
+        return false;
+    // Zero-mean normalised correlation of the face with the right image
+    // shifted by s (sub-pixel, interpolated), maximised: one cost over
+    // hundreds of pixels, whose optimum does not lock to whole pixels as the
+    // block matcher's per-pixel parabola does. The cost is its negative.
+    const auto cost = [&](double s, double &value) {
+        double sumL = 0.0, sumR = 0.0, sumLL = 0.0, sumRR = 0.0, sumLR = 0.0;
+        int n = 0;
+        for (const Sample &sample : samples) {
+            double r;
+            if (!sampleRow(rightRows[static_cast<std::size_t>(sample.row)], sample.x - s, r))
+                return false;
+            sumL += sample.value;
+            sumR += r;
+            sumLL += double(sample.value) * sample.value;
+            sumRR += r * r;
+            sumLR += sample.value * r;
+            ++n;
+        }
+        const double varL = sumLL - sumL * sumL / n, varR = sumRR - sumR * sumR / n;
+        value = varL > 0.0 && varR > 0.0 ? -(sumLR - sumL * sumR / n) / std::sqrt(varL * varR) : 0.0;
+        return true;
+    };
+    const double step = 0.05; // [px], then a parabola through the best three
+    const int steps = static_cast<int>(std::lround(p.headRefineRangePx / step));
+    std::vector<double> costs(static_cast<std::size_t>(2 * steps + 1));
+    for (int k = -steps; k <= steps; ++k)
+        if (!cost(location.id + k * step, costs[static_cast<std::size_t>(k + steps)]))
+            return false;
+    const auto best = std::min_element(costs.begin(), costs.end());
+    const int k = static_cast<int>(best - costs.begin());
+    if (k == 0 || k == 2 * steps) // the minimum lies beyond the range: keep the matcher's
+        return false;
+    const double a = costs[static_cast<std::size_t>(k - 1)], b = costs[static_cast<std::size_t>(k)],
+                 c = costs[static_cast<std::size_t>(k + 1)];
+    const double offset = a + c - 2.0 * b > 0.0 ? 0.5 * (a - c) / (a + c - 2.0 * b) : 0.0;
+    tlPoint refined = location;
+    refined.id = location.id + (k - steps + offset) * step;
+    if (tlImage2WorldGeom(&geometry, &refined, &refined) != TL_SUCCESS)
+        return false;
+    location.wx = refined.wx;
+    location.wy = refined.wy;
+    location.wz = refined.wz;
+    return true;
 }
 
 } // namespace hlmodule

@@ -33,7 +33,7 @@ struct RunErrors {
     Eigen::Vector3d headBias = Eigen::Vector3d::Zero(), handBias = Eigen::Vector3d::Zero();
 };
 
-RunErrors runScene(const hot::scene::SceneOptions &options)
+RunErrors runScene(const hot::scene::SceneOptions &options, const hlModuleParams &params = {})
 {
     hot::scene::SceneRenderer renderer(options);
     const auto &rig = renderer.calibration();
@@ -42,7 +42,7 @@ RunErrors runScene(const hot::scene::SceneOptions &options)
                          rig.cameraHeightCm, rig.cameraTiltDeg);
     std::unique_ptr<tlTracker, decltype(&tlTrackerDestroy)> tracker(tlTrackerCreate(nullptr), tlTrackerDestroy);
     EXPECT_EQ(tlTrackerSetCalib(tracker.get(), &calib), 0);
-    hlModule module(tracker.get());
+    hlModule module(tracker.get(), params);
     EXPECT_EQ(module.status(), 0);
     hlTrackLibBackend backend(tracker.get(), &module.params());
     hlHuman human(backend);
@@ -125,6 +125,30 @@ TEST(hlModule, StillPerson)
     EXPECT_LT(median(e.rightHand), 4.0);
     EXPECT_LT(median(e.leftHand), 4.0);
     EXPECT_EQ(e.wrongLabels, 0);
+}
+
+// The same person seen by a rig pitched 5 degrees down: the face appears
+// higher in the image at 18.5 px of disparity, where the block matcher's
+// sub-pixel parabola crowds its pixels below 19 and the median read 18.9
+// (the head 2.4 cm too near). The face's disparity re-measured as one shift
+// of all its pixels (hlModuleParams::headRefineRangePx) follows the
+// geometry: the head within the end-to-end promise's 2 cm median (measured
+// 0.55 cm; 2.4 with the median) and less than 1 cm off along Z on average
+// (measured 0.5 cm; 2.3 cm nearer with the median). Off by default
+// (hlModuleParams says why): turned on here.
+TEST(hlModule, StillPersonTiltedRig)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "still";
+    options.seconds = 3;
+    options.tiltDeg = 5.0;
+    hlModuleParams params;
+    params.headRefineRangePx = 0.5;
+    const RunErrors e = runScene(options, params);
+    report("still, tilt 5 deg", e);
+    EXPECT_EQ(e.headOk, e.frames);
+    EXPECT_LT(median(e.head), 2.0);
+    EXPECT_LT(std::abs(e.headBias.z() / std::max(1, e.headOk)), 1.0);
 }
 
 // The figure 4.13 strokes of the scene (right hand raised in front of the
