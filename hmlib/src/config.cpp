@@ -72,6 +72,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headCentreAboveFaceCm", &m.headCentreAboveFaceCm},
           {"headCentreBehindFaceCm", &m.headCentreBehindFaceCm},
           {"handCentreBehindSurfaceCm", &m.handCentreBehindSurfaceCm},
+          {"headRefineRangePx", &m.headRefineRangePx}, {"headRefinePlanePx", &m.headRefinePlanePx},
+          {"headRefineMinPx", &m.headRefineMinPx}, {"headCentreBehindRefinedCm", &m.headCentreBehindRefinedCm},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
           {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},
           {"headErodeCoeff", &m.headErodeCoeff}, {"headDilateCoeff", &m.headDilateCoeff},
