@@ -8,6 +8,7 @@ hot_add_test(test_params SOURCES test_params.cpp LIBS ${TL_LIBS})
 hot_add_test(test_filter SOURCES test_filter.cpp LIBS ${TL_LIBS})
 hot_add_test(test_fusion SOURCES test_fusion.cpp LIBS ${TL_LIBS})
 hot_add_test(test_locate SOURCES test_locate.cpp LIBS ${TL_LIBS})
+hot_add_test(test_locate_excluding SOURCES test_locate_excluding.cpp LIBS ${TL_LIBS})
 hot_add_test(test_track SOURCES test_track.cpp LIBS ${TL_LIBS})
 
 # The public headers are C: this program is compiled as C99 and calls the API.

@@ -76,6 +76,51 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
                double dispCenter, double tolerance, double threshold, const tlWindow *window,
                tlPoint *location, double *confidence)
 {
+    return _tlFindBlobExtent(disp, mask, blobWidth, blobHeight, dispCenter, tolerance, threshold, window,
+                             location, confidence, nullptr);
+}
+
+/* The image window covered by the placements (of a blobW x blobH blob, in
+ * the integral image `sums` of the plane over `roi`) filled at least
+ * `threshold` % and 4-connected to (bestX, bestY): the whole of an object
+ * larger than the blob, however shaped, and nothing beyond its plane. */
+static tlWindow _tlQualifyingExtent(const cv::Mat &sums, int blobW, int blobH, int bestX, int bestY,
+                                    double threshold, const tlWindow &roi)
+{
+    const int placementsX = sums.cols - blobW, placementsY = sums.rows - blobH;
+    const double minCount = threshold / 100.0 * blobW * blobH;
+    auto qualifies = [&](int x, int y) {
+        const int *top = sums.ptr<int>(y);
+        const int *bottom = sums.ptr<int>(y + blobH);
+        return bottom[x + blobW] - bottom[x] - top[x + blobW] + top[x] >= minCount;
+    };
+    cv::Mat seen = cv::Mat::zeros(placementsY, placementsX, CV_8U);
+    std::vector<cv::Point> stack{cv::Point(bestX, bestY)};
+    seen.at<unsigned char>(bestY, bestX) = 1;
+    int x0 = bestX, y0 = bestY, x1 = bestX, y1 = bestY;
+    while (!stack.empty()) {
+        const cv::Point at = stack.back();
+        stack.pop_back();
+        x0 = std::min(x0, at.x);
+        y0 = std::min(y0, at.y);
+        x1 = std::max(x1, at.x);
+        y1 = std::max(y1, at.y);
+        const cv::Point next[4] = {{at.x - 1, at.y}, {at.x + 1, at.y}, {at.x, at.y - 1}, {at.x, at.y + 1}};
+        for (const cv::Point &n : next) {
+            if (n.x < 0 || n.y < 0 || n.x >= placementsX || n.y >= placementsY || seen.at<unsigned char>(n.y, n.x))
+                continue;
+            seen.at<unsigned char>(n.y, n.x) = 1;
+            if (qualifies(n.x, n.y))
+                stack.push_back(n);
+        }
+    }
+    return tlWindow{roi.x + x0, roi.y + y0, x1 + blobW - x0, y1 + blobH - y0};
+}
+
+int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidth, int blobHeight,
+                      double dispCenter, double tolerance, double threshold, const tlWindow *window,
+                      tlPoint *location, double *confidence, tlWindow *extent)
+{
     if (!_tlValidImage(mask, 1) || !_tlValidDisp(disp) || !_tlSameSize(mask, disp) || !location ||
         blobWidth <= 0 || blobHeight <= 0 || tolerance < 0.0)
         return TL_EINVAL;
@@ -213,6 +258,8 @@ int tlFindBlob(const tlDispImage *disp, const tlImage *mask, int blobWidth, int 
     location->id = disparities[middle];
     if (confidence)
         *confidence = fill;
+    if (extent)
+        *extent = _tlQualifyingExtent(sums, blobW, blobH, bestX, bestY, threshold, roi);
     return TL_SUCCESS;
 }
 

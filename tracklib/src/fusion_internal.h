@@ -21,4 +21,12 @@
  * tracker's images are lazy), hence the non-const tracker. */
 double _tlPairCorrelation(tlTracker *tracker, const tlPoint *location, int width, int height);
 
+/* tlFindBlob, also giving the found object's `extent` (may be NULL): the
+ * image window of the placements nearly as full as the best one along its
+ * row and column, over which the centroid is measured (an object larger
+ * than the blob, such as a door, is covered whole). */
+int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidth, int blobHeight,
+                      double dispCenter, double tolerance, double threshold, const tlWindow *window,
+                      tlPoint *location, double *confidence, tlWindow *extent);
+
 #endif /* TRACKLIB_FUSION_INTERNAL_H */

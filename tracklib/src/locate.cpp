@@ -1,4 +1,4 @@
-/* locate.cpp - standard localisation (the seed's figure 5.2): colour + disparity histogram, nearest qualifying blob. */
+/* locate.cpp - standard localisation (the seed's figure 5.2): colour + disparity histogram, nearest qualifying blob, optionally past excluded volumes. */
 #include "tracker_internal.h"
 #include "fusion_internal.h"
 
@@ -65,10 +65,46 @@ static std::vector<_tlPeak> _tlPeaksNearestFirst(const std::vector<int> &histogr
     return peaks;
 }
 
+/* Clears the mask pixels of `window` inside any excluded volume: its image
+ * window and, when it has a disparity extent, its disparity range (invalid
+ * disparities are outside every range). */
+static void _tlExclude(tlImage *mask, const tlDispImage *disp, const tlWindow &window,
+                       const tlBox *excluded, int excludedCount)
+{
+    for (int k = 0; k < excludedCount; ++k) {
+        const tlBox &volume = excluded[k];
+        const int x0 = std::max(window.x, static_cast<int>(std::floor(volume.ix - volume.iwidth / 2.0)));
+        const int y0 = std::max(window.y, static_cast<int>(std::floor(volume.iy - volume.iheight / 2.0)));
+        const int x1 = std::min(window.x + window.width, static_cast<int>(std::ceil(volume.ix + volume.iwidth / 2.0)));
+        const int y1 = std::min(window.y + window.height, static_cast<int>(std::ceil(volume.iy + volume.iheight / 2.0)));
+        const bool allDepths = !(volume.idisp > 0.0);
+        const float low = static_cast<float>(volume.id - volume.idisp / 2.0);
+        const float high = static_cast<float>(volume.id + volume.idisp / 2.0);
+        for (int row = y0; row < y1; ++row) {
+            unsigned char *maskRow = mask->data + static_cast<size_t>(row) * mask->stride;
+            const float *dispRow = reinterpret_cast<const float *>(
+                reinterpret_cast<const unsigned char *>(disp->data) + static_cast<size_t>(row) * disp->stride);
+            for (int col = x0; col < x1; ++col)
+                if (allDepths || (dispRow[col] >= low && dispRow[col] <= high))
+                    maskRow[col] = 0;
+        }
+    }
+}
+
 int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject *object)
+{
+    return tlLocateStdObjectExcluding(tracker, location, box, object, nullptr, 0, nullptr);
+}
+
+int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBox *box,
+                               tlObject *object, const tlBox *excluded, int excludedCount,
+                               tlWindow *extent)
 {
     if (!tracker)
         return TL_EINVAL;
+    if (excludedCount < 0 || (excludedCount > 0 && !excluded))
+        return _tlFail(tracker, TL_EINVAL, "tlLocateStdObjectExcluding: %d excluded volumes at %p",
+                       excludedCount, static_cast<const void *>(excluded));
     if (!location || !object)
         return _tlFail(tracker, TL_EINVAL, "tlLocateStdObject: NULL location or object");
     if (!tracker->hasCalib)
@@ -119,6 +155,9 @@ int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, t
     if (status != TL_SUCCESS)
         return status;
 
+    if (excludedCount > 0)
+        _tlExclude(&binaryMask, &disp, stereoWindow, excluded, excludedCount);
+
     std::vector<int> histogram(static_cast<size_t>(std::ceil((maxDisp + 1) / kLocateBinPx)) + 1, 0);
     status = tlBuildHistogram(&binaryMask, &disp, &stereoWindow, kLocateBinPx, histogram.data(),
                               static_cast<int>(histogram.size()));
@@ -143,8 +182,9 @@ int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, t
             continue;
         tlPoint found = *location;
         double confidence = 0.0;
-        if (tlFindBlob(&disp, &binaryMask, blobWidth, blobHeight, peak.disparity, tolerance,
-                       object->locateThreshold, &window, &found, &confidence) != TL_SUCCESS)
+        tlWindow foundExtent{};
+        if (_tlFindBlobExtent(&disp, &binaryMask, blobWidth, blobHeight, peak.disparity, tolerance,
+                              object->locateThreshold, &window, &found, &confidence, &foundExtent) != TL_SUCCESS)
             continue;
         if (tlImage2World(tracker, &found, &found) != TL_SUCCESS)
             continue; /* d <= 0: not in front of the rig */
@@ -164,6 +204,8 @@ int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, t
         object->sizePx[0] = searchedWidth;
         object->sizePx[1] = searchedHeight;
         object->missCount = 0;
+        if (extent)
+            *extent = foundExtent;
         return TL_OK;
     }
     object->status = TL_LOST;

@@ -29,6 +29,20 @@ int tlLocate(tlTracker *tracker, tlPoint *location, tlObjectType type,
 int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box,
                       tlObject *object);
 
+/* tlLocateStdObject searching past objects already found: the colour
+ * pixels inside any of the `excludedCount` volumes `excluded` are ignored
+ * (image members only: window ix +- iwidth/2, iy +- iheight/2 [px];
+ * disparity id +- idisp/2 [px], idisp <= 0 meaning every disparity), so a
+ * small object at about the depth of a large one of its colour (a hand
+ * beside a skin-coloured door) is found once the large one is excluded.
+ * On TL_OK, `extent` (may be NULL) receives the found object's image window:
+ * the blob placements nearly as full as the best along its row and column,
+ * so a door larger than the blob is covered whole.
+ * RETURN TL_OK, TL_LOST or a negative tlError. */
+int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBox *box,
+                               tlObject *object, const tlBox *excluded, int excludedCount,
+                               tlWindow *extent);
+
 #ifdef __cplusplus
 }
 #endif
