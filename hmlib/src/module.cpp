@@ -10,6 +10,7 @@
 #include <hmlib/hlHuman.h>
 
 #include <tracklib/tlCalib.h>
+#include <tracklib/tlFilter.h>
 #include <tracklib/tlLocate.h>
 #include <tracklib/tlModule.h>
 #include <tracklib/tlTrack.h>
@@ -28,6 +29,12 @@ namespace {
 // often, in a box that holds little else than the face.
 constexpr int kMaxHeadSearches = 12;
 constexpr int kMaxHandSearches = 6;
+
+// Half the disparity range [px] of a found candidate's pixels left out of
+// the search past it: a flat door or cabinet front measures within about
+// 1 px of its median; a hand 4 px nearer (40 cm in front at 2 m) keeps its
+// pixels.
+constexpr double kExcludedDispPx = 2.0;
 
 void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location,
                      const tlPoint *head = nullptr)
@@ -72,7 +79,15 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
 // and the same window behind it (the disparity range narrowed to what lies
 // farther); the strips only when `searchAround` (for the head: a hand's box
 // holds the face, whose surroundings are the person's own skin, where the
-// strips measured worse: 10 cm instead of 4 under lighting changes).
+// strips measured worse: 10 cm instead of 4 under lighting changes). With
+// `excludeFound` (hands), a furniture-sized candidate is also searched past
+// in the same window and depths without its extent's pixels at its depth:
+// a door within the locate tolerance of a hand's depth otherwise shadows
+// the hand (its blob is fuller), and nothing nearer than the door's layer
+// is searched again. (Searching past the rejected face too found the raised
+// hand of strokes sooner but moved six promises elsewhere, crossing's arm
+// angles and walking's right hand among them.) `accept` gets the candidate and
+// whether it is furniture (hlModuleParams::furnitureMinAreaCm2, ...SideCm).
 // Searches are breadth first, at most `maxSearches`, and all of them are
 // made. With `reference` NULL the accepted candidate nearest to the camera
 // (largest disparity) wins: the first accepted one in breadth-first order
@@ -82,16 +97,18 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
 // *reference (world, cm) wins.
 // RETURN TL_OK, TL_LOST or a tlError.
 template <typename Accept>
-int locateConstrained(tlTracker *tracker, tlPoint *location, const tlBox &box, tlObject *object,
-                      int maxSearches, bool searchAround, const tlPoint *reference, Accept accept)
+int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint *location, const tlBox &box, tlObject *object,
+                      int maxSearches, bool searchAround, bool excludeFound, const tlPoint *reference,
+                      Accept accept)
 {
     bool haveBest = false;
     double bestDistance = 0.0;
     tlPoint best{};
     tlObject bestObject{};
     struct Search {
-        double x0, y0, x1, y1;    // image window [px]
-        double nearDisp, farDisp; // disparity range [px]
+        double x0, y0, x1, y1;       // image window [px]
+        double nearDisp, farDisp;    // disparity range [px]
+        std::vector<tlBox> excluded; // candidates already found in it
     };
     int minDisp, maxDisp;
     fullRange(tracker, minDisp, maxDisp);
@@ -99,12 +116,12 @@ int locateConstrained(tlTracker *tracker, tlPoint *location, const tlBox &box, t
     queue.push_back({box.ix - box.iwidth / 2.0, box.iy - box.iheight / 2.0, box.ix + box.iwidth / 2.0,
                      box.iy + box.iheight / 2.0,
                      box.idisp > 0.0 ? std::min<double>(maxDisp, box.id + box.idisp / 2.0) : maxDisp,
-                     box.idisp > 0.0 ? std::max<double>(minDisp, box.id - box.idisp / 2.0) : minDisp});
+                     box.idisp > 0.0 ? std::max<double>(minDisp, box.id - box.idisp / 2.0) : minDisp, {}});
     tlRectified geometry;
     if (int status = tlTrackerGeometry(tracker, &geometry); status != TL_SUCCESS)
         return status;
     for (std::size_t next = 0; next < queue.size() && static_cast<int>(next) < maxSearches; ++next) {
-        const Search search = queue[next];
+        const Search search = queue[next]; // a copy: the queue grows below
         if (search.x1 - search.x0 < 2.0 || search.y1 - search.y0 < 2.0 || search.nearDisp <= search.farDisp)
             continue;
         tlBox window{};
@@ -115,12 +132,21 @@ int locateConstrained(tlTracker *tracker, tlPoint *location, const tlBox &box, t
         window.id = (search.nearDisp + search.farDisp) / 2.0;
         window.idisp = search.nearDisp - search.farDisp;
         tlPoint found = *location;
-        const int status = tlLocateStdObject(tracker, &found, &window, object);
+        tlWindow extent{};
+        const int status = tlLocateStdObjectExcluding(tracker, &found, &window, object, search.excluded.data(),
+                                                      static_cast<int>(search.excluded.size()), &extent);
         if (status < 0)
             return status;
         if (status != TL_OK)
             continue;
-        if (accept(found)) {
+        // The candidate's extent in the world: furniture is far larger than a hand or a face.
+        const double extentWidthCm = tlScaleImage2World(&geometry, extent.width, found.id);
+        const double extentHeightCm = tlScaleImage2World(&geometry, extent.height, found.id);
+        const double extentCm2 = extentWidthCm * extentHeightCm;
+        const bool furniture = extentCm2 > state.params.furnitureMinAreaCm2 ||
+                               std::max(extentWidthCm, extentHeightCm) > state.params.furnitureMinSideCm;
+        const bool ok = accept(found, furniture);
+        if (ok) {
             // Smaller is better: the distance to the reference, or minus the disparity.
             const double distance = reference ? distanceCm(found, *reference) : -found.id;
             if (!haveBest || distance < bestDistance) {
@@ -134,14 +160,29 @@ int locateConstrained(tlTracker *tracker, tlPoint *location, const tlBox &box, t
         const double halfH = tlScaleWorld2Image(&geometry, object->heightCm, found.id) / 2.0;
         const double bx0 = found.ix - halfW, bx1 = found.ix + halfW;
         const double by0 = found.iy - halfH, by1 = found.iy + halfH;
+        if (excludeFound && furniture) {
+            // The same window and depths without this candidate's pixels
+            // (its whole extent, at its own depth only: a hand held in front
+            // of the door keeps its pixels).
+            Search past = search;
+            tlBox volume{};
+            volume.ix = extent.x + extent.width / 2.0;
+            volume.iy = extent.y + extent.height / 2.0;
+            volume.iwidth = extent.width;
+            volume.iheight = extent.height;
+            volume.id = found.id;
+            volume.idisp = 2.0 * kExcludedDispPx;
+            past.excluded.push_back(volume);
+            queue.push_back(std::move(past));
+        }
         if (searchAround) {
-            queue.push_back({search.x0, search.y0, bx0, search.y1, search.nearDisp, search.farDisp});
-            queue.push_back({bx1, search.y0, search.x1, search.y1, search.nearDisp, search.farDisp});
-            queue.push_back({bx0, search.y0, bx1, by0, search.nearDisp, search.farDisp});
-            queue.push_back({bx0, by1, bx1, search.y1, search.nearDisp, search.farDisp});
+            queue.push_back({search.x0, search.y0, bx0, search.y1, search.nearDisp, search.farDisp, search.excluded});
+            queue.push_back({bx1, search.y0, search.x1, search.y1, search.nearDisp, search.farDisp, search.excluded});
+            queue.push_back({bx0, search.y0, bx1, by0, search.nearDisp, search.farDisp, search.excluded});
+            queue.push_back({bx0, by1, bx1, search.y1, search.nearDisp, search.farDisp, search.excluded});
         }
         queue.push_back({search.x0, search.y0, search.x1, search.y1,
-                         found.id - object->locateDispTolerance - 1.0, search.farDisp});
+                         found.id - object->locateDispTolerance - 1.0, search.farDisp, search.excluded});
     }
     if (haveBest) {
         *object = bestObject;
@@ -168,7 +209,7 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
         searched.iwidth = geometry.width;
         searched.iheight = geometry.height;
     }
-    const int status = locateConstrained(tracker, location, searched, object, kMaxHeadSearches, true, nullptr, [&](const tlPoint &found) {
+    const int status = locateConstrained(tracker, state, location, searched, object, kMaxHeadSearches, true, false, nullptr, [&](const tlPoint &found, bool) {
         return found.wy >= state.params.headMinHeightCm && found.wz <= state.params.headMaxDistanceCm &&
                headShapeOk(tracker, state, *object, found, geometry) && torsoBelow(tracker, state, found, geometry);
     });
@@ -215,8 +256,8 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
     tlPoint reference = tlPointMake(head.wx + side * 15.0, head.wy - 50.0, head.wz - 20.0);
     if (object->location.id > 0.0 && distanceCm(object->location, head) <= p.armLengthCm)
         reference = object->location;
-    const int status = locateConstrained(tracker, location, box, object, kMaxHandSearches, false, &reference, [&](const tlPoint &found) {
-        if (distanceCm(found, head) > p.armLengthCm)
+    const int status = locateConstrained(tracker, state, location, box, object, kMaxHandSearches, false, true, &reference, [&](const tlPoint &found, bool furniture) {
+        if (furniture || distanceCm(found, head) > p.armLengthCm)
             return false;
         // Not the face: a hand blob inside the head's box is the head.
         if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
@@ -230,6 +271,37 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
     if (status == TL_OK)
         correctLocation(state, tracker, object, location, &head);
     return status;
+}
+
+// A hand tracked onto furniture: the skin pixels at the blob's depth (+-
+// kExcludedDispPx) fill at least kSurfaceMinFillPct % of a window
+// kSurfaceWindowHands hands wide around it. A hand with its bare forearm
+// fills under 40 % of a 20 x 20 cm window; the inside of a cabinet front
+// or a door fills it.
+constexpr double kSurfaceWindowHands = 4.0;
+constexpr double kSurfaceMinFillPct = 75.0;
+
+bool onLargeSurface(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                    const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    const double widthPx = kSurfaceWindowHands * tlScaleWorld2Image(&geometry, p.handWidthCm, found.id);
+    const double heightPx = kSurfaceWindowHands * tlScaleWorld2Image(&geometry, p.handHeightCm, found.id);
+    const tlWindow window = centredWindow(found.ix, found.iy, widthPx, heightPx, geometry.width, geometry.height);
+    // Clipped by the image's edge to under half: too little to judge.
+    if (window.width * window.height < 0.5 * widthPx * heightPx)
+        return false;
+    tlImage colour;
+    tlImage plane = maskView(state.plane, geometry.width, geometry.height);
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    tlDispImage disp;
+    if (!skinInWindow(tracker, state, window, object.color, geometry, colour) ||
+        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+        return false;
+    const int inPlane = tlExtractPlane(&disp, &colour, found.id - kExcludedDispPx, found.id + kExcludedDispPx,
+                                       &window, &plane);
+    return 100.0 * inPlane >= kSurfaceMinFillPct * window.width * window.height;
 }
 
 // A tracking result that breaks a rule becomes a miss, as tlTrackStdObject
@@ -262,6 +334,21 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *, v
     // standing out at its depth... it has a wall: the distance catches it).
     if (location->wz > state.params.headMaxDistanceCm)
         return rejectTrack(object, before);
+    // A head does not jump: a track that moved by more than half a head's
+    // width in one frame, or by more than a pixel of disparity (15 cm at
+    // 2 m), may have slid onto a skin-coloured cabinet beside the face (a
+    // hand uncovering the face lets the track's blob regrow there); it must
+    // still have a head's shape.
+    {
+        tlRectified geometry;
+        if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS) {
+            const double halfHeadPx = tlScaleWorld2Image(&geometry, state.params.headWidthCm / 2.0, location->id);
+            const bool jumped = std::hypot(location->ix - before.location.ix, location->iy - before.location.iy) > halfHeadPx ||
+                                std::abs(location->id - before.location.id) > 1.0;
+            if (jumped && !headShapeOk(tracker, state, *object, *location, geometry))
+                return rejectTrack(object, before);
+        }
+    }
     const double now = tlTrackerTime(tracker);
     if (state.params.headRecheckMs > 0.0 && now - state.lastHeadCheckMs >= state.params.headRecheckMs) {
         state.lastHeadCheckMs = now;
@@ -293,6 +380,10 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
             distanceCm(*location, headAt) < p.minSeparationCm)
             return rejectTrack(object, before);
     }
+    // A hand is small: a blob inside a large surface of its colour is furniture.
+    if (tlRectified geometry; tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
+                              onLargeSurface(tracker, state, *object, *location, geometry))
+        return rejectTrack(object, before);
     // Two objects cannot occupy one place: the other hand keeps it when it
     // was there first (it is tracked before this one, or is still there).
     const hlObject &other = object->type == TL_HL_R_HAND ? human->leftHand() : human->rightHand();

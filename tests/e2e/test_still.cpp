@@ -34,5 +34,5 @@ TEST_P(StillAllE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StillAllE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur", "realLens",
-                                         "secondPerson", "weakTexture"),
+                                         "secondPerson", "weakTexture", "skinFurniture", "jpeg"),
                          hot::e2e::variantName);

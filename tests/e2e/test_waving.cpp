@@ -16,7 +16,7 @@ TEST_P(WavingE2E, HeadAndWavingHand)
 
 INSTANTIATE_TEST_SUITE_P(Variants, WavingE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur",
-                                         "secondPerson", "weakTexture", "jpeg", "realLens"),
+                                         "secondPerson", "weakTexture", "jpeg", "realLens", "skinFurniture"),
                          hot::e2e::variantName);
 
 // In the hard room the hands are not located reliably (docs/BENCHMARKS.md),

@@ -121,6 +121,15 @@ struct hlModuleParams {
     double locateHandDispPx = 4.0, locateHandFillPct = 60.0;
     /// Head size ratio bounds: blob height / width in the image.
     double headMinRatio = 0.8, headMaxRatio = 2.0;
+    /// A skin-coloured region at one depth whose extent is larger than
+    /// furnitureMinAreaCm2 [cm^2] or longer than furnitureMinSideCm [cm] is
+    /// furniture (a door, a cabinet): three heads' 15 x 20 cm, more than a
+    /// face with the neck or a bare forearm's bounding box (25 x 25 cm);
+    /// longer than a forearm with its hand (36 cm) or a face with its neck,
+    /// shorter than the door seen at the image's edge under shading (11 x
+    /// 71 cm measured). It is never a hand, and hands are searched past it.
+    double furnitureMinAreaCm2 = 900.0;
+    double furnitureMinSideCm = 60.0;
 
     // tracking (TL_HL_TRACK_*)
     double trackHeadDispPx = 2.0, trackHeadFillPct = 50.0;
