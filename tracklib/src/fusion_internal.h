@@ -16,7 +16,8 @@
  * of `width` x `height` px centred on (location->ix, iy) in the tracker's
  * rectified left image with the right image at the two whole disparities
  * around location->id, the better of the two. RETURN a value in [-1, 1]:
- * 1 when the patch is under 4x4 px inside the images (too small to judge),
+ * 1 when the patch is under 4x4 px inside the images or flat (too small or
+ * too uniform to judge),
  * -1 when location->id <= 0. Produces the grey patches it reads (the
  * tracker's images are lazy), hence the non-const tracker. */
 double _tlPairCorrelation(tlTracker *tracker, const tlPoint *location, int width, int height);
