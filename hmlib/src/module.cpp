@@ -280,6 +280,9 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
 // or a door fills it.
 constexpr double kSurfaceWindowHands = 4.0;
 constexpr double kSurfaceMinFillPct = 75.0;
+// How often a tracked hand is checked for furniture [ms]: every third
+// frame at 15 Hz; a hand that slid onto a cabinet is dropped within it.
+constexpr double kSurfaceCheckMs = 200.0;
 
 bool onLargeSurface(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
                     const tlRectified &geometry)
@@ -380,10 +383,15 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
             distanceCm(*location, headAt) < p.minSeparationCm)
             return rejectTrack(object, before);
     }
-    // A hand is small: a blob inside a large surface of its colour is furniture.
-    if (tlRectified geometry; tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
-                              onLargeSurface(tracker, state, *object, *location, geometry))
-        return rejectTrack(object, before);
+    // A hand is small: a blob inside a large surface of its colour is
+    // furniture. Checked once per kSurfaceCheckMs (the window's stereo
+    // doubled the cost of a tracked frame when made every frame).
+    const double now = tlTrackerTime(tracker);
+    if (std::floor(now / kSurfaceCheckMs) != std::floor(before.timeMs / kSurfaceCheckMs)) {
+        if (tlRectified geometry; tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
+                                  onLargeSurface(tracker, state, *object, *location, geometry))
+            return rejectTrack(object, before);
+    }
     // Two objects cannot occupy one place: the other hand keeps it when it
     // was there first (it is tracked before this one, or is still there).
     const hlObject &other = object->type == TL_HL_R_HAND ? human->leftHand() : human->rightHand();
