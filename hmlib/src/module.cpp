@@ -56,6 +56,12 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
         if (head) {
             findHandEnd(tracker, state, *object, *head, geometry, measured);
             tlImage2WorldGeom(&geometry, &measured, &measured);
+            // A hand's end is never on the face: skin joining a hand before
+            // the chin to the face reads as a forearm whose far end is the
+            // face (crossing under noise: moved 20 cm up onto it).
+            if (std::abs(measured.wx - head->wx) < p.headWidthCm / 2.0 &&
+                std::abs(measured.wy - head->wy) < p.headHeightCm / 2.0)
+                measured = *location;
         }
         refineHandDepth(tracker, state, *object, measured, geometry);
         location->wx = measured.wx;
@@ -220,6 +226,12 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
     return status;
 }
 
+// The distance [cm] between two image points at a's depth.
+double imageSeparationCm(const tlRectified &geometry, const tlPoint &a, const tlPoint &b)
+{
+    return tlScaleImage2World(&geometry, std::hypot(a.ix - b.ix, a.iy - b.iy), a.id);
+}
+
 int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *object,
                void *objectParam, void *moduleData)
 {
@@ -232,16 +244,25 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         return TL_LOST;
     }
     const tlPoint &head = human->head().trackerObject().location;
+    tlRectified geometry;
+    if (int status = tlTrackerGeometry(tracker, &geometry); status != TL_SUCCESS)
+        return status;
     const bool right = object->type == TL_HL_R_HAND;
     if (p.handSkinFromFace && state.haveFaceColour)
         object->color = state.handColour;
     const hlObject &other = right ? human->leftHand() : human->rightHand();
     // Within arm's reach, on the hand's side of the head (the person faces
     // the camera: the right hand towards -X), from behind the head's plane
-    // to an arm's length in front of it.
+    // to an arm's length in front of it. While the other hand is tracked
+    // more than handCrossedCm on this hand's side, the hands are crossed and
+    // this one is searched for on the other side (crossing: the right hand,
+    // lost at +X, was searched for only where the left hand was).
     const double side = right ? -1.0 : 1.0;
+    const bool crossed = p.handCrossedCm > 0.0 && other.status() == hlStatus::Ok &&
+                         side * (other.trackerObject().location.wx - head.wx) > p.handCrossedCm;
+    const double searchSide = crossed ? -side : side;
     const double behindCm = 20.0;
-    tlBox box = tlBoxMake(head.wx + side * p.armLengthCm / 2.0, head.wy - p.armLengthCm / 4.0,
+    tlBox box = tlBoxMake(head.wx + searchSide * p.armLengthCm / 2.0, head.wy - p.armLengthCm / 4.0,
                           head.wz - p.armLengthCm / 2.0 + behindCm / 2.0, p.armLengthCm,
                           1.5 * p.armLengthCm, p.armLengthCm + behindCm);
     if (tlBox2Image(tracker, &box) != TL_SUCCESS) {
@@ -263,8 +284,12 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
             std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0)
             return false;
-        // Two objects cannot occupy one place.
-        if (other.present() && distanceCm(found, other.trackerObject().location) < p.minSeparationCm)
+        // Two objects cannot occupy one place. Compared in the image (at the
+        // candidate's depth): the candidate's depth is the blob's, not yet
+        // refined on the hand's skin as the other hand's was, and reads up
+        // to 9 cm farther (crossing: the right hand located on the tracked
+        // left one 10.3 cm from it in 3D, 6.5 cm in the image).
+        if (other.present() && imageSeparationCm(geometry, found, other.trackerObject().location) < p.minSeparationCm)
             return false;
         return true;
     });
@@ -320,9 +345,47 @@ int rejectTrack(tlObject *object, const tlObject &before)
     return object->status;
 }
 
-int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *, void *moduleData)
+// True when a tracked hand lies in front of the head's blob (in the image,
+// within the head's box grown by half a hand, and nearer the camera): the
+// face is then hidden, not gone.
+bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlHuman *human, const tlObject &head)
 {
-    auto &state = *static_cast<hlModule::State *>(moduleData);
+    tlRectified geometry;
+    if (!human || head.location.id <= 0.0 || tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
+        return false;
+    const double halfW = tlScaleWorld2Image(&geometry, (p.headWidthCm + p.handWidthCm) / 2.0, head.location.id);
+    const double halfH = tlScaleWorld2Image(&geometry, (p.headHeightCm + p.handHeightCm) / 2.0, head.location.id);
+    for (const hlObject *hand : {&human->rightHand(), &human->leftHand()}) {
+        const tlPoint &at = hand->trackerObject().location;
+        if (hand->present() && at.id > head.location.id && std::abs(at.ix - head.location.ix) < halfW &&
+            std::abs(at.iy - head.location.iy) < halfH)
+            return true;
+    }
+    return false;
+}
+
+// A head missed while a hand covers it stays occluded (searched for at its
+// last place with the occluded window) for up to headOcclusionHoldMs since
+// it was last seen, instead of being lost and located afresh: a located
+// face needs locateHeadFillPct of its blob, which a face two thirds
+// visible behind the passing hand does not give, while tracking needs only
+// trackHeadFillPct (crossing: the head came back 1-2 frames after the
+// hand had left). Its velocity is dropped: the head is not extrapolated.
+int holdCoveredHead(const tlTracker *tracker, const hlModuleParams &p, bool covered, tlObject *object,
+                    const tlObject &before, int status)
+{
+    if (status == TL_OK || !covered || p.headOcclusionHoldMs <= 0.0 ||
+        tlTrackerTime(tracker) - before.timeMs > p.headOcclusionHoldMs)
+        return status;
+    object->status = TL_OCCLUDED;
+    object->missCount = 1;
+    object->velocity[0] = object->velocity[1] = object->velocity[2] = 0.0;
+    return TL_OCCLUDED;
+}
+
+// The head's tracking rules; RETURN TL_OK, a miss or a tlError.
+int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlModule::State &state)
+{
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
     if (status != TL_OK)
@@ -363,6 +426,56 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *, v
     return TL_OK;
 }
 
+int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *objectParam, void *moduleData)
+{
+    auto &state = *static_cast<hlModule::State *>(moduleData);
+    const tlObject before = *object;
+    const bool covered = handCoversHead(tracker, state.params, static_cast<const hlHuman *>(objectParam), before);
+    const int status = trackHeadRules(tracker, location, object, state);
+    if (status < 0)
+        return status;
+    // While a hand covers the face, the shape rule keeps comparing with the
+    // face's area before the cover: the face reappearing behind the leaving
+    // hand grows 40-75 % in a frame from its hidden area (crossing), which is
+    // no hand merging with it (the hand is nearer, outside the tracked
+    // disparity range).
+    if (status == TL_OK && covered)
+        object->areaPx = std::max(object->areaPx, before.areaPx);
+    return holdCoveredHead(tracker, state.params, covered, object, before, status);
+}
+
+// A hand passing in front of the face is tracked within +-trackDispRange of
+// its predicted disparity, which reaches the face's when the hand is a few
+// px in front of it; the face, the larger blob, then wins the histogram and
+// the hand would be rejected as sitting on the face, and lost (crossing: the
+// right hand lost in front of the chin, the left hand taking its place).
+// Such a result is tracked again in a small window around the prediction
+// (margin handOverFaceWinCm instead of handTrackWinXCm), without its depth
+// velocity, when the hand's last disparity lies at least
+// handOverFaceMinGapPx nearer than the head's; the new result is kept when
+// it is still at least half that gap in front of the face.
+void retrackBeforeFace(tlTracker *tracker, const hlModuleParams &p, const tlPoint &head, const tlObject &before,
+                       tlObject *object, tlPoint *location)
+{
+    if (p.handOverFaceWinCm <= 0.0 || distanceCm(*location, head) >= p.minSeparationCm ||
+        before.location.id - head.id < p.handOverFaceMinGapPx)
+        return;
+    tlObject retry = before;
+    retry.velocity[2] = 0.0;
+    retry.trackWinExtraCm = std::min(before.trackWinExtraCm, p.handOverFaceWinCm);
+    tlPoint retryLocation = *location;
+    const int status = tlTrackStdObject(tracker, &retryLocation, &retry);
+    // Still in front of the face: a blob at the face's depth beside it is
+    // the arm or the shirt (strokes: the S-curve's hand replaced by a blob
+    // 0.8 px in front of the face, 20 cm behind the hand).
+    if (status != TL_OK || distanceCm(retryLocation, head) < p.minSeparationCm ||
+        retryLocation.id - head.id < p.handOverFaceMinGapPx / 2.0)
+        return;
+    retry.trackWinExtraCm = before.trackWinExtraCm;
+    *object = retry;
+    *location = retryLocation;
+}
+
 int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *objectParam,
               void *moduleData)
 {
@@ -378,6 +491,7 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     const hlObject &head = human->head();
     if (head.present()) {
         const tlPoint &headAt = head.trackerObject().location;
+        retrackBeforeFace(tracker, p, headAt, before, object, location);
         // A hand cannot leave arm's reach, nor sit on the face.
         if (distanceCm(*location, headAt) > p.armLengthCm ||
             distanceCm(*location, headAt) < p.minSeparationCm)
@@ -394,9 +508,15 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     }
     // Two objects cannot occupy one place: the other hand keeps it when it
     // was there first (it is tracked before this one, or is still there).
+    // Compared in the image, as in locateHand: the tracked depth is the
+    // blob's, the other hand's refined on its skin (motion blur, crossing:
+    // the right hand tracked onto the left one 10.3 cm from it in 3D).
     const hlObject &other = object->type == TL_HL_R_HAND ? human->leftHand() : human->rightHand();
+    tlRectified geometry;
+    if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
+        return rejectTrack(object, before);
     if (other.present() && other.trackerObject().status == TL_OK &&
-        distanceCm(*location, other.trackerObject().location) < p.minSeparationCm)
+        imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm)
         return rejectTrack(object, before);
     correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr);
     return TL_OK;

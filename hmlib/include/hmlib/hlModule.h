@@ -136,6 +136,21 @@ struct hlModuleParams {
     double trackHandDispPx = 2.0, trackHandFillPct = 30.0;
     /// The head's apparent area cannot change by more than this between frames [%].
     double headMaxShapeChangePct = 50.0;
+    /// A head missed while a tracked hand covers it stays occluded (tracked
+    /// at its last place) for up to this long since it was last seen [ms]
+    /// instead of being lost (0: off). A hand crossing the face hides it for
+    /// about 0.5 s in the crossing scenario.
+    double headOcclusionHoldMs = 1500.0;
+    /// A hand tracked onto the face it passes in front of is tracked again
+    /// with a window margin of handOverFaceWinCm [cm] (instead of
+    /// handTrackWinXCm) around its prediction when its last disparity is at
+    /// least handOverFaceMinGapPx [px] nearer than the head's (0: off).
+    double handOverFaceWinCm = 3.0;
+    double handOverFaceMinGapPx = 2.5;
+    /// A lost hand is searched for on the other side of the head while the
+    /// other hand is tracked more than this far [cm] on its own side (the
+    /// hands are crossed); 0: always on its own side.
+    double handCrossedCm = 5.0;
     /// Two objects closer than this are one: the later one is occluded [cm].
     double minSeparationCm = 10.0;
 };
