@@ -74,7 +74,14 @@ std::optional<hlMotion> hlObject::integrate(double tMs, hlStatus status,
             agitation_ = std::abs(shapeChangePct);
         } else if (dtMs > 0.0) {
             lastLocation_ = location_;
-            location_ = params_.positionDamp * location_ + (1.0 - params_.positionDamp) * measured;
+            // The damping pulls towards where the object was going, not where
+            // it was: damping about the last position lags a moving hand by
+            // d / (1 - d) frames (one at the seed's 0.5), and the pose,
+            // damped again, by two (crossing: right arm angles 5.5-6 deg off
+            // in the median, 2 deg from the undamped measurements; 1-5 deg
+            // with this prior). A still object's prior is its position.
+            const Eigen::Vector3d prior = hasVelocity_ ? Eigen::Vector3d(location_ + velocity_ * (dtMs / 1000.0)) : location_;
+            location_ = params_.positionDamp * prior + (1.0 - params_.positionDamp) * measured;
             const Eigen::Vector3d instant = (location_ - lastLocation_) / (dtMs / 1000.0);
             // From a fresh fix the previous velocity counts as zero: one noisy
             // first difference must not look like a movement.

@@ -34,3 +34,18 @@ INSTANTIATE_TEST_SUITE_P(Variants, StrokesHandE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "secondPerson", "weakTexture",
                                          "noise", "motionBlur", "realLens", "tilt"),
                          hot::e2e::variantName);
+
+// The stroking right arm's damped angles within 5 degrees median: the hand's
+// damping about its predicted position (hlObject) keeps the pose from
+// lagging the moving hand.
+class StrokesArmE2E : public testing::TestWithParam<std::string> {};
+
+TEST_P(StrokesArmE2E, RightArm)
+{
+    hot::e2e::expectHolds(runOnce("strokes", GetParam()), {"right arm angles median <= 5 deg"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, StrokesArmE2E,
+                         testing::Values("clean", "bareForearms", "beigeShirt", "lightingChanges", "noise", "motionBlur",
+                                         "realLens", "tilt", "secondPerson", "weakTexture"),
+                         hot::e2e::variantName);
