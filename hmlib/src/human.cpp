@@ -1,6 +1,9 @@
 /// @file human.cpp - the per-frame update of the human model.
 #include <hmlib/hlHuman.h>
 
+#include <algorithm>
+#include <utility>
+
 std::string_view hlObjectName(tlObjectType type)
 {
     switch (type) {
@@ -35,6 +38,7 @@ int hlHuman::init()
     activity_.init();
     events_.clear();
     handSwaps_ = 0;
+    rightMemory_ = leftMemory_ = HandMemory{};
     return 0;
 }
 
@@ -66,7 +70,8 @@ int hlHuman::update(double tMs)
             hand->integrate(tMs, hlStatus::Lost, hand->location(), 0.0);
         }
     }
-    assignSides();
+    assignSides(tMs);
+    rememberHands();
     for (const hlObject *object : {&head_, &rightHand_, &leftHand_})
         if (object->endedMotion())
             events_.push_back({object->type(), *object->endedMotion()});
@@ -76,32 +81,82 @@ int hlHuman::update(double tMs)
     return 0;
 }
 
-void hlHuman::assignSides()
+void hlHuman::assignSides(double tMs)
 {
     // Labels follow the hands by continuity while they are tracked (hands
-    // that cross keep their names). A hand found afresh is labelled by its
-    // side of the head (the right hand towards -X, CONTRACTS.md section 1)
-    // only when the other hand gives no continuity: both found afresh, or
-    // the other one absent. Found beside a tracked hand, it takes the label
-    // the tracked one leaves (the hands may be crossed).
+    // that cross keep their names). A hand found afresh beside a tracked
+    // hand takes the label the tracked one leaves (the hands may be
+    // crossed). Otherwise (the other hand absent, or both found afresh)
+    // clear continuity decides: the hands' search boxes lie on their own
+    // sides of the head, so a crossed hand lost and found again may be found
+    // by the other hand's search, on the "right" side for the wrong label;
+    // its recent predicted position names it. Without clear continuity the
+    // side of the head decides (the right hand towards -X, CONTRACTS.md
+    // section 1), a hand found alone only when clearly off the midline.
     const bool rightNew = rightHand_.justLocated(), leftNew = leftHand_.justLocated();
     if (!rightNew && !leftNew)
         return;
+    const std::optional<Eigen::Vector3d> rightWas = predicted(rightMemory_, tMs), leftWas = predicted(leftMemory_, tMs);
+    // Continuity overrides the sides only when it is clear: both hands
+    // remembered, and the other assignment worse by at least
+    // handContinuityCm (a memory can be wrong itself, e.g. of a hand
+    // tracked onto the face for a frame; then the sides decide).
+    const double margin = params_.handContinuityCm;
     const double headX = head_.location().x();
     bool swap = false;
-    if (rightNew && leftNew)
-        swap = rightHand_.location().x() > leftHand_.location().x();
-    else if (rightNew && !leftHand_.present())
-        swap = rightHand_.location().x() > headX;
-    else if (leftNew && !rightHand_.present())
-        swap = leftHand_.location().x() < headX;
-    if (swap)
-        invertHands();
+    if (rightNew && leftNew) {
+        const Eigen::Vector3d &r = rightHand_.location(), &l = leftHand_.location();
+        swap = r.x() > l.x();
+        if (rightWas && leftWas) {
+            const double straight = (r - *rightWas).norm() + (l - *leftWas).norm();
+            const double exchanged = (r - *leftWas).norm() + (l - *rightWas).norm();
+            if (exchanged + margin <= straight)
+                swap = true;
+            else if (straight + margin <= exchanged)
+                swap = false;
+        }
+    } else if (rightNew != leftNew) {
+        const hlObject &found = rightNew ? rightHand_ : leftHand_;
+        const hlObject &other = rightNew ? leftHand_ : rightHand_;
+        const std::optional<Eigen::Vector3d> &own = rightNew ? rightWas : leftWas;
+        const std::optional<Eigen::Vector3d> &others = rightNew ? leftWas : rightWas;
+        if (other.present())
+            swap = false;
+        else if (own && others && (found.location() - *others).norm() <= margin &&
+                 (found.location() - *own).norm() >= (found.location() - *others).norm() + margin)
+            swap = true;
+        else
+            swap = rightNew ? found.location().x() > headX + params_.handSideMarginCm
+                            : found.location().x() < headX - params_.handSideMarginCm;
+    }
+    // The memories stay: they belong to the labels, which now name the
+    // hands they remember.
+    if (swap) {
+        rightHand_.swapState(leftHand_);
+        ++handSwaps_;
+    }
+}
+
+void hlHuman::rememberHands()
+{
+    for (auto [hand, memory] : {std::pair{&rightHand_, &rightMemory_}, std::pair{&leftHand_, &leftMemory_}})
+        if (hand->status() == hlStatus::Ok)
+            *memory = HandMemory{true, hand->timeMs(), hand->location(), hand->velocity()};
+}
+
+std::optional<Eigen::Vector3d> hlHuman::predicted(const HandMemory &memory, double tMs) const
+{
+    if (!memory.valid || tMs - memory.tMs > params_.handMemoryMs)
+        return std::nullopt;
+    const double dtS = std::min(tMs - memory.tMs, params_.handPredictMs) / 1000.0;
+    return memory.at + memory.velocity * dtS;
 }
 
 int hlHuman::invertHands()
 {
     rightHand_.swapState(leftHand_);
+    // Told that the labels are wrong: what each remembers moves with it.
+    std::swap(rightMemory_, leftMemory_);
     ++handSwaps_;
     return 0;
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -189,4 +190,74 @@ TEST(hlHuman, HandFoundBesideATrackedHandKeepsContinuity)
     // the right hand's 40 cm jump to 0.14 cm 12 frames later, not exactly.
     EXPECT_NEAR(human.rightHand().location().x(), 20.0, 0.5);
     EXPECT_NEAR(human.leftHand().location().x(), -20.0, 0.5);
+}
+
+// Crossed hands lost together and found again, each by the other hand's
+// search (each is searched for on its own side of the head), keep their
+// labels by continuity: the predictions are about 1 cm off for the right
+// assignment, 24 cm for the one by sides.
+TEST(hlHuman, CrossedHandsFoundByTheOtherSearchKeepTheirLabels)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    // The physical right hand moves from -20 to +20 cm in X over 1 s at
+    // 40 cm/s, the left one the other way; both are lost at 620-780 ms (a
+    // face between them); at 800 ms the right label's search finds the left
+    // hand and the left label's search the right hand.
+    auto right = [](double t) { return Eigen::Vector3d(-20.0 + 40.0 * t / 1000.0, 115, 95); };
+    auto left = [](double t) { return Eigen::Vector3d(20.0 - 40.0 * t / 1000.0, 110, 100); };
+    auto script = [&](bool isRight) {
+        return [=](double t) {
+            if (t > 620.0 && t < 780.0)
+                return ScriptedResult{TL_LOST, Eigen::Vector3d::Zero(), 0.0};
+            const bool crossedSearch = t >= 780.0;
+            return ScriptedResult{TL_OK, isRight != crossedSearch ? right(t) : left(t), 0.0};
+        };
+    };
+    tracker.scripts[TL_HL_R_HAND] = script(true);
+    tracker.scripts[TL_HL_L_HAND] = script(false);
+    hlHuman human(tracker);
+    runFrames(human, tracker, 13); // frames 0-12, the last at 800 ms
+    ASSERT_TRUE(human.rightHand().justLocated());
+    EXPECT_EQ(human.handSwaps(), 1);
+    EXPECT_NEAR(human.rightHand().location().x(), right(800.0).x(), 1e-9); // +12: crossed, and right
+    EXPECT_NEAR(human.rightHand().location().y(), 115.0, 1e-9);
+    EXPECT_NEAR(human.leftHand().location().x(), left(800.0).x(), 1e-9);
+}
+
+// One crossed hand lost, then found by the other hand's search while that
+// hand is lost too: its prediction, not its side, names it.
+TEST(hlHuman, CrossedHandFoundAloneFollowsItsPrediction)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = fixed(kHead);
+    // The right hand moves from -20 to +20 cm over 1 s (lost from 900 ms);
+    // the left one rests at +25 cm, then crosses to -25 cm at 500-900 ms
+    // (lost at 900-1100 ms). From 1100 ms the left hand's search (+X side)
+    // finds the right hand, at +20 cm.
+    tracker.scripts[TL_HL_R_HAND] = [](double t) {
+        return ScriptedResult{t > 900.0 ? TL_LOST : TL_OK,
+                              Eigen::Vector3d(-20.0 + 40.0 * std::min(t / 1000.0, 1.0), 115, 95), 0.0};
+    };
+    tracker.scripts[TL_HL_L_HAND] = [](double t) {
+        if (t > 900.0 && t < 1100.0)
+            return ScriptedResult{TL_LOST, Eigen::Vector3d::Zero(), 0.0};
+        const double x = 25.0 - 50.0 * std::clamp((t - 500.0) / 400.0, 0.0, 1.0);
+        return ScriptedResult{TL_OK, t < 900.0 ? Eigen::Vector3d(x, 110, 100) : Eigen::Vector3d(20, 115, 95), 0.0};
+    };
+    hlHuman human(tracker);
+    runFrames(human, tracker, 18); // the last frame at 1133 ms
+    EXPECT_EQ(human.handSwaps(), 1);
+    EXPECT_EQ(human.rightHand().status(), hlStatus::Ok);
+    EXPECT_NEAR(human.rightHand().location().x(), 20.0, 1e-9);
+    EXPECT_FALSE(human.leftHand().present());
+    // By sides alone it would be the left hand.
+    hlParams sidesOnly;
+    sidesOnly.handMemoryMs = 0.0;
+    ScriptedTracker again = tracker;
+    hlHuman bySide(again, sidesOnly);
+    runFrames(bySide, again, 18);
+    EXPECT_EQ(bySide.handSwaps(), 0);
+    EXPECT_EQ(bySide.leftHand().status(), hlStatus::Ok);
+    EXPECT_NEAR(bySide.leftHand().location().x(), 20.0, 1e-9);
 }

@@ -10,6 +10,7 @@
 #include "hlTrackerBackend.h"
 #include "hlTypes.h"
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +29,22 @@ struct hlParams {
     /// them, 72 searching every frame. bench_human measures both.
     double locateHeadDelayMs = 0.0;
     double locateHandDelayMs = 0.0;
+    /// Labels of hands found afresh follow continuity when it is clear: a
+    /// hand last seen less than handMemoryMs ago [ms] predicts where it is
+    /// now (its last position moved by its last velocity over at most
+    /// handPredictMs [ms]); with both hands remembered, a hand found within
+    /// handContinuityCm [cm] of the other hand's prediction and at least
+    /// that much farther from its own takes the other's label (crossed
+    /// hands are searched for on the wrong sides), and two hands found
+    /// together take the labels that fit the predictions better by that
+    /// margin. Otherwise the side of the head decides. handMemoryMs 0: sides only.
+    double handMemoryMs = 300.0;
+    double handPredictMs = 300.0;
+    double handContinuityCm = 15.0;
+    /// A hand found alone is relabelled by its side only when it lies more
+    /// than this [cm] on the other hand's side of the head's centre (one
+    /// found at the midline, e.g. beside the chin, keeps its label).
+    double handSideMarginCm = 5.0;
 };
 
 /// A movement that ended in a frame, with the part that made it.
@@ -80,13 +97,24 @@ public:
     hlPersonState personState(bool talking = false) const;
 
     /// Exchanges the right and left hands' labels (the seed's
-    /// tl_HL_InvertHands); RETURN 0. Done by update() when hands are found
-    /// on the wrong sides of the head; counted by handSwaps().
+    /// tl_HL_InvertHands), with what each remembers of its hand; RETURN 0.
+    /// update() relabels hands found afresh by continuity or by their sides
+    /// of the head (hlParams::handMemoryMs); all exchanges are counted by
+    /// handSwaps().
     int invertHands();
     int handSwaps() const { return handSwaps_; }
 
 private:
-    void assignSides();
+    /// Where a hand was last seen (Ok) and how it moved then.
+    struct HandMemory {
+        bool valid = false;
+        double tMs = 0.0;
+        Eigen::Vector3d at = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
+    };
+    void assignSides(double tMs);
+    void rememberHands();
+    /// The memory's predicted position at tMs, if recent enough.
+    std::optional<Eigen::Vector3d> predicted(const HandMemory &memory, double tMs) const;
     void updateStatus();
 
     hlTrackerBackend &backend_;
@@ -98,6 +126,7 @@ private:
     hlActivity activity_;
     std::vector<hlMotionEvent> events_;
     int handSwaps_ = 0;
+    HandMemory rightMemory_, leftMemory_;
 };
 
 #endif // HMLIB_HLHUMAN_H
