@@ -364,8 +364,9 @@ bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlH
     return false;
 }
 
-// A head missed while a hand covers it stays occluded (searched for at its
-// last place with the occluded window) for up to headOcclusionHoldMs since
+// A head missed while a hand covers it (the tracker found too little of it,
+// or the shape rule refused it) stays occluded (searched for at its last
+// place with the occluded window) for up to headOcclusionHoldMs since
 // it was last seen, instead of being lost and located afresh: a located
 // face needs locateHeadFillPct of its blob, which a face two thirds
 // visible behind the passing hand does not give, while tracking needs only
@@ -383,17 +384,21 @@ int holdCoveredHead(const tlTracker *tracker, const hlModuleParams &p, bool cove
     return TL_OCCLUDED;
 }
 
-// The head's tracking rules; RETURN TL_OK, a miss or a tlError.
-int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlModule::State &state)
+// The head's tracking rules; RETURN TL_OK, a miss or a tlError. `hidden`:
+// the miss is the tracker's or the shape rule's (what a covering hand
+// causes), not a rule that found the track elsewhere.
+int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlModule::State &state, bool &hidden)
 {
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
+    hidden = true;
     if (status != TL_OK)
         return status;
     // The head's size cannot change suddenly (a hand passing in front of it
     // doubles the blob); a hand-sized blob is not the head either.
     if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct)
         return rejectTrack(object, before);
+    hidden = false;
     // A head tracked onto something else (or located there when the person
     // was hidden) is dropped: never beyond the room's depth, and, every
     // headRecheckMs, still above a torso (a poster on the wall has none
@@ -431,7 +436,8 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     auto &state = *static_cast<hlModule::State *>(moduleData);
     const tlObject before = *object;
     const bool covered = handCoversHead(tracker, state.params, static_cast<const hlHuman *>(objectParam), before);
-    const int status = trackHeadRules(tracker, location, object, state);
+    bool hidden = false;
+    const int status = trackHeadRules(tracker, location, object, state, hidden);
     if (status < 0)
         return status;
     // While a hand covers the face, the shape rule keeps comparing with the
@@ -441,7 +447,7 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     // disparity range).
     if (status == TL_OK && covered)
         object->areaPx = std::max(object->areaPx, before.areaPx);
-    return holdCoveredHead(tracker, state.params, covered, object, before, status);
+    return holdCoveredHead(tracker, state.params, covered && hidden, object, before, status);
 }
 
 // A hand passing in front of the face is tracked within +-trackDispRange of
