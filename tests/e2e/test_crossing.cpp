@@ -40,6 +40,6 @@ TEST_P(CrossingAllE2E, AllPromises)
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
-                         testing::Values("clean", "beigeShirt", "lightingChanges", "motionBlur", "secondPerson",
-                                         "weakTexture"),
+                         testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "jpeg",
+                                         "motionBlur", "secondPerson", "weakTexture"),
                          hot::e2e::variantName);
