@@ -63,7 +63,9 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"bodyMotionFullCmPerS", &p.activity.bodyMotionFullCmPerS},
           {"activeThreshold", &p.activity.activeThreshold}}},
         {"human",
-         {{"locateHeadDelayMs", &p.locateHeadDelayMs}, {"locateHandDelayMs", &p.locateHandDelayMs}}},
+         {{"locateHeadDelayMs", &p.locateHeadDelayMs}, {"locateHandDelayMs", &p.locateHandDelayMs},
+          {"handMemoryMs", &p.handMemoryMs}, {"handPredictMs", &p.handPredictMs},
+          {"handContinuityCm", &p.handContinuityCm}, {"handSideMarginCm", &p.handSideMarginCm}}},
         {"module",
          {{"headWidthCm", &m.headWidthCm}, {"headHeightCm", &m.headHeightCm},
           {"torsoWidthCm", &m.torsoWidthCm}, {"torsoHeightCm", &m.torsoHeightCm},
@@ -94,7 +96,10 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm},
           {"shoulderOffsetXCm", &m.shoulderOffsetXCm},
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
-          {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift}}},
+          {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift},
+          {"furnitureMinAreaCm2", &m.furnitureMinAreaCm2}, {"furnitureMinSideCm", &m.furnitureMinSideCm},
+          {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"handOverFaceWinCm", &m.handOverFaceWinCm},
+          {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };
 }
 

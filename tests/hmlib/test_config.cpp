@@ -21,6 +21,7 @@ TEST(hlParamsLoad, OverridesNamedMembersOnly)
 {
     const std::string path = writeYaml("hl_ok.yml",
                                        "motion:\n  startSpeedCmPerS: 25.5\n  minIteration: 8\n"
+                                       "human:\n  handMemoryMs: 0\n"
                                        "module:\n  armLengthCm: 80\n");
     hlParams params;
     hlModuleParams module;
@@ -29,6 +30,7 @@ TEST(hlParamsLoad, OverridesNamedMembersOnly)
     EXPECT_DOUBLE_EQ(params.motion.startSpeedCmPerS, 25.5);
     EXPECT_EQ(params.motion.minIteration, 8);
     EXPECT_DOUBLE_EQ(module.armLengthCm, 80.0);
+    EXPECT_DOUBLE_EQ(params.handMemoryMs, 0.0); // labels by side only
     EXPECT_DOUBLE_EQ(params.motion.endSpeedCmPerS, hlMotionParams{}.endSpeedCmPerS); // untouched
 }
 
@@ -65,11 +67,13 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     hlModuleParams module;
     std::string error;
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_on.yml", "module:\n  handSkinFromFace: 1\n  handBlockPx: 9\n"
-                                                    "  headRefineRangePx: 0.5\n"),
+                                                    "  headRefineRangePx: 0.5\n  furnitureMinAreaCm2: 1200\n"
+                                                    ),
                              nullptr, &module, &error)) << error;
     EXPECT_TRUE(module.handSkinFromFace);
     EXPECT_EQ(module.handBlockPx, 9);
     EXPECT_DOUBLE_EQ(module.headRefineRangePx, 0.5); // the face's sub-pixel re-measure, off by default
+    EXPECT_DOUBLE_EQ(module.furnitureMinAreaCm2, 1200.0);
     EXPECT_FALSE(hlParamsLoad(writeYaml("hl_two.yml", "module:\n  handSkinFromFace: 2\n"), nullptr,
                               &module, &error));
     EXPECT_NE(error.find("handSkinFromFace"), std::string::npos) << error;
