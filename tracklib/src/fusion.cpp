@@ -132,30 +132,52 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
     const int blobW = std::min(blobWidth, roi.width);
     const int blobH = std::min(blobHeight, roi.height);
 
-    /* The plane: mask pixels at dispCenter +- tolerance, as 0/1 in the window. */
+    /* Only placements that cover a mask pixel can count anything, and the
+     * mask is usually a small part of the window (a hand's search box holds
+     * one arm): the plane, its integral image and the placements are made
+     * over the mask's bounding box widened by the blob (`sub`), not the
+     * window. Placements outside `sub` count 0, so the best one, the ties
+     * (broken by the distance to the window centre, as before) and the
+     * plateau are exactly those of the whole window. */
+    const cv::Mat maskMat(mask->height, mask->width, CV_8U, mask->data, static_cast<size_t>(mask->stride));
+    const cv::Rect maskBox =
+        cv::boundingRect(maskMat(cv::Rect(roi.x, roi.y, roi.width, roi.height))) + cv::Point(roi.x, roi.y);
+    if (maskBox.empty())
+        return TL_ENOTFOUND;
+    const int subX0 = std::max(roi.x, maskBox.x - (blobW - 1));
+    const int subY0 = std::max(roi.y, maskBox.y - (blobH - 1));
+    const int subX1 = std::min(roi.x + roi.width, maskBox.x + maskBox.width + blobW - 1);
+    const int subY1 = std::min(roi.y + roi.height, maskBox.y + maskBox.height + blobH - 1);
+    const tlWindow sub{subX0, subY0, subX1 - subX0, subY1 - subY0};
+    if (sub.width < blobW || sub.height < blobH)
+        return TL_ENOTFOUND; /* unreachable: the blob fits the window and sub reaches it */
+
+    /* The plane: mask pixels at dispCenter +- tolerance, as 0/1 in `sub`. */
     const float low = static_cast<float>(dispCenter - tolerance);
     const float high = static_cast<float>(dispCenter + tolerance);
-    cv::Mat plane(roi.height, roi.width, CV_8U);
-    for (int row = 0; row < roi.height; ++row) {
+    cv::Mat plane(sub.height, sub.width, CV_8U);
+    for (int row = 0; row < sub.height; ++row) {
         const unsigned char *maskRow =
-            mask->data + static_cast<size_t>(roi.y + row) * mask->stride + roi.x;
-        const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
+            mask->data + static_cast<size_t>(sub.y + row) * mask->stride + sub.x;
+        const float *dispRow = _tlDispRow(disp, sub.y + row) + sub.x;
         unsigned char *planeRow = plane.ptr<unsigned char>(row);
         /* bitwise &: no branches, so the loop vectorises */
-        for (int col = 0; col < roi.width; ++col) {
+        for (int col = 0; col < sub.width; ++col) {
             const float d = dispRow[col];
             planeRow[col] = static_cast<unsigned char>((maskRow[col] != 0) & (d >= low) & (d <= high));
         }
     }
 
     /* Every placement's count from the integral image (4 reads each): the
-     * exhaustive search the seed skipped for speed costs O(window area). */
+     * exhaustive search the seed skipped for speed costs O(area of sub). */
     cv::Mat sums;
     cv::integral(plane, sums, CV_32S);
-    const int placementsX = roi.width - blobW + 1, placementsY = roi.height - blobH + 1;
+    const int placementsX = sub.width - blobW + 1, placementsY = sub.height - blobH + 1;
     /* Ties go to the placement nearest the window centre, which is the
-     * prediction when tracking (twice the offsets keeps it in integers). */
+     * prediction when tracking (twice the offsets keeps it in integers;
+     * offsetX/Y turn sub's placements into the window's). */
     const int centreX2 = roi.width - blobW, centreY2 = roi.height - blobH;
+    const long offsetX = sub.x - roi.x, offsetY = sub.y - roi.y;
     int bestCount = -1, bestX = 0, bestY = 0;
     long bestDistance = 0;
     for (int y = 0; y < placementsY; ++y) {
@@ -165,7 +187,7 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
             const int count = bottom[x + blobW] - bottom[x] - top[x + blobW] + top[x];
             if (count < bestCount)
                 continue;
-            const long dx = 2L * x - centreX2, dy = 2L * y - centreY2;
+            const long dx = 2L * (x + offsetX) - centreX2, dy = 2L * (y + offsetY) - centreY2;
             const long distance = dx * dx + dy * dy;
             if (count > bestCount || distance < bestDistance) {
                 bestCount = count;
@@ -214,7 +236,7 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
     std::vector<float> disparities;
     for (int row = firstY; row < lastY + blobH; ++row) {
         const unsigned char *planeRow = plane.ptr<unsigned char>(row);
-        const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
+        const float *dispRow = _tlDispRow(disp, sub.y + row) + sub.x;
         long long rowPixels = 0, rowU = 0;
         for (int col = firstX; col < lastX + blobW; ++col) {
             if (!planeRow[col])
@@ -244,7 +266,7 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
         disparities.reserve(static_cast<size_t>(histogram[static_cast<size_t>(medianBin)]));
         for (int row = firstY; row < lastY + blobH; ++row) {
             const unsigned char *planeRow = plane.ptr<unsigned char>(row);
-            const float *dispRow = _tlDispRow(disp, roi.y + row) + roi.x;
+            const float *dispRow = _tlDispRow(disp, sub.y + row) + sub.x;
             for (int col = firstX; col < lastX + blobW; ++col)
                 if (planeRow[col] && binOf(dispRow[col]) == medianBin)
                     disparities.push_back(dispRow[col]);
@@ -253,13 +275,13 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
     const double regionCount = static_cast<double>(pixels);
     std::nth_element(disparities.begin(), disparities.begin() + static_cast<long>(middle),
                      disparities.end());
-    location->ix = roi.x + static_cast<double>(sumU) / regionCount;
-    location->iy = roi.y + static_cast<double>(sumV) / regionCount;
+    location->ix = sub.x + static_cast<double>(sumU) / regionCount;
+    location->iy = sub.y + static_cast<double>(sumV) / regionCount;
     location->id = disparities[middle];
     if (confidence)
         *confidence = fill;
     if (extent)
-        *extent = _tlQualifyingExtent(sums, blobW, blobH, bestX, bestY, threshold, roi);
+        *extent = _tlQualifyingExtent(sums, blobW, blobH, bestX, bestY, threshold, sub);
     return TL_SUCCESS;
 }
 
