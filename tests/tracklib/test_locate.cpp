@@ -147,6 +147,40 @@ TEST(LocateStdObject, WithoutTheBottleTheDoorIsFound)
     EXPECT_LE(location.ix, 250.0);
 }
 
+// The opened colour mask is reused by a later search of the same window in
+// the same frame (the search behind a rejected candidate), but only with the
+// same colour bounds and only within the frame: other bounds, or a new pair
+// of images, filter again.
+TEST(LocateStdObject, ReusedColourMaskFollowsBoundsAndFrame)
+{
+    BottleScene bottle;
+    TrackerPtr tracker(hot_test::makeTracker(bottle.scene, bottle.rig));
+    ASSERT_TRUE(tracker);
+    ASSERT_EQ(hot_test::setScene(tracker.get(), bottle.scene, 0.0), TL_SUCCESS);
+    ObjectPtr object = bottleObject(tracker.get());
+    tlPoint first{};
+    ASSERT_EQ(tlLocateStdObject(tracker.get(), &first, nullptr, object.get()), TL_OK);
+    // Same window and bounds: exactly the same result (the same pixels).
+    tlPoint again{};
+    ASSERT_EQ(tlLocateStdObject(tracker.get(), &again, nullptr, object.get()), TL_OK);
+    EXPECT_DOUBLE_EQ(again.ix, first.ix);
+    EXPECT_DOUBLE_EQ(again.iy, first.iy);
+    EXPECT_DOUBLE_EQ(again.id, first.id);
+    // Skin bounds over the same window: no skin in this scene, so nothing.
+    const tlColorBounds orange = object->color;
+    object->color = tlColorBounds{90, 104, 70, 82};
+    tlPoint skin{};
+    EXPECT_EQ(tlLocateStdObject(tracker.get(), &skin, nullptr, object.get()), TL_LOST);
+    object->color = orange;
+    // A new frame without the bottle: the door (d = 15 px), as in
+    // WithoutTheBottleTheDoorIsFound, not the bottle of the last frame.
+    BottleScene door(false);
+    ASSERT_EQ(hot_test::setScene(tracker.get(), door.scene, 67.0), TL_SUCCESS);
+    tlPoint next{};
+    ASSERT_EQ(tlLocateStdObject(tracker.get(), &next, nullptr, object.get()), TL_OK);
+    EXPECT_NEAR(next.id, 15.0, 0.5);
+}
+
 // Two skin blobs: a large far one (a face 1.5 m away filling more pixels) and
 // a smaller near one (a hand at 75 cm, dark skin of the same chromaticity).
 // The nearer wins although the far one dominates the colour histogram.

@@ -367,6 +367,7 @@ int tlTrackerSetCalib(tlTracker *tracker, const tlCalib *calib)
     tracker->hasCalib = true;
     /* images rectified with a previous calibration no longer match it */
     tracker->hasImages = false;
+    tracker->locateMaskValid = false;
     tracker->error.clear();
     return TL_SUCCESS;
 }

@@ -243,6 +243,7 @@ int tlTrackerSetImages(tlTracker *tracker, const tlImage *left, const tlImage *r
     }
     tracker->dispWritten.clear();
     tracker->dispRegions.clear();
+    tracker->locateMaskValid = false;
     tracker->timeMs = tMs;
     tracker->hasImages = true;
     return TL_SUCCESS;

@@ -134,13 +134,35 @@ int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBo
     /* colour, then the opening that removes speckle */
     tracker->scratchColor.create(geometry.height, geometry.width, CV_8U);
     tracker->scratchBinary.create(geometry.height, geometry.width, CV_8U);
-    tlImage left = _tlLeftView(tracker, &window);
-    tlImage colorMask = _tlView(tracker->scratchColor);
     tlImage binaryMask = _tlView(tracker->scratchBinary);
-    tlFilterColor(&left, &window, &object->color, &colorMask);
     const cv::Rect rect(window.x, window.y, window.width, window.height);
-    tracker->scratchColor(rect).copyTo(tracker->scratchBinary(rect));
-    tlMorph(&binaryMask, &window, params.locateErodeCoeff, params.locateDilateCoeff);
+    const tlColorBounds &bounds = object->color;
+    const tlColorBounds &cached = tracker->locateMaskColor;
+    const tlWindow &cachedWindow = tracker->locateMaskWindow;
+    const bool sameMask = tracker->locateMaskValid && cachedWindow.x == window.x && cachedWindow.y == window.y &&
+                          cachedWindow.width == window.width && cachedWindow.height == window.height &&
+                          cached.nrMin == bounds.nrMin && cached.nrMax == bounds.nrMax &&
+                          cached.ngMin == bounds.ngMin && cached.ngMax == bounds.ngMax &&
+                          tracker->locateMaskErode == params.locateErodeCoeff &&
+                          tracker->locateMaskDilate == params.locateDilateCoeff;
+    if (sameMask) {
+        /* the same pixels filtered and opened earlier this frame (a copy:
+         * excluded volumes below edit binaryMask) */
+        tracker->locateMask(rect).copyTo(tracker->scratchBinary(rect));
+    } else {
+        tlImage left = _tlLeftView(tracker, &window);
+        tlImage colorMask = _tlView(tracker->scratchColor);
+        tlFilterColor(&left, &window, &bounds, &colorMask);
+        tracker->scratchColor(rect).copyTo(tracker->scratchBinary(rect));
+        tlMorph(&binaryMask, &window, params.locateErodeCoeff, params.locateDilateCoeff);
+        tracker->locateMask.create(geometry.height, geometry.width, CV_8U);
+        tracker->scratchBinary(rect).copyTo(tracker->locateMask(rect));
+        tracker->locateMaskValid = true;
+        tracker->locateMaskWindow = window;
+        tracker->locateMaskColor = bounds;
+        tracker->locateMaskErode = params.locateErodeCoeff;
+        tracker->locateMaskDilate = params.locateDilateCoeff;
+    }
 
     /* Stereo only where the filtered colour is (the mask's bounding box):
      * no other pixel is ever read. */

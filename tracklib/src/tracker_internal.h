@@ -72,6 +72,17 @@ struct tlTracker {
 
     /* scratch masks reused by locate/track (full frame, CV_8U) */
     cv::Mat scratchColor, scratchBinary, scratchPlane;
+
+    /* tlLocateStdObject's opened colour mask of this frame over
+     * locateMaskWindow (CV_8U, full frame), for a later search of the same
+     * window, bounds and opening: the search behind a rejected candidate
+     * filters the same pixels again otherwise. tlTrackerSetImages and
+     * tlTrackerSetCalib invalidate it. */
+    cv::Mat locateMask;
+    bool locateMaskValid = false;
+    tlWindow locateMaskWindow{};
+    tlColorBounds locateMaskColor{};
+    int locateMaskErode = 0, locateMaskDilate = 0;
 };
 
 /* Makes the current rectified images valid over `rect` (clipped to the
