@@ -170,6 +170,7 @@ TEST(Stereo, DefaultsAreTheDocumentedOnes)
     EXPECT_GT(params.textureThreshold, 0);
     EXPECT_GT(params.uniquenessRatio, 0);
     EXPECT_EQ(params.subpixel, 1);
+    EXPECT_EQ(params.rangeGuard, 8);
 }
 
 TEST(Stereo, RejectsBadArguments)
@@ -309,6 +310,88 @@ TEST(Stereo, RepetitivePatternIsRejectedNotMismatched)
      * uniqueness test off, 13 219 are wrong (a multiple of 9 px off).
      * Allow 2% of the area for ties the noise happens to break. */
     EXPECT_LT(wrong, inner.area() / 50) << valid << " valid";
+}
+
+/* A tracking window searches a narrow range that may not hold the true
+ * disparity. A striped poster on a far wall (d = 8, period 4 px: it matches
+ * at 12, 16, 20 ...) searched over a hand's range [16, 28]: inside the
+ * stripes every alias ties and the uniqueness test rejects them, but where
+ * a block also holds the wall's random texture (the poster's edges) one
+ * alias can beat the others by more than the ratio and comes out as a
+ * surface 2-3 times nearer. The range guard searches 8 px past the range,
+ * finds the true minimum there and invalidates those pixels; a random
+ * texture at d = 20 inside the range keeps its disparity. */
+TEST(Stereo, RangeGuardInvalidatesAliasesOfAFarPeriodicTexture)
+{
+    const double wallDisp = 8.0, nearDisp = 20.0;
+    const int minDisp = 16, maxDisp = 28;
+    cv::Mat wall = randomTexture(kSize, 91);
+    const cv::Rect poster(40, 40, 90, 120);
+    for (int y = poster.y; y < poster.y + poster.height; ++y)
+        for (int x = poster.x; x < poster.x + poster.width; ++x)
+            wall.at<float>(y, x) = static_cast<float>(128.0 + 100.0 * std::sin(2.0 * CV_PI * x / 4.0 + 0.7));
+    const cv::Mat nearTexture = randomTexture(kSize, 92);
+    const cv::Rect nearRect(190, 60, 100, 110);
+    cv::Mat wallMap(kSize, CV_32FC2), nearMap(kSize, CV_32FC2);
+    for (int y = 0; y < kSize.height; ++y)
+        for (int x = 0; x < kSize.width; ++x) {
+            wallMap.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(x + wallDisp), static_cast<float>(y));
+            nearMap.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(x + nearDisp), static_cast<float>(y));
+        }
+    cv::Mat rightWall, rightNear;
+    cv::remap(wall, rightWall, wallMap, cv::noArray(), cv::INTER_CUBIC, cv::BORDER_REFLECT_101);
+    cv::remap(nearTexture, rightNear, nearMap, cv::noArray(), cv::INTER_CUBIC, cv::BORDER_REFLECT_101);
+    cv::Mat leftFloat = wall.clone(), rightFloat = rightWall.clone();
+    nearTexture(nearRect).copyTo(leftFloat(nearRect));
+    for (int y = nearRect.y; y < nearRect.y + nearRect.height; ++y)
+        for (int x = 0; x < kSize.width; ++x)
+            if (x + nearDisp >= nearRect.x && x + nearDisp < nearRect.x + nearRect.width)
+                rightFloat.at<float>(y, x) = rightNear.at<float>(y, x);
+    cv::RNG rng(93);
+    cv::Mat noise(kSize, CV_32F), left, right;
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+    cv::Mat(leftFloat + noise).convertTo(left, CV_8U);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+    cv::Mat(rightFloat + noise).convertTo(right, CV_8U);
+
+    const int radius = defaultParams().blockSize / 2;
+    /* The poster and a block around it: all of it is at d = 8, outside the
+     * range, so every value there is an alias. */
+    const cv::Rect posterZone(poster.x - radius, poster.y - radius, poster.width + 2 * radius,
+                              poster.height + 2 * radius);
+    /* Blocks wholly on the near texture. */
+    const cv::Rect nearInner(nearRect.x + radius, nearRect.y + radius, nearRect.width - 2 * radius,
+                             nearRect.height - 2 * radius);
+    auto count = [&](const cv::Mat &disparity, const cv::Rect &zone, double truth, int &valid, int &right) {
+        valid = right = 0;
+        for (int y = zone.y; y < zone.y + zone.height; ++y)
+            for (int x = zone.x; x < zone.x + zone.width; ++x) {
+                const float d = disparity.at<float>(y, x);
+                if (d == TL_DISP_INVALID)
+                    continue;
+                ++valid;
+                right += std::abs(d - truth) <= 1.0;
+            }
+    };
+    tlStereoParams unguarded = defaultParams();
+    unguarded.rangeGuard = 0;
+    int aliasesUnguarded = 0, aliasesGuarded = 0, nearValid = 0, nearRight = 0, ignored = 0;
+    count(ourDisparity(left, right, minDisp, maxDisp, unguarded), posterZone, wallDisp, aliasesUnguarded, ignored);
+    const cv::Mat guarded = ourDisparity(left, right, minDisp, maxDisp, defaultParams());
+    count(guarded, posterZone, wallDisp, aliasesGuarded, ignored);
+    count(guarded, nearInner, nearDisp, nearValid, nearRight);
+    std::printf("poster aliases: %d unguarded, %d guarded; near texture %d of %d valid, %d right\n",
+                aliasesUnguarded, aliasesGuarded, nearValid, nearInner.area(), nearRight);
+    /* Measured: 966 aliases without the guard (9% of the zone, along the
+     * poster's edges), 0 with it; the near texture 8256 of 8256 valid and
+     * right. The first bound shows the case exists; the guarded one allows
+     * a few pixels whose true minimum the noise hides (0.5% of the zone). */
+    EXPECT_GT(aliasesUnguarded, posterZone.area() / 100);
+    EXPECT_LT(aliasesGuarded, posterZone.area() / 200);
+    /* Random texture inside the range: the guard must not cost it (at least
+     * 98% valid, all within 1 px). */
+    EXPECT_GE(nearValid, nearInner.area() * 98 / 100);
+    EXPECT_EQ(nearRight, nearValid);
 }
 
 /* No result may use a right block outside the image: d <= x - radius. */

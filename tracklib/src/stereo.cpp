@@ -35,6 +35,9 @@ constexpr int kLanes = 8;
 constexpr int kMaxDisparities = 1024;
 /* A lane that may not win: above any real block cost. */
 constexpr int16_t kCostExcluded = 0x7FFF;
+/* The range guard rejects a pixel when a disparity past the range costs
+ * less than 1/kGuardCostFactor of the best inside it (see computeDisparity). */
+constexpr int kGuardCostFactor = 2;
 
 /* x-Sobel of `gray` over `roi` (3x3: [-1 0 1] across, [1 2 1] down),
  * clipped to [-cap, cap] and shifted by cap (so 0..2cap in a uint8),
@@ -281,7 +284,8 @@ bool validParams(const tlStereoParams &params)
 {
     return params.blockSize >= kMinBlockSize && params.blockSize <= kMaxBlockSize &&
            params.blockSize % 2 == 1 && params.textureThreshold >= 0 &&
-           params.uniquenessRatio >= 0 && params.uniquenessRatio <= 1000;
+           params.uniquenessRatio >= 0 && params.uniquenessRatio <= 1000 &&
+           params.rangeGuard >= 0 && params.rangeGuard <= kMaxDisparities;
 }
 
 /* What the matcher computes and reads for a window (already clipped) of a
@@ -398,7 +402,7 @@ inline __attribute__((always_inline)) void boxSums(const int16_t *in, int count,
 
 __attribute__((target_clones("avx2", "default")))
 void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, const MatchGeometry &g,
-                   int minDisp, const tlStereoParams &params, cv::Mat &out)
+                   int minDisp, const tlStereoParams &params, cv::Mat &out, cv::Mat *bestCost)
 {
     const int radius = params.blockSize / 2, blockSize = params.blockSize;
     const int numDisp = g.numDisp, columns = g.columns;
@@ -450,6 +454,7 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
                     blockCost.data() + static_cast<size_t>(k) * padded);
         boxSums(columnTexture.data(), outputs, blockSize, work.data(), padded, blockTexture.data());
         float *outRow = out.ptr<float>(y) + g.firstX;
+        int16_t *costRow = bestCost ? bestCost->ptr<int16_t>(y) + g.firstX : nullptr;
         for (int j = 0; j < outputs; j += kNarrowWidth) {
             /* lanes a pixel may use: k <= x - radius - minDisp (the right block in the image) */
             const I16x16 lastUsable = laneX + static_cast<int16_t>(g.firstX + j - radius - minDisp);
@@ -498,19 +503,28 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             const F32x16 disparity = __builtin_convertvector(laneWide + minDisp, F32x16) + offset;
             const F32x16 result = __builtin_convertvector(valid, I32x16) ? disparity : F32x16{} + TL_DISP_INVALID;
             const int n = std::min(kNarrowWidth, outputs - j);
+            if (costRow) {
+                const I16x16 kept = textured ? best : excludedCost;
+                std::memcpy(costRow + j, &kept, static_cast<size_t>(n) * sizeof(int16_t));
+            }
             std::memcpy(outRow + j, &result, static_cast<size_t>(n) * sizeof(float));
         }
     }
 }
 #endif
 
-/* The matcher on cv::Mat: left/right CV_8U of one size, out CV_32F of the
- * same size; writes exactly the pixels of `window` (already clipped). */
-void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow &window,
-                      int minDisp, int maxDisp, const tlStereoParams &params, cv::Mat &out)
+/* The matcher on cv::Mat over exactly [minDisp, maxDisp]: left/right CV_8U
+ * of one size, out CV_32F of the same size; writes exactly the pixels of
+ * `window` (already clipped). */
+void computeDisparityInRange(const cv::Mat &left, const cv::Mat &right, const tlWindow &window,
+                             int minDisp, int maxDisp, const tlStereoParams &params, cv::Mat &out,
+                             cv::Mat *bestCost = nullptr)
 {
-    for (int y = window.y; y < window.y + window.height; ++y)
+    for (int y = window.y; y < window.y + window.height; ++y) {
         std::fill_n(out.ptr<float>(y) + window.x, window.width, TL_DISP_INVALID);
+        if (bestCost)
+            std::fill_n(bestCost->ptr<int16_t>(y) + window.x, window.width, kCostExcluded);
+    }
     const MatchGeometry g = matchGeometry(left.cols, left.rows, window, minDisp, maxDisp, params.blockSize);
     if (g.empty)
         return;
@@ -540,7 +554,7 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
         for (int row = 0; row < leftPadded.rows; ++row)
             std::fill_n(leftPadded.ptr<uint8_t>(row) + columns, 2 * kNarrowWidth, static_cast<uint8_t>(kPrefilterCap));
         prefilter(left, cv::Rect(xa, ya, columns, yb - ya), leftPadded.data, leftPadded.step);
-        computeNarrow(leftPadded, rightPadded, g, minDisp, params, out);
+        computeNarrow(leftPadded, rightPadded, g, minDisp, params, out, bestCost);
         return;
     }
 #endif
@@ -612,6 +626,8 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
                     : slideAndSearch<true>(blockCost.data(), enter, leave, exclude, lanes, params.uniquenessRatio, textured);
             if (!textured)
                 continue;
+            if (bestCost)
+                bestCost->at<int16_t>(y, x) = static_cast<int16_t>(winner.lane >= 0 ? winner.cost : kCostExcluded);
             /* Decided without branches on the outcome: rejections are
              * data-dependent and would mispredict. A minimum on the edge of
              * the searched range is no minimum (the cost may still fall
@@ -629,6 +645,56 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
     }
 }
 
+/* Span of the search around [minDisp, maxDisp]: rangeGuard more on each
+ * side, not below 0, at most kMaxDisparities in all. */
+void guardedRange(int minDisp, int maxDisp, int guard, int &searchMin, int &searchMax)
+{
+    searchMin = std::max(0, minDisp - guard);
+    searchMax = std::min(maxDisp + guard, searchMin + kMaxDisparities - 1);
+}
+
+/* The matcher as the API promises it: disparities in [minDisp, maxDisp],
+ * and where a disparity past the range (within the guard) matches much
+ * better than the best inside it, the pixel is invalid rather than given
+ * the best value inside. Why: a tracking window asks for a narrow range
+ * around the object, and where the true disparity is outside it the winner
+ * inside is whatever matches least badly. With periodic texture that is an
+ * alias d + n * period, and where the block also holds some aperiodic
+ * texture (a poster's edge) one alias beats the others by more than the
+ * uniqueness ratio: a striped poster 4.5 m away (d = 8, period 4 px)
+ * searched over a hand's range [16, 28] gives 24 at a cost of 1846 against
+ * 2455 at 20, while 8 costs 80: a skin-coloured blob 1.5 m from the rig
+ * that passes every later check. The uniqueness test cannot see a minimum
+ * it does not search. "Much better" (kGuardCostFactor) rather than "better":
+ * a block straddling an object's edge matches the background behind about
+ * as well as the object, and those pixels are part of the object's blob. */
+void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow &window,
+                      int minDisp, int maxDisp, const tlStereoParams &params, cv::Mat &out)
+{
+    int searchMin = minDisp, searchMax = maxDisp;
+    guardedRange(minDisp, maxDisp, params.rangeGuard, searchMin, searchMax);
+    if (searchMin == minDisp && searchMax == maxDisp) {
+        computeDisparityInRange(left, right, window, minDisp, maxDisp, params, out);
+        return;
+    }
+    cv::Mat cost(out.size(), CV_16S), guardCost(out.size(), CV_16S), guardDisp(out.size(), CV_32F);
+    computeDisparityInRange(left, right, window, minDisp, maxDisp, params, out, &cost);
+    auto reject = [&](int from, int to) {
+        if (from > to)
+            return;
+        computeDisparityInRange(left, right, window, from, to, params, guardDisp, &guardCost);
+        for (int y = window.y; y < window.y + window.height; ++y) {
+            float *row = out.ptr<float>(y);
+            const int16_t *inside = cost.ptr<int16_t>(y), *outside = guardCost.ptr<int16_t>(y);
+            for (int x = window.x; x < window.x + window.width; ++x)
+                if (row[x] != TL_DISP_INVALID && kGuardCostFactor * outside[x] < inside[x])
+                    row[x] = TL_DISP_INVALID;
+        }
+    };
+    reject(searchMin, minDisp - 1);
+    reject(maxDisp + 1, searchMax);
+}
+
 } // namespace
 
 extern "C" void tlStereoParamsDefault(tlStereoParams *params)
@@ -643,6 +709,9 @@ extern "C" void tlStereoParamsDefault(tlStereoParams *params)
     params->textureThreshold = 10;
     params->uniquenessRatio = 10;
     params->subpixel = 1;
+    /* 8 px reaches the back wall (d = 8 at 4.5 m) from a hand's range
+     * around a person at 2 m (d >= 16): the case it exists for. */
+    params->rangeGuard = 8;
 }
 
 extern "C" int tlStereoCompute(const tlImage *left, const tlImage *right, const tlWindow *window,
@@ -713,7 +782,9 @@ extern "C" int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window, in
 
     /* The grey pair exists only where something asked for it: make the
      * matcher's reads (plus the x-Sobel's one-pixel border) valid first. */
-    const MatchGeometry g = matchGeometry(disparity.cols, disparity.rows, clipped, minDisp, maxDisp,
+    int searchMin = minDisp, searchMax = maxDisp;
+    guardedRange(minDisp, maxDisp, tracker->params.stereo.rangeGuard, searchMin, searchMax);
+    const MatchGeometry g = matchGeometry(disparity.cols, disparity.rows, clipped, searchMin, searchMax,
                                           tracker->params.stereo.blockSize);
     if (!g.empty) {
         _tlEnsureGray(tracker, false, cv::Rect(g.xa - 1, g.ya - 1, g.columns + 2, g.yb - g.ya + 2));
@@ -752,7 +823,9 @@ extern "C" int tlTrackerMatchWindow(tlTracker *tracker, const tlWindow *window, 
     const tlWindow clipped = _tlClipWindow(window, out->width, out->height);
     if (clipped.width == 0 || clipped.height == 0)
         return TL_SUCCESS;
-    const MatchGeometry g = matchGeometry(out->width, out->height, clipped, minDisp, maxDisp,
+    int searchMin = minDisp, searchMax = maxDisp;
+    guardedRange(minDisp, maxDisp, stereo.rangeGuard, searchMin, searchMax);
+    const MatchGeometry g = matchGeometry(out->width, out->height, clipped, searchMin, searchMax,
                                           stereo.blockSize);
     if (!g.empty) {
         _tlEnsureGray(tracker, false, cv::Rect(g.xa - 1, g.ya - 1, g.columns + 2, g.yb - g.ya + 2));

@@ -18,6 +18,10 @@ typedef struct tlStereoParams {
     int textureThreshold;   /* reject windows with less texture than this  */
     int uniquenessRatio;    /* reject matches whose runner-up is within this % */
     int subpixel;           /* 1: parabolic sub-pixel refinement           */
+    int rangeGuard;         /* also match this many disparities past each end
+                               of a requested range (not below 0); a pixel is
+                               invalid where one there costs under half the
+                               best inside the range [px]                 (8)   */
 } tlStereoParams;
 
 typedef struct tlParams {

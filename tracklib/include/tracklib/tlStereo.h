@@ -9,15 +9,17 @@ extern "C" {
 #endif
 
 /* Fills `params` with the defaults (block 15, 64 disparities from 0,
- * texture and uniqueness rejection on, sub-pixel on). */
+ * texture and uniqueness rejection on, sub-pixel on, range guard 8 px). */
 void tlStereoParamsDefault(tlStereoParams *params);
 
 /* Computes disparity d = u_left - u_right for the pixels of `window` of the
  * rectified grey pair, searching d in [minDisp, maxDisp] (integers, inclusive).
  * `window` NULL means the whole frame. Pixels of `out` inside the window are
  * written (sub-pixel when params->subpixel), TL_DISP_INVALID where the block
- * has too little texture, the best match is not unique, or the block leaves
- * the image; pixels outside the window are not touched.
+ * has too little texture, the best match is not unique, the block leaves
+ * the image, or a disparity up to params->rangeGuard past the range matches
+ * at under half the cost of the best inside it (the surface is not in the
+ * range); pixels outside the window are not touched.
  * `left`, `right`: 1 channel, same size; `out` the same size, caller-owned.
  * RETURN 0 or TL_EINVAL. */
 int tlStereoCompute(const tlImage *left, const tlImage *right,
