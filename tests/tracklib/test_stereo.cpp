@@ -318,9 +318,9 @@ TEST(Stereo, RepetitivePatternIsRejectedNotMismatched)
  * stripes every alias ties and the uniqueness test rejects them, but where
  * a block also holds the wall's random texture (the poster's edges) one
  * alias can beat the others by more than the ratio and comes out as a
- * surface 2-3 times nearer. The range guard searches 8 px past the range,
- * finds the true minimum there and invalidates those pixels; a random
- * texture at d = 20 inside the range keeps its disparity. */
+ * surface 2-3 times nearer. The range guard matches 8 px past the range,
+ * finds the true minimum there (6+ times cheaper) and invalidates those
+ * pixels; a random texture at d = 20 inside the range keeps its disparity. */
 TEST(Stereo, RangeGuardInvalidatesAliasesOfAFarPeriodicTexture)
 {
     const double wallDisp = 8.0, nearDisp = 20.0;
@@ -383,7 +383,7 @@ TEST(Stereo, RangeGuardInvalidatesAliasesOfAFarPeriodicTexture)
     std::printf("poster aliases: %d unguarded, %d guarded; near texture %d of %d valid, %d right\n",
                 aliasesUnguarded, aliasesGuarded, nearValid, nearInner.area(), nearRight);
     /* Measured: 966 aliases without the guard (9% of the zone, along the
-     * poster's edges), 0 with it; the near texture 8256 of 8256 valid and
+     * poster's edges), 2 with it; the near texture 8256 of 8256 valid and
      * right. The first bound shows the case exists; the guarded one allows
      * a few pixels whose true minimum the noise hides (0.5% of the zone). */
     EXPECT_GT(aliasesUnguarded, posterZone.area() / 100);

@@ -36,8 +36,11 @@ constexpr int kMaxDisparities = 1024;
 /* A lane that may not win: above any real block cost. */
 constexpr int16_t kCostExcluded = 0x7FFF;
 /* The range guard rejects a pixel when a disparity past the range costs
- * less than 1/kGuardCostFactor of the best inside it (see computeDisparity). */
-constexpr int kGuardCostFactor = 2;
+ * less than 1/kGuardCostFactor of the best inside it (see computeDisparity):
+ * the poster's edge pixels cost 23 times less at the true disparity; at 2
+ * the guard also took blocks straddling the head and the wall (the walking
+ * head median 2.0 -> past 2 cm), at 6 it keeps them. */
+constexpr int kGuardCostFactor = 6;
 
 /* x-Sobel of `gray` over `roi` (3x3: [-1 0 1] across, [1 2 1] down),
  * clipped to [-cap, cap] and shifted by cap (so 0..2cap in a uint8),
@@ -645,12 +648,14 @@ void computeDisparityInRange(const cv::Mat &left, const cv::Mat &right, const tl
     }
 }
 
-/* Span of the search around [minDisp, maxDisp]: rangeGuard more on each
- * side, not below 0, at most kMaxDisparities in all. */
+/* Span of the search for [minDisp, maxDisp]: rangeGuard more on each side,
+ * not below 0, for a narrow range (minDisp > 0: a tracking window). A range
+ * from 0 is a full-frame search, whose near end is the rig's working limit:
+ * guarding it made the full frame 3 times slower (72 lanes instead of 64). */
 void guardedRange(int minDisp, int maxDisp, int guard, int &searchMin, int &searchMax)
 {
     searchMin = std::max(0, minDisp - guard);
-    searchMax = std::min(maxDisp + guard, searchMin + kMaxDisparities - 1);
+    searchMax = minDisp > 0 ? std::min(maxDisp + guard, searchMin + kMaxDisparities - 1) : maxDisp;
 }
 
 /* The matcher as the API promises it: disparities in [minDisp, maxDisp],

@@ -18,10 +18,11 @@ typedef struct tlStereoParams {
     int textureThreshold;   /* reject windows with less texture than this  */
     int uniquenessRatio;    /* reject matches whose runner-up is within this % */
     int subpixel;           /* 1: parabolic sub-pixel refinement           */
-    int rangeGuard;         /* also match this many disparities past each end
-                               of a requested range (not below 0); a pixel is
-                               invalid where one there costs under half the
-                               best inside the range [px]                 (8)   */
+    int rangeGuard;         /* also match this many disparities past a
+                               requested range (below it, not below 0; above
+                               it when it does not start at 0); a pixel is
+                               invalid where one there costs under a sixth of
+                               the best inside the range [px]             (8)   */
 } tlStereoParams;
 
 typedef struct tlParams {

@@ -18,7 +18,7 @@ void tlStereoParamsDefault(tlStereoParams *params);
  * written (sub-pixel when params->subpixel), TL_DISP_INVALID where the block
  * has too little texture, the best match is not unique, the block leaves
  * the image, or a disparity up to params->rangeGuard past the range matches
- * at under half the cost of the best inside it (the surface is not in the
+ * at under a sixth of the cost of the best inside it (the surface is not in the
  * range); pixels outside the window are not touched.
  * `left`, `right`: 1 channel, same size; `out` the same size, caller-owned.
  * RETURN 0 or TL_EINVAL. */
