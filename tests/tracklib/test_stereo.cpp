@@ -170,7 +170,7 @@ TEST(Stereo, DefaultsAreTheDocumentedOnes)
     EXPECT_GT(params.textureThreshold, 0);
     EXPECT_GT(params.uniquenessRatio, 0);
     EXPECT_EQ(params.subpixel, 1);
-    EXPECT_EQ(params.rangeGuard, 8);
+    EXPECT_EQ(params.rangeGuard, 0);
 }
 
 TEST(Stereo, RejectsBadArguments)
@@ -373,11 +373,12 @@ TEST(Stereo, RangeGuardInvalidatesAliasesOfAFarPeriodicTexture)
                 right += std::abs(d - truth) <= 1.0;
             }
     };
-    tlStereoParams unguarded = defaultParams();
+    tlStereoParams unguarded = defaultParams(), guardedParams = defaultParams();
     unguarded.rangeGuard = 0;
+    guardedParams.rangeGuard = 8; /* from 16 down to the wall's 8 */
     int aliasesUnguarded = 0, aliasesGuarded = 0, nearValid = 0, nearRight = 0, ignored = 0;
     count(ourDisparity(left, right, minDisp, maxDisp, unguarded), posterZone, wallDisp, aliasesUnguarded, ignored);
-    const cv::Mat guarded = ourDisparity(left, right, minDisp, maxDisp, defaultParams());
+    const cv::Mat guarded = ourDisparity(left, right, minDisp, maxDisp, guardedParams);
     count(guarded, posterZone, wallDisp, aliasesGuarded, ignored);
     count(guarded, nearInner, nearDisp, nearValid, nearRight);
     std::printf("poster aliases: %d unguarded, %d guarded; near texture %d of %d valid, %d right\n",

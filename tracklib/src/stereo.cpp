@@ -714,9 +714,11 @@ extern "C" void tlStereoParamsDefault(tlStereoParams *params)
     params->textureThreshold = 10;
     params->uniquenessRatio = 10;
     params->subpixel = 1;
-    /* 8 px reaches the back wall (d = 8 at 4.5 m) from a hand's range
-     * around a person at 2 m (d >= 16): the case it exists for. */
-    params->rangeGuard = 8;
+    /* Off: on main as of this change the jpeg poster lock is already
+     * avoided by the module (locate and crossing rules), and 8 px (which
+     * reaches the back wall, d = 8 at 4.5 m, from a hand's range d >= 16)
+     * then lost crossing/jpeg's left hand (4 promises). */
+    params->rangeGuard = 0;
 }
 
 extern "C" int tlStereoCompute(const tlImage *left, const tlImage *right, const tlWindow *window,

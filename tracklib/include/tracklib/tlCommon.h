@@ -22,7 +22,7 @@ typedef struct tlStereoParams {
                                requested range (below it, not below 0; above
                                it when it does not start at 0); a pixel is
                                invalid where one there costs under a sixth of
-                               the best inside the range [px]             (8)   */
+                               the best inside the range; 0: off [px]     (0)   */
 } tlStereoParams;
 
 typedef struct tlParams {

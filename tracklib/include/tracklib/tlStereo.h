@@ -9,7 +9,7 @@ extern "C" {
 #endif
 
 /* Fills `params` with the defaults (block 15, 64 disparities from 0,
- * texture and uniqueness rejection on, sub-pixel on, range guard 8 px). */
+ * texture and uniqueness rejection on, sub-pixel on, range guard off). */
 void tlStereoParamsDefault(tlStereoParams *params);
 
 /* Computes disparity d = u_left - u_right for the pixels of `window` of the
