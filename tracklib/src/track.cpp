@@ -15,6 +15,10 @@ static const double kVelocityNewWeight = 0.7;
 /* Histogram resolution in the tracking window [px of disparity]. */
 static const double kTrackBinPx = 1.0;
 
+/* Smallest side [px] of a blob's central patch whose stereo correlation is
+ * trusted on its own (locate.cpp's smallest searchable blob). */
+static const int kCoreMinSidePx = 8;
+
 /* The predicted image position (u, v, d) of `object` at `tMs`. */
 static void _tlPredict(const tlObject *object, double tMs, double predicted[3])
 {
@@ -151,7 +155,18 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
         return _tlTrackMiss(object, window);
     const int searchedWidth = std::min(blobWidth, window.width);
     const int searchedHeight = std::min(blobHeight, window.height);
-    if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) < _TL_MIN_PAIR_CORRELATION)
+    /* The blob's box holds the background around the object's outline, a
+     * larger share of it the farther the object: on the walking head at
+     * 3 m (15x20 px) a textured background at another disparity pulled the
+     * box's correlation to 0.1-0.4 while its central two thirds, the face,
+     * read 0.6-0.95. The better of the two judges the surface, the core
+     * only when it is no smaller than kCoreMinSidePx (a smaller patch is
+     * mostly one flat colour and correlates by chance). */
+    const int coreWidth = searchedWidth * 2 / 3, coreHeight = searchedHeight * 2 / 3;
+    const bool coreJudged = std::min(coreWidth, coreHeight) >= kCoreMinSidePx;
+    if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) < _TL_MIN_PAIR_CORRELATION &&
+        (!coreJudged ||
+         _tlPairCorrelation(tracker, &found, coreWidth, coreHeight) < _TL_MIN_PAIR_CORRELATION))
         return _tlTrackMiss(object, window);
     const double area = confidence / 100.0 * searchedWidth * searchedHeight;
     const double dtSeconds = (now - object->timeMs) / 1000.0;
