@@ -150,12 +150,58 @@ bool sampleRow(const std::vector<float> &row, double x, double &value)
 
 } // namespace
 
+// The face's disparity as the mean of its skin pixels matched within
+// headMeanPlanePx of the tracker's median: the block matcher's parabola
+// locks each pixel towards whole disparities, and the median picks one of
+// the crowded values where the mean lies between them. Moves `location`'s
+// world coordinates only.
+void meanHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                   tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    if (p.headMeanPlanePx <= 0.0 || location.id <= 0.0)
+        return;
+    const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
+                                          std::max(4.0, head.sizePx[1]), geometry.width, geometry.height);
+    tlImage colour;
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    tlDispImage disp;
+    if (window.width < 4 || window.height < 4 ||
+        !skinInWindow(tracker, state, window, head.color, geometry, colour) ||
+        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+        return;
+    double sum = 0.0;
+    int count = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *mask = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        const float *d = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                                         static_cast<std::size_t>(y) * disp.stride);
+        for (int x = window.x; x < window.x + window.width; ++x)
+            if (mask[x] && d[x] != TL_DISP_INVALID && std::abs(d[x] - location.id) <= p.headMeanPlanePx) {
+                sum += d[x];
+                ++count;
+            }
+    }
+    if (count < 20 || count >= p.headMeanMaxPx)
+        return;
+    tlPoint measured = location;
+    measured.id = sum / count;
+    if (tlImage2WorldGeom(&geometry, &measured, &measured) != TL_SUCCESS)
+        return;
+    location.wx = measured.wx;
+    location.wy = measured.wy;
+    location.wz = measured.wz;
+}
+
 bool refineHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
                      tlPoint &location)
 {
     const hlModuleParams &p = state.params;
-    if (p.headRefineRangePx <= 0.0 || location.id <= 0.0)
+    if (p.headRefineRangePx <= 0.0 || location.id <= 0.0) {
+        meanHeadDepth(tracker, state, head, geometry, location);
         return false;
+    }
     const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
                                           std::max(4.0, head.sizePx[1]), geometry.width, geometry.height);
     tlImage colour, right;
