@@ -159,7 +159,12 @@ void meanHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &h
                    tlPoint &location)
 {
     const hlModuleParams &p = state.params;
-    if (p.headMeanPlanePx <= 0.0 || location.id <= 0.0)
+    // Far faces only, by the head's box at its disparity (a near face that a
+    // hand half covers is not small: crossing motionBlur lost the head in 2
+    // frames when the count of face pixels decided).
+    if (p.headMeanPlanePx <= 0.0 || location.id <= 0.0 ||
+        tlScaleWorld2Image(&geometry, p.headWidthCm, location.id) *
+                tlScaleWorld2Image(&geometry, p.headHeightCm, location.id) >= p.headMeanMaxPx)
         return;
     const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
                                           std::max(4.0, head.sizePx[1]), geometry.width, geometry.height);
@@ -183,7 +188,7 @@ void meanHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &h
                 ++count;
             }
     }
-    if (count < 20 || count >= p.headMeanMaxPx)
+    if (count < 20)
         return;
     tlPoint measured = location;
     measured.id = sum / count;

@@ -56,9 +56,10 @@ struct hlModuleParams {
     /// strokes classification on tilt and hard (one more stroke matched,
     /// misclassified).
     double headRefineRangePx = 0.0;
-    /// Without the refinement, a small face (fewer than headMeanMaxPx skin
-    /// pixels within headMeanPlanePx [px] of the matcher's median: beyond
-    /// about 2.4 m at 320x240) reads its disparity as their mean instead of
+    /// Without the refinement, a far face (its head's box under
+    /// headMeanMaxPx px at its disparity: beyond about 2.4 m at 320x240)
+    /// reads its disparity as the mean of its skin pixels within
+    /// headMeanPlanePx [px] of the matcher's median instead of
     /// the median, which picks one of the values the matcher locks towards
     /// whole pixels (0.2-0.4 px, 5-9 cm at 3 m). Walking: head median
     /// 2.1-2.6 -> 1.6-2.0 cm with the far head tracked. On every face (no
@@ -66,7 +67,7 @@ struct hlModuleParams {
     /// crossing lightingChanges right arm, strokes tilt and hard
     /// classification). headMeanPlanePx 0: off.
     double headMeanPlanePx = 1.0;
-    int headMeanMaxPx = 400;
+    int headMeanMaxPx = 470;
     double headRefinePlanePx = 1.0;
     int headRefineMinPx = 400;
     double headCentreBehindRefinedCm = 1.0;
