@@ -76,6 +76,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handCentreBehindSurfaceCm", &m.handCentreBehindSurfaceCm},
           {"headRefineRangePx", &m.headRefineRangePx}, {"headRefinePlanePx", &m.headRefinePlanePx},
           {"headRefineMinPx", &m.headRefineMinPx}, {"headCentreBehindRefinedCm", &m.headCentreBehindRefinedCm},
+          {"headMeanPlanePx", &m.headMeanPlanePx}, {"headMeanMaxPx", &m.headMeanMaxPx},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
           {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},
           {"headErodeCoeff", &m.headErodeCoeff}, {"headDilateCoeff", &m.headDilateCoeff},
