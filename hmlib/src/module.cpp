@@ -321,11 +321,8 @@ bool onLargeSurface(tlTracker *tracker, hlModule::State &state, const tlObject &
         return false;
     tlImage colour;
     tlImage plane = maskView(state.plane, geometry.width, geometry.height);
-    int minDisp, maxDisp;
-    fullRange(tracker, minDisp, maxDisp);
     tlDispImage disp;
-    if (!skinInWindow(tracker, state, window, object.color, geometry, colour) ||
-        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+    if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp))
         return false;
     const int inPlane = tlExtractPlane(&disp, &colour, found.id - kExcludedDispPx, found.id + kExcludedDispPx,
                                        &window, &plane);

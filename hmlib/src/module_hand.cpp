@@ -80,13 +80,7 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     const double nearDisp = values[rank];
     if (nearDisp <= location.id)
         return;
-    tlPoint refined = location;
-    refined.id = nearDisp;
-    if (tlImage2WorldGeom(&geometry, &refined, &refined) != TL_SUCCESS)
-        return;
-    location.wx = refined.wx;
-    location.wy = refined.wy;
-    location.wz = refined.wz;
+    moveToDisparity(geometry, nearDisp, location);
 }
 
 void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,

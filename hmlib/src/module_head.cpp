@@ -58,11 +58,8 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
         return false;
     tlImage colour;
     tlImage plane = maskView(state.plane, geometry.width, geometry.height);
-    int minDisp, maxDisp;
-    fullRange(tracker, minDisp, maxDisp);
     tlDispImage disp;
-    if (!skinInWindow(tracker, state, window, object.color, geometry, colour) ||
-        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+    if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp))
         return false;
     if (tlExtractPlane(&disp, &colour, head.id - p.locateHeadDispPx, head.id + p.locateHeadDispPx,
                        &window, &plane) <= 0)
@@ -169,12 +166,9 @@ void meanHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &h
     const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
                                           std::max(4.0, head.sizePx[1]), geometry.width, geometry.height);
     tlImage colour;
-    int minDisp, maxDisp;
-    fullRange(tracker, minDisp, maxDisp);
     tlDispImage disp;
     if (window.width < 4 || window.height < 4 ||
-        !skinInWindow(tracker, state, window, head.color, geometry, colour) ||
-        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+        !skinAndDisparity(tracker, state, window, head.color, geometry, colour, disp))
         return;
     double sum = 0.0;
     int count = 0;
@@ -190,13 +184,7 @@ void meanHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &h
     }
     if (count < 20)
         return;
-    tlPoint measured = location;
-    measured.id = sum / count;
-    if (tlImage2WorldGeom(&geometry, &measured, &measured) != TL_SUCCESS)
-        return;
-    location.wx = measured.wx;
-    location.wy = measured.wy;
-    location.wz = measured.wz;
+    moveToDisparity(geometry, sum / count, location);
 }
 
 bool refineHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
@@ -209,17 +197,11 @@ bool refineHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     }
     const tlWindow window = centredWindow(location.ix, location.iy, std::max(4.0, head.sizePx[0]),
                                           std::max(4.0, head.sizePx[1]), geometry.width, geometry.height);
-    tlImage colour, right;
-    if (window.width < 4 || window.height < 4 ||
-        !skinInWindow(tracker, state, window, head.color, geometry, colour) ||
-        tlTrackerRightImage(tracker, &right) != TL_SUCCESS)
-        return false;
-    tlImage left;
-    int minDisp, maxDisp;
-    fullRange(tracker, minDisp, maxDisp);
+    tlImage colour, right, left;
     tlDispImage disp;
-    if (tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS ||
-        tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) != TL_SUCCESS)
+    if (window.width < 4 || window.height < 4 ||
+        !skinAndDisparity(tracker, state, window, head.color, geometry, colour, disp) ||
+        tlTrackerRightImage(tracker, &right) != TL_SUCCESS || tlTrackerLeftWindow(tracker, &window, &left) != TL_SUCCESS)
         return false;
     const auto grey = [](const unsigned char *bgr) { return 0.114f * bgr[0] + 0.587f * bgr[1] + 0.299f * bgr[2]; };
     // The face's pixels: skin, and matched within headRefinePlanePx of the
@@ -284,14 +266,7 @@ bool refineHeadDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     const double a = costs[static_cast<std::size_t>(k - 1)], b = costs[static_cast<std::size_t>(k)],
                  c = costs[static_cast<std::size_t>(k + 1)];
     const double offset = a + c - 2.0 * b > 0.0 ? 0.5 * (a - c) / (a + c - 2.0 * b) : 0.0;
-    tlPoint refined = location;
-    refined.id = location.id + (k - steps + offset) * step;
-    if (tlImage2WorldGeom(&geometry, &refined, &refined) != TL_SUCCESS)
-        return false;
-    location.wx = refined.wx;
-    location.wy = refined.wy;
-    location.wz = refined.wz;
-    return true;
+    return moveToDisparity(geometry, location.id + (k - steps + offset) * step, location);
 }
 
 } // namespace hlmodule

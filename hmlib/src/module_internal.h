@@ -41,6 +41,15 @@ tlWindow centredWindow(double u, double v, double widthPx, double heightPx, int 
 // (only that window is rectified). RETURN false when trackLib refused.
 bool skinInWindow(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
                   const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour);
+/// The object's skin in `window` (as skinInWindow) and the tracker's
+/// full-range disparity there (cached per frame by trackLib).
+/// RETURN false when trackLib refused either.
+bool skinAndDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
+                      const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour, tlDispImage &disp);
+/// Moves `point`'s world members to where its image point lies at
+/// `disparity` [px]; the image members stay (trackLib tracks on them).
+/// RETURN false, `point` unchanged, when the geometry cannot place it.
+bool moveToDisparity(const tlRectified &geometry, double disparity, tlPoint &point);
 /// Euclidean distance of two world points [cm].
 double distanceCm(const tlPoint &a, const tlPoint &b);
 /// The tracker's full disparity search range [px].

@@ -2,6 +2,7 @@
 #include "module_internal.h"
 
 #include <tracklib/tlFilter.h>
+#include <tracklib/tlUtility.h>
 
 #include <Eigen/Core>
 
@@ -38,6 +39,27 @@ bool skinInWindow(tlTracker *tracker, hlModule::State &state, const tlWindow &wi
     colour = maskView(state.colour, geometry.width, geometry.height);
     return tlTrackerLeftWindow(tracker, &window, &left) == TL_SUCCESS &&
            tlFilterColor(&left, &window, &bounds, &colour) == TL_SUCCESS;
+}
+
+bool skinAndDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
+                      const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour, tlDispImage &disp)
+{
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    return skinInWindow(tracker, state, window, bounds, geometry, colour) &&
+           tlTrackerDisparity(tracker, &window, minDisp, maxDisp, &disp) == TL_SUCCESS;
+}
+
+bool moveToDisparity(const tlRectified &geometry, double disparity, tlPoint &point)
+{
+    tlPoint moved = point;
+    moved.id = disparity;
+    if (tlImage2WorldGeom(&geometry, &moved, &moved) != TL_SUCCESS)
+        return false;
+    point.wx = moved.wx;
+    point.wy = moved.wy;
+    point.wz = moved.wz;
+    return true;
 }
 
 double distanceCm(const tlPoint &a, const tlPoint &b)
