@@ -22,20 +22,6 @@ using hot_test::LayeredScene;
 // its (10 + 2 x 15) cm tracking window is 100 px wide.
 const hot_test::Rig kRig{600.0, 10.0, 120.0, 0.0};
 
-Layer layer(Layer::Shape shape, double u, double v, double halfSide, double disparity,
-            cv::Vec3d colour, unsigned seed)
-{
-    Layer result;
-    result.shape = shape;
-    result.centreU = u;
-    result.centreV = v;
-    result.halfWidth = result.halfHeight = halfSide;
-    result.disparity = disparity;
-    result.colourBgr = colour;
-    result.textureSeed = seed;
-    return result;
-}
-
 // A room: grey wall, a skin-coloured face further back, the hand, a red
 // distractor; noise and JPEG as from a webcam.
 struct Frame {
@@ -46,11 +32,11 @@ struct Frame {
         scene.width = 640;
         scene.height = 480;
         scene.layers.push_back(hot_test::wallLayer(scene, 10.0, cv::Vec3d(125, 130, 135), 1));
-        scene.layers.push_back(layer(Layer::kEllipse, 420.0, 180.0, 60.0, 20.0,
+        scene.layers.push_back(hot_test::ellipse(420.0, 180.0, 60.0, 60.0, 20.0,
                                      colourFromChromaticity(97, 76, 450), 2));
-        scene.layers.push_back(layer(Layer::kRectangle, 300.0, 260.0, 15.0, 25.0,
+        scene.layers.push_back(hot_test::rectangle(300.0, 260.0, 15.0, 15.0, 25.0,
                                      colourFromChromaticity(98, 75, 420), 3));
-        scene.layers.push_back(layer(Layer::kEllipse, 150.0, 330.0, 40.0, 30.0, cv::Vec3d(40, 40, 210), 4));
+        scene.layers.push_back(hot_test::ellipse(150.0, 330.0, 40.0, 40.0, 30.0, cv::Vec3d(40, 40, 210), 4));
         scene.noiseSigma = 2.0;
         scene.jpegQuality = 85;
         hot_test::renderPair(scene, left, right);

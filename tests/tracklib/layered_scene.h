@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace hot_test {
@@ -34,6 +35,38 @@ struct Layer {
     double textureCellPx = 2.5;              // size of a texture cell [px]
     unsigned textureSeed = 1;
 };
+
+// A textured rectangle or ellipse layer centred on (u, v) [px].
+inline Layer rectangle(double u, double v, double halfWidth, double halfHeight, double disparity, cv::Vec3d colour,
+                       unsigned seed)
+{
+    Layer layer;
+    layer.centreU = u;
+    layer.centreV = v;
+    layer.halfWidth = halfWidth;
+    layer.halfHeight = halfHeight;
+    layer.disparity = disparity;
+    layer.colourBgr = colour;
+    layer.textureSeed = seed;
+    return layer;
+}
+inline Layer ellipse(double u, double v, double halfWidth, double halfHeight, double disparity, cv::Vec3d colour,
+                     unsigned seed)
+{
+    Layer layer = rectangle(u, v, halfWidth, halfHeight, disparity, colour, seed);
+    layer.shape = Layer::kEllipse;
+    return layer;
+}
+
+// Owners of trackLib's tracker and object handles in the tests.
+struct TrackerDeleter {
+    void operator()(tlTracker *tracker) const { tlTrackerDestroy(tracker); }
+};
+struct ObjectDeleter {
+    void operator()(tlObject *object) const { tlObjectDestroy(object); }
+};
+using TrackerPtr = std::unique_ptr<tlTracker, TrackerDeleter>;
+using ObjectPtr = std::unique_ptr<tlObject, ObjectDeleter>;
 
 struct LayeredScene {
     int width = 320, height = 240;

@@ -9,46 +9,19 @@
 #include <string>
 
 using hot_test::colourFromChromaticity;
+using hot_test::ellipse;
+using hot_test::rectangle;
 using hot_test::Layer;
 using hot_test::LayeredScene;
+using hot_test::ObjectPtr;
+using hot_test::TrackerPtr;
 using hot_test::Rig;
 
 namespace {
 
-struct TrackerDeleter {
-    void operator()(tlTracker *tracker) const { tlTrackerDestroy(tracker); }
-};
-struct ObjectDeleter {
-    void operator()(tlObject *object) const { tlObjectDestroy(object); }
-};
-using TrackerPtr = std::unique_ptr<tlTracker, TrackerDeleter>;
-using ObjectPtr = std::unique_ptr<tlObject, ObjectDeleter>;
-
 // Orange, as the seed's juice bottle: normalised (nr, ng) = (150, 85).
 const double kOrangeNr = 150.0, kOrangeNg = 85.0;
 const double kSkinNr = 97.0, kSkinNg = 76.0;
-
-Layer rectangle(double u, double v, double halfWidth, double halfHeight, double disparity,
-                cv::Vec3d colour, unsigned seed)
-{
-    Layer layer;
-    layer.centreU = u;
-    layer.centreV = v;
-    layer.halfWidth = halfWidth;
-    layer.halfHeight = halfHeight;
-    layer.disparity = disparity;
-    layer.colourBgr = colour;
-    layer.textureSeed = seed;
-    return layer;
-}
-
-Layer ellipse(double u, double v, double halfWidth, double halfHeight, double disparity,
-              cv::Vec3d colour, unsigned seed)
-{
-    Layer layer = rectangle(u, v, halfWidth, halfHeight, disparity, colour, seed);
-    layer.shape = Layer::kEllipse;
-    return layer;
-}
 
 // A grey textured back wall 5 m away (d = 6 px with the default rig).
 LayeredScene roomScene()

@@ -10,34 +10,12 @@
 using hot_test::colourFromChromaticity;
 using hot_test::Layer;
 using hot_test::LayeredScene;
+using hot_test::ObjectPtr;
+using hot_test::TrackerPtr;
 
 namespace {
 
-struct TrackerDeleter {
-    void operator()(tlTracker *tracker) const { tlTrackerDestroy(tracker); }
-};
-struct ObjectDeleter {
-    void operator()(tlObject *object) const { tlObjectDestroy(object); }
-};
-using TrackerPtr = std::unique_ptr<tlTracker, TrackerDeleter>;
-using ObjectPtr = std::unique_ptr<tlObject, ObjectDeleter>;
-
 const double kSkinNr = 97.0, kSkinNg = 76.0;
-
-Layer layer(Layer::Shape shape, double u, double v, double halfWidth, double halfHeight, double disparity,
-            cv::Vec3d colour, unsigned seed)
-{
-    Layer result;
-    result.shape = shape;
-    result.centreU = u;
-    result.centreV = v;
-    result.halfWidth = halfWidth;
-    result.halfHeight = halfHeight;
-    result.disparity = disparity;
-    result.colourBgr = colour;
-    result.textureSeed = seed;
-    return result;
-}
 
 // The skinFurniture case: a skin-coloured door (80 x 200 px, d = 18) and a
 // hand-sized skin ellipse (24 px across, d = 20: 2 px nearer, inside the
@@ -50,9 +28,9 @@ struct DoorAndHand {
     DoorAndHand()
     {
         scene.layers.push_back(hot_test::wallLayer(scene, 6.0, cv::Vec3d(125, 130, 135), 11));
-        scene.layers.push_back(layer(Layer::kRectangle, doorU, doorV, doorHalfW, doorHalfH, doorDisp,
+        scene.layers.push_back(hot_test::rectangle(doorU, doorV, doorHalfW, doorHalfH, doorDisp,
                                      colourFromChromaticity(kSkinNr, kSkinNg, 420.0), 51));
-        scene.layers.push_back(layer(Layer::kEllipse, handU, handV, 12.0, 12.0, handDisp,
+        scene.layers.push_back(hot_test::ellipse(handU, handV, 12.0, 12.0, handDisp,
                                      colourFromChromaticity(kSkinNr + 2, kSkinNg - 1, 380.0), 52));
         scene.noiseSigma = 2.0;
     }

@@ -13,17 +13,10 @@
 using hot_test::colourFromChromaticity;
 using hot_test::Layer;
 using hot_test::LayeredScene;
+using hot_test::ObjectPtr;
+using hot_test::TrackerPtr;
 
 namespace {
-
-struct TrackerDeleter {
-    void operator()(tlTracker *tracker) const { tlTrackerDestroy(tracker); }
-};
-struct ObjectDeleter {
-    void operator()(tlObject *object) const { tlObjectDestroy(object); }
-};
-using TrackerPtr = std::unique_ptr<tlTracker, TrackerDeleter>;
-using ObjectPtr = std::unique_ptr<tlObject, ObjectDeleter>;
 
 const double kFrameMs = 1000.0 / 15.0; // the seed's camera rate
 
