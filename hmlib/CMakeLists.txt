@@ -13,6 +13,7 @@ add_library(hmLib
   src/module_window.cpp
   src/module_head.cpp
   src/module_hand.cpp
+  src/hand_end.cpp
   src/config.cpp
 )
 add_library(hmLib::hmLib ALIAS hmLib)

@@ -94,6 +94,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"torsoSearchDispPx", &m.torsoSearchDispPx}, {"torsoMinValidPct", &m.torsoMinValidPct},
           {"handBlockPx", &m.handBlockPx}, {"handNearPercentile", &m.handNearPercentile},
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
+          {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handMaxSpeedCmS", &m.handMaxSpeedCmS},
           {"shoulderOffsetXCm", &m.shoulderOffsetXCm},
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},

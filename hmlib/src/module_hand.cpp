@@ -1,6 +1,8 @@
 /// @file module_hand.cpp - hmLib module: a hand's depth from its own skin and its end along a bare forearm.
 #include "module_internal.h"
 
+#include "hand_end.h"
+
 #include <tracklib/tlUtility.h>
 
 #include <opencv2/imgproc.hpp>
@@ -190,11 +192,10 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     constexpr double kPi = 3.14159265358979323846;
     const double tilt = geometry.cameraTiltDeg * kPi / 180.0;
     const double c = std::cos(tilt), s = std::sin(tilt);
-    std::vector<double> &distances = state.handEndDistances;
-    std::vector<float> &us = state.handEndU, &vs = state.handEndV;
-    distances.clear();
-    us.clear();
-    vs.clear();
+    ArmSkin &arm = state.handEndArm;
+    arm.u.clear();
+    arm.v.clear();
+    arm.shoulderCm.clear();
     for (int y = box.y; y < box.y + box.height; ++y) {
         const unsigned char *marked = filled ? marks.ptr<unsigned char>(y - markY + 1) + 1 - markX : nullptr;
         const int *labelled = filled ? nullptr : labels.ptr<int>(y - markY) - markX;
@@ -211,42 +212,16 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
             const double dx = camX - shoulderX;
             const double dy = geometry.cameraHeightCm - (camY * c + z * s) - shoulderY;
             const double dz = z * c - camY * s - shoulderZ;
-            distances.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
-            us.push_back(static_cast<float>(u));
-            vs.push_back(static_cast<float>(v));
+            arm.shoulderCm.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
+            arm.u.push_back(static_cast<float>(u));
+            arm.v.push_back(static_cast<float>(v));
         }
     }
-    const std::size_t count = distances.size();
-    if (count < 6)
+    double u = 0.0, v = 0.0;
+    if (!handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), p, state.handEndOrder, u, v))
         return;
-    // The 98th and 2nd percentiles (so a stray match does not decide),
-    // selected rather than sorted.
-    state.handEndOrder.assign(distances.begin(), distances.end());
-    std::vector<double> &order = state.handEndOrder;
-    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1)), low = static_cast<std::size_t>(0.02 * (count - 1));
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
-    const double farthest = order[high];
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
-    const double nearest2 = low < high ? order[low] : farthest;
-    if (farthest - nearest2 < p.forearmMinExtentCm)
-        return;
-
-    double sumU = 0.0, sumV = 0.0;
-    int inBand = 0;
-    for (std::size_t i = 0; i < count; ++i)
-        if (distances[i] >= farthest - p.handEndBandCm && distances[i] <= farthest + 2.0) {
-            sumU += us[i];
-            sumV += vs[i];
-            ++inBand;
-        }
-    // A hand is narrow: an end wider on average than handEndMaxWidthCm is
-    // skin-coloured furniture joined to the arm at its depth, whose far
-    // edge is no hand (typing in the hard room: 2 -> 19 cm without this).
-    const double pixelCm = tlScaleImage2World(&geometry, 1.0, measured.id);
-    if (inBand == 0 || inBand * pixelCm * pixelCm > p.handEndMaxWidthCm * p.handEndBandCm)
-        return;
-    measured.ix = sumU / inBand;
-    measured.iy = sumV / inBand;
+    measured.ix = u;
+    measured.iy = v;
 }
 
 } // namespace hlmodule

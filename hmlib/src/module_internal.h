@@ -4,6 +4,8 @@
 
 #include <hmlib/hlModule.h>
 
+#include "hand_end.h"
+
 #include <tracklib/tlCalib.h>
 #include <tracklib/tlCommon.h>
 #include <tracklib/tlStereo.h>
@@ -22,8 +24,8 @@ struct hlModule::State {
     std::vector<float> handDepths; // refineHandDepth's per-frame scratch, reused
     // findHandEnd's per-frame scratch, reused: the arm's pixels (image point,
     // distance from the shoulder [cm]) and the distances to select from.
-    std::vector<float> handEndU, handEndV;
-    std::vector<double> handEndDistances, handEndOrder;
+    hlmodule::ArmSkin handEndArm;
+    std::vector<double> handEndOrder;
     cv::Mat handEndMarks, handEndMask; // its flood fill's marks and the skin at the hand's depth
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     // The hands' colour bounds centred on the face's chromaticity
@@ -116,10 +118,10 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
 // the head: shoulderOffsetXCm to the hand's side, shoulderBelowHeadCm
 // down). Among the skin pixels at the blob's depth (+- 6 px) connected to
 // the blob, when they reach over more than forearmMinExtentCm away from
-// the shoulder, the image point moves to the mean of those within
-// handEndBandCm of the farthest (98th percentile, so a stray match does
-// not decide), unless that end is too wide to be a hand. Only `measured`'s
-// image members change.
+// the shoulder or cover more than forearmMinAreaCm2 (handEndOf), the image
+// point moves to the mean of those near the farthest (98th percentile, so a
+// stray match does not decide), unless that end is too wide to be a hand.
+// Only `measured`'s image members change.
 void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                  const tlRectified &geometry, tlPoint &measured);
 

@@ -50,6 +50,15 @@ struct hlModuleParams {
     /// shoulderBelowHeadCm below it. forearmMinExtentCm 0: off.
     double forearmMinExtentCm = 16.0;
     double handEndBandCm = 8.0;
+    /// A forearm bent towards the camera spans less than forearmMinExtentCm
+    /// from the shoulder (the resting left arm of the rendered scenes: 12-13
+    /// cm); skin joined to the hand covering more than this [cm2] is still
+    /// a forearm (a hand alone measured 29-69 cm2, a hand with its forearm
+    /// 86-240), and the hand is then its last handEndShortBandCm [cm] from
+    /// the shoulder (the foreshortened arm packs its distances into a shorter
+    /// range). forearmMinAreaCm2 0: off.
+    double forearmMinAreaCm2 = 100.0;
+    double handEndShortBandCm = 3.0;
     /// A hand's end wider on average than this [cm] is furniture joined to the arm.
     double handEndMaxWidthCm = 12.0;
     /// A tracked hand whose measured location moved faster than this

@@ -1,0 +1,50 @@
+/// @file hand_end.cpp - hmLib module: which end of an arm's skin is the hand.
+#include "hand_end.h"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace hlmodule {
+
+bool handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std::vector<double> &order, double &u,
+               double &v)
+{
+    const std::size_t count = arm.shoulderCm.size();
+    if (count < 6 || arm.u.size() != count || arm.v.size() != count || !(pixelCm > 0.0))
+        return false;
+    // The 98th and 2nd percentiles (so a stray match does not decide),
+    // selected rather than sorted.
+    order.assign(arm.shoulderCm.begin(), arm.shoulderCm.end());
+    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1)), low = static_cast<std::size_t>(0.02 * (count - 1));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
+    const double farthest = order[high];
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
+    const double nearest = low < high ? order[low] : farthest;
+    const double pixelArea = pixelCm * pixelCm;
+    double band = p.handEndBandCm;
+    if (farthest - nearest < p.forearmMinExtentCm) {
+        // A forearm bent towards the camera spans little distance from the
+        // shoulder but still twice a hand's skin or more.
+        if (!(p.forearmMinAreaCm2 > 0.0) || count * pixelArea < p.forearmMinAreaCm2)
+            return false;
+        band = p.handEndShortBandCm;
+    }
+    double sumU = 0.0, sumV = 0.0;
+    int inBand = 0;
+    for (std::size_t i = 0; i < count; ++i)
+        if (arm.shoulderCm[i] >= farthest - band && arm.shoulderCm[i] <= farthest + 2.0) {
+            sumU += arm.u[i];
+            sumV += arm.v[i];
+            ++inBand;
+        }
+    // A hand is narrow: an end wider on average than handEndMaxWidthCm is
+    // skin-coloured furniture joined to the arm at its depth, whose far
+    // edge is no hand (typing in the hard room: 2 -> 19 cm without this).
+    if (inBand == 0 || inBand * pixelArea > p.handEndMaxWidthCm * band)
+        return false;
+    u = sumU / inBand;
+    v = sumV / inBand;
+    return true;
+}
+
+} // namespace hlmodule

@@ -1,0 +1,32 @@
+/// @file hand_end.h - hmLib module: which end of an arm's skin is the hand (no images: the arm's pixels only).
+#ifndef HMLIB_HAND_END_H
+#define HMLIB_HAND_END_H
+
+#include <hmlib/hlModule.h>
+
+#include <vector>
+
+namespace hlmodule {
+
+/// The skin pixels of one arm (the skin joined to a hand at its depth): image
+/// point [px] and distance from the shoulder [cm], one entry a pixel.
+struct ArmSkin {
+    std::vector<float> u, v;
+    std::vector<double> shoulderCm;
+};
+
+/// The hand's image point on `arm`, or false when the skin is a hand alone
+/// or its end is too wide for a hand (`pixelCm`: a pixel's side at the
+/// arm's depth [cm]; `order`: scratch). The skin is a forearm with its hand
+/// when it reaches forearmMinExtentCm from the shoulder (farthest minus
+/// nearest, 98th and 2nd percentiles) or, foreshortened (an arm bent
+/// towards the camera spans little distance from the shoulder), when it
+/// covers forearmMinAreaCm2; the hand is the mean of the pixels within
+/// handEndBandCm (handEndShortBandCm when only the area said so) of the
+/// farthest, unless they are on average wider than handEndMaxWidthCm.
+bool handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &params, std::vector<double> &order,
+               double &u, double &v);
+
+} // namespace hlmodule
+
+#endif // HMLIB_HAND_END_H

@@ -1,0 +1,147 @@
+// test_hand_end.cpp - which end of an arm's skin is the hand (hlmodule::handEndOf), on scripted blobs in a small mask.
+#include "hand_end.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+constexpr int kWidth = 64, kHeight = 40;
+constexpr double kPixelCm = 0.6; // a pixel's side at 180 cm with f = 300 px
+
+// A small skin mask: a hand (an ellipse) alone or at the end of a forearm
+// (a band of rows), as the module's flood fill would leave it.
+struct Mask {
+    std::vector<unsigned char> skin = std::vector<unsigned char>(kWidth * kHeight, 0);
+    void ellipse(double cu, double cv, double ru, double rv)
+    {
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x)
+                if ((x - cu) * (x - cu) / (ru * ru) + (y - cv) * (y - cv) / (rv * rv) <= 1.0)
+                    skin[y * kWidth + x] = 1;
+    }
+    void rect(int x0, int y0, int x1, int y1)
+    {
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+                skin[y * kWidth + x] = 1;
+    }
+    // Every skin pixel with its distance from a shoulder to the left of the
+    // mask: `cmPerPx` [cm] more for every pixel to the right (an arm seen
+    // side on gains kPixelCm a pixel; bent towards the camera, much less).
+    hlmodule::ArmSkin arm(double cmPerPx) const
+    {
+        hlmodule::ArmSkin out;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x)
+                if (skin[y * kWidth + x]) {
+                    out.u.push_back(static_cast<float>(x));
+                    out.v.push_back(static_cast<float>(y));
+                    out.shoulderCm.push_back(20.0 + cmPerPx * x);
+                }
+        return out;
+    }
+};
+
+// The hand: 16 x 14 px (9.6 x 8.4 cm, 63 cm2) centred at (46, 20).
+constexpr double kHandU = 46.0, kHandV = 20.0;
+
+Mask handAlone()
+{
+    Mask mask;
+    mask.ellipse(kHandU, kHandV, 8.0, 7.0);
+    return mask;
+}
+
+// The hand at the right end of a 24 x 12 px forearm (14.4 x 7.2 cm): 167 cm2 of skin.
+Mask handWithForearm()
+{
+    Mask mask = handAlone();
+    mask.rect(14, 14, 38, 26);
+    return mask;
+}
+
+// The hand with 12 px (7.2 cm) of a forearm bent towards the camera beyond
+// it, 14 px (8.4 cm) wide with the elbow's round: 123 cm2 of skin.
+Mask handWithShortForearm()
+{
+    Mask mask = handAlone();
+    mask.rect(26, 13, 38, 27);
+    return mask;
+}
+
+double meanU(const hlmodule::ArmSkin &arm)
+{
+    double sum = 0.0;
+    for (float u : arm.u)
+        sum += u;
+    return sum / static_cast<double>(arm.u.size());
+}
+
+} // namespace
+
+// A hand alone is neither long nor large: it is left where it was found,
+// side on or foreshortened.
+TEST(HandEnd, HandAloneStays)
+{
+    const hlModuleParams params;
+    std::vector<double> order;
+    double u = -1.0, v = -1.0;
+    EXPECT_FALSE(hlmodule::handEndOf(handAlone().arm(kPixelCm), kPixelCm, params, order, u, v));
+    EXPECT_FALSE(hlmodule::handEndOf(handAlone().arm(0.55), kPixelCm, params, order, u, v));
+    EXPECT_EQ(u, -1.0);
+}
+
+// Side on, the arm reaches 24 cm from the shoulder (>= forearmMinExtentCm):
+// the hand is its last handEndBandCm, whose mean lies on the hand (within
+// 3 px = 1.8 cm of its centre), not at the skin's centroid 12 px away.
+TEST(HandEnd, LongArmEndsInTheHand)
+{
+    const hlModuleParams params;
+    const hlmodule::ArmSkin arm = handWithForearm().arm(kPixelCm);
+    std::vector<double> order;
+    double u = 0.0, v = 0.0;
+    ASSERT_TRUE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    EXPECT_NEAR(u, kHandU, 3.0);
+    EXPECT_NEAR(v, kHandV, 1.0);
+    EXPECT_GT(u - meanU(arm), 8.0);
+}
+
+// Bent towards the camera the arm shows only a few cm of forearm beyond
+// the hand: 0.55 cm a pixel from the shoulder over 28 px is 15 cm (2nd to
+// 98th percentile), under forearmMinExtentCm, as the rendered resting left
+// arm (12-13 cm). Its skin covers 123 cm2, more than forearmMinAreaCm2 (a
+// hand alone: 63): the hand is its last handEndShortBandCm (3 cm, 5 px),
+// whose mean lies in the hand's far half (the module then measures the
+// hand's depth there and moves the point behind the surface), not on the
+// forearm (x < 38). Without the area rule the point stays where it was.
+TEST(HandEnd, ForeshortenedArmEndsInTheHand)
+{
+    hlModuleParams params;
+    const hlmodule::ArmSkin arm = handWithShortForearm().arm(0.55);
+    std::vector<double> order;
+    double u = 0.0, v = 0.0;
+    ASSERT_TRUE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    EXPECT_GE(u, kHandU);
+    EXPECT_LE(u, kHandU + 6.0);
+    EXPECT_NEAR(v, kHandV, 1.0);
+    params.forearmMinAreaCm2 = 0.0;
+    EXPECT_FALSE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+}
+
+// A far end wider on average than handEndMaxWidthCm (skin-coloured
+// furniture joined to the arm: here 40 rows, 24 cm, tall) is no hand.
+TEST(HandEnd, WideEndIsNoHand)
+{
+    const hlModuleParams params;
+    std::vector<double> order;
+    double u = 0.0, v = 0.0;
+    Mask mask = handWithForearm();
+    mask.rect(38, 0, 64, 40);
+    EXPECT_FALSE(hlmodule::handEndOf(mask.arm(kPixelCm), kPixelCm, params, order, u, v));
+    Mask shortArm = handWithShortForearm();
+    shortArm.rect(38, 0, 64, 40);
+    EXPECT_FALSE(hlmodule::handEndOf(shortArm.arm(0.55), kPixelCm, params, order, u, v));
+}
