@@ -15,7 +15,7 @@ TEST_P(CrossingE2E, HandsWhileCrossing)
 
 INSTANTIATE_TEST_SUITE_P(Variants, CrossingE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur", "realLens",
-                                         "secondPerson", "weakTexture", "tilt"),
+                                         "secondPerson", "weakTexture", "tilt", "bareForearms"),
                          hot::e2e::variantName);
 
 // The labels follow the hands through the crossing (no swap over 500 ms):

@@ -20,5 +20,5 @@ TEST_P(PointingE2E, PointingOnTheBoard)
 INSTANTIATE_TEST_SUITE_P(Variants, PointingE2E,
                          testing::Values("clean", "beigeShirt", "noise", "motionBlur", "weakTexture", "realLens",
                                          "lightingChanges", "secondPerson", "skinFurniture", "jpeg", "tilt",
-                                         "hard"),
+                                         "hard", "bareForearms"),
                          hot::e2e::variantName);

@@ -21,6 +21,17 @@ INSTANTIATE_TEST_SUITE_P(Variants, StillE2E,
                                          "weakTexture", "realLens", "tilt"),
                          hot::e2e::variantName);
 
+// Short sleeves: the resting left arm is bent towards the camera, its skin
+// spans only 12-13 cm from the shoulder but covers twice a hand's area
+// (hlModuleParams::forearmMinAreaCm2): the hand is its end, within 4 cm
+// median (10.1 -> 2.7 cm) with its arm's angles within 5 degrees. The right
+// hand (4.1 cm) is not asserted.
+TEST(StillE2EBareForearms, LeftHandAtItsEnd)
+{
+    hot::e2e::expectHolds(runOnce("still", "bareForearms"),
+                          {"left hand median <= 4 cm", "left arm angles median <= 5 deg"});
+}
+
 // The resting hands lie against the shirt, under the tracker's stereo block
 // at 320x240; the module measures them on their own skin pixels (hlModule
 // handBlockPx), and every promise holds: both hands within 4 cm median, arm

@@ -26,6 +26,16 @@ TEST(StrokesE2ESecondPerson, EveryPromiseButF1)
     hot::e2e::expectAllHoldBut(runOnce("strokes", "secondPerson"), {"strokes F1 >= 0.9"});
 }
 
+// Short sleeves: the resting left arm bent towards the camera is told from
+// a hand alone by its skin's area (hlModuleParams::forearmMinAreaCm2) and
+// the left hand is its end (13.9 -> 2.5 cm); the strokes are segmented (F1
+// 0.86 -> 1.00) but one of the four is classified wrong (3 of 4), not
+// diagnosed; every other promise is asserted.
+TEST(StrokesE2EBareForearms, EveryPromiseButClassification)
+{
+    hot::e2e::expectAllHoldBut(runOnce("strokes", "bareForearms"), {"strokes linear/non-linear correct"});
+}
+
 // The head, found in >= 98 % of the visible frames within 2 cm median,
 // also in the hard room and under each hard case (tilt since trackLib's
 // sub-pixel fit stopped locking the face's disparities to whole pixels:

@@ -17,7 +17,7 @@ TEST_P(WavingE2E, HeadAndWavingHand)
 INSTANTIATE_TEST_SUITE_P(Variants, WavingE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur",
                                          "secondPerson", "weakTexture", "jpeg", "realLens", "skinFurniture", "hard",
-                                         "tilt"),
+                                         "tilt", "bareForearms"),
                          hot::e2e::variantName);
 
 // In the hard room no hand carries the other's label for more than 500 ms
