@@ -75,9 +75,11 @@ inline void expectAllHoldBut(const hot::eval::Metrics &metrics, const std::vecto
             applies = applies || p.name == name;
         EXPECT_TRUE(applies) << metrics.scenario << ": no promise named '" << name << "'";
     }
-    for (const hot::eval::Promise &p : promises)
-        if (std::find(known.begin(), known.end(), p.name) == known.end())
+    for (const hot::eval::Promise &p : promises) {
+        if (std::find(known.begin(), known.end(), p.name) == known.end()) {
             EXPECT_TRUE(p.held) << metrics.scenario << ": " << p.name << ", measured " << p.measured;
+        }
+    }
 }
 
 // gtest parameter names: the variant itself.
