@@ -408,9 +408,21 @@ template <typename V> inline __attribute__((always_inline)) V loadVec(const void
 }
 template <typename V> inline __attribute__((always_inline)) void storeVec(void *to, const V &v) { std::memcpy(to, &v, sizeof v); }
 
+inline __attribute__((always_inline)) bool isZero(I16x16 v)
+{
+    uint64_t words[sizeof v / sizeof(uint64_t)];
+    std::memcpy(words, &v, sizeof v);
+    uint64_t any = 0;
+    for (uint64_t w : words)
+        any |= w;
+    return any == 0;
+}
+
 inline __attribute__((always_inline)) I16x16 absDiffWide(U8x16 a, U8x16 b)
 {
-    const U8x16 diff = a > b ? a - b : b - a;
+    /* max - min: x86 has no unsigned byte compare, so `a > b ? a - b : b - a`
+     * took 4 more instructions (sign flips, a compare and a blend) */
+    const U8x16 diff = (a > b ? a : b) - (a < b ? a : b);
     return __builtin_convertvector(diff, I16x16);
 }
 
@@ -468,16 +480,47 @@ inline __attribute__((always_inline)) void boxSums(const int16_t *in, int count,
     }
 }
 
-/* The range guard's rule (computeDisparity) for 16 pixels: -1 where the
- * best cost past the range, in the guard's bands (lanes k <= lastUsable
- * only, as each band's own search masks them), is under 1/kGuardCostFactor
- * of the best inside (`inside`), or within the uniqueness ratio of it while
- * that is a good match for the block's `texture`. int32: the products
- * overflow int16. The lowest band cost stands for both bands: both tests
- * only get truer as it falls. */
-inline __attribute__((always_inline)) I32x16 guardReject(const int16_t *blockCost, int padded, int searched,
-                                                         const NarrowGuard &guard, I16x16 lastUsable,
-                                                         I16x16 inside, I16x16 texture, int uniquenessRatio)
+/* The range guard's rule (computeDisparity) for 16 pixels: -1 where `past`,
+ * the best cost past the range, is under 1/kGuardCostFactor of the best
+ * inside (`inside`), or within the uniqueness ratio of it while that is a
+ * good match for the block's `texture`. int32: the products overflow int16.
+ * Both tests only get truer as `past` falls, so a lower bound of `past`
+ * that fails them proves the pixel kept. */
+inline __attribute__((always_inline)) I32x16 guardRule(I16x16 past, I16x16 inside, I16x16 texture, int uniquenessRatio)
+{
+    const I32x16 in = __builtin_convertvector(inside, I32x16), out = __builtin_convertvector(past, I32x16);
+    const I32x16 muchBetter = kGuardCostFactor * out < in;
+    if (uniquenessRatio <= 0)
+        return muchBetter;
+    const I32x16 periodic = (out <= in + in * uniquenessRatio / 100) &
+                            (kGuardGoodMatchFactor * in <= __builtin_convertvector(texture, I32x16));
+    return muchBetter | periodic;
+}
+
+/* The same rule in int16, exact where `threshold` (the range's uniqueness
+ * threshold, min(inside + inside * ratio / 100, kCostExcluded - 1)) never
+ * clamps for a real cost (computeNarrow checks): a past cost above
+ * 32767 / kGuardCostFactor is never 6 times better than any cost, an
+ * inside cost above 32767 / kGuardGoodMatchFactor never a good match for a
+ * texture (below 21 * 21 * 31), so the products that would overflow int16
+ * are masked. Half the instructions of the int32 rule. */
+inline __attribute__((always_inline)) I16x16 guardRuleNarrow(I16x16 past, I16x16 inside, I16x16 threshold,
+                                                             I16x16 texture, int uniquenessRatio)
+{
+    constexpr int16_t kPastLimit = 32767 / kGuardCostFactor, kInsideLimit = 32767 / kGuardGoodMatchFactor;
+    const I16x16 muchBetter = (past <= kPastLimit) & (past * static_cast<int16_t>(kGuardCostFactor) < inside);
+    if (uniquenessRatio <= 0)
+        return muchBetter;
+    const I16x16 periodic = (past <= threshold) & (inside <= kInsideLimit) &
+                            (inside * static_cast<int16_t>(kGuardGoodMatchFactor) <= texture);
+    return muchBetter | periodic;
+}
+
+/* The best cost in the guard's bands for 16 pixels (lanes k <= lastUsable
+ * only, as each band's own search masks them): the lowest band cost stands
+ * for both bands, as the rule only gets truer as it falls. */
+inline __attribute__((always_inline)) I16x16 guardBandBest(const int16_t *blockCost, int padded, int searched,
+                                                           const NarrowGuard &guard, I16x16 lastUsable)
 {
     const I16x16 excludedCost = I16x16{} + kCostExcluded;
     I16x16 past = excludedCost;
@@ -490,13 +533,7 @@ inline __attribute__((always_inline)) I32x16 guardReject(const int16_t *blockCos
     };
     band(0, guard.rangeLo);
     band(guard.rangeHi + 1, searched);
-    const I32x16 in = __builtin_convertvector(inside, I32x16), out = __builtin_convertvector(past, I32x16);
-    const I32x16 muchBetter = kGuardCostFactor * out < in;
-    if (uniquenessRatio <= 0)
-        return muchBetter;
-    const I32x16 periodic = (out <= in + in * uniquenessRatio / 100) &
-                            (kGuardGoodMatchFactor * in <= __builtin_convertvector(texture, I32x16));
-    return muchBetter | periodic;
+    return past;
 }
 
 __attribute__((target_clones("avx2", "default")))
@@ -516,6 +553,15 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
     std::vector<int16_t> columnCost(static_cast<size_t>(searched) * padded, 0);
     std::vector<int16_t> columnTexture(padded, 0), work(static_cast<size_t>(5) * padded, 0);
     std::vector<int16_t> blockCost(static_cast<size_t>(searched) * padded, 0), blockTexture(padded, 0);
+    /* The guard's bands: per column the lowest column cost over the bands'
+     * lanes, and its box sums, a lower bound of every band lane's block
+     * cost (a sum of minima is at most the minimum of the sums). Where that
+     * bound already keeps every valid pixel of 16 (most of them: the bands
+     * lie past the object's own disparity), the bands' block costs are never
+     * summed; elsewhere they are, for those 16 pixels only. The output is
+     * the same to the bit. */
+    std::vector<int16_t> bandColumnMin(guard ? padded : 0), bandBound(guard ? padded : 0);
+    std::vector<int16_t> groupCost(guard ? static_cast<size_t>(searched) * kNarrowWidth : 0);
 
     /* one row of |L - R| entering (and one leaving) the column sums */
     auto slide = [&](int enterRow, int leaveRow) {
@@ -551,12 +597,30 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
     std::vector<int16_t> candidates(static_cast<size_t>(numDisp) * kNarrowWidth);
     /* block texture sums stay below 21 * 21 * 31: a larger threshold rejects all */
     const int16_t textureThreshold = static_cast<int16_t>(std::min(params.textureThreshold, 32767));
+    /* the guard's rule in int16 when no real cost's threshold clamps */
+    const bool narrowRule = static_cast<long>(blockSize) * blockSize * 2 * kPrefilterCap * (100 + params.uniquenessRatio) <=
+                            100L * (kCostExcluded - 1);
     for (int y = g.outY0; y < g.outY1; ++y) {
         if (y > g.outY0)
             slide(y + radius - g.ya, y - radius - 1 - g.ya);
-        for (int k = 0; k < searched; ++k)
+        for (int k = rangeLo; k < rangeLo + numDisp; ++k)
             boxSums(columnCost.data() + static_cast<size_t>(k) * padded, outputs, blockSize, work.data(), padded,
                     blockCost.data() + static_cast<size_t>(k) * padded);
+        if (guard) {
+            auto bandMin = [&](int from, int to) {
+                for (int k = from; k < to; ++k) {
+                    const int16_t *cost = columnCost.data() + static_cast<size_t>(k) * padded;
+                    for (int c = 0; c < padded; c += kNarrowWidth) {
+                        const I16x16 v = loadVec<I16x16>(cost + c), low = loadVec<I16x16>(bandColumnMin.data() + c);
+                        storeVec(bandColumnMin.data() + c, v < low ? v : low);
+                    }
+                }
+            };
+            std::fill(bandColumnMin.begin(), bandColumnMin.end(), kCostExcluded);
+            bandMin(0, guard->rangeLo);
+            bandMin(guard->rangeHi + 1, searched);
+            boxSums(bandColumnMin.data(), outputs, blockSize, work.data(), padded, bandBound.data());
+        }
         boxSums(columnTexture.data(), outputs, blockSize, work.data(), padded, blockTexture.data());
         float *outRow = out.ptr<float>(y) + g.firstX;
         int16_t *costRow = bestCost ? bestCost->ptr<int16_t>(y) + g.firstX : nullptr;
@@ -615,14 +679,36 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             }
             F32x16 written = result;
             if (guard) {
+                const I16x16 texture = loadVec<I16x16>(blockTexture.data() + j);
+                auto rule = [&](I16x16 past) {
+                    return narrowRule ? guardRuleNarrow(past, best, threshold, texture, params.uniquenessRatio)
+                                      : __builtin_convertvector(guardRule(past, best, texture, params.uniquenessRatio),
+                                                                I16x16);
+                };
+                /* Only a valid pixel's rejection shows; where the bound keeps
+                 * them all, so would the bands' own costs. */
+                I16x16 reject = I16x16{};
+                if (!isZero(rule(loadVec<I16x16>(bandBound.data() + j)) & valid &
+                            (laneX < static_cast<int16_t>(n)))) {
+                    for (int k = 0; k < searched; ++k) {
+                        if (k == guard->rangeLo)
+                            k = guard->rangeHi + 1;
+                        if (k >= searched)
+                            break;
+                        const int16_t *column = columnCost.data() + static_cast<size_t>(k) * padded + j;
+                        I16x16 sum = loadVec<I16x16>(column);
+                        for (int i = 1; i < blockSize; ++i)
+                            sum += loadVec<I16x16>(column + i);
+                        storeVec(groupCost.data() + static_cast<size_t>(k) * kNarrowWidth, sum);
+                    }
+                    const I16x16 past = guardBandBest(groupCost.data(), kNarrowWidth, searched, *guard,
+                                                      laneX + static_cast<int16_t>(g.firstX + j - radius - searchMin));
+                    reject = rule(past);
+                }
                 /* invalid too: no usable lane in the range (a guarded pass
                  * starts left of the range's first pixel) */
-                const I32x16 reject = guardReject(blockCost.data() + j, padded, searched, *guard,
-                                                  laneX + static_cast<int16_t>(g.firstX + j - radius - searchMin),
-                                                  best, loadVec<I16x16>(blockTexture.data() + j),
-                                                  params.uniquenessRatio) |
-                                      (__builtin_convertvector(bestLane, I32x16) < 0);
-                written = reject ? F32x16{} + TL_DISP_INVALID : written;
+                reject |= bestLane < 0;
+                written = __builtin_convertvector(reject, I32x16) ? F32x16{} + TL_DISP_INVALID : written;
             }
             std::memcpy(outRow + j, &written, static_cast<size_t>(n) * sizeof(float));
         }
