@@ -480,6 +480,24 @@ inline __attribute__((always_inline)) void boxSums(const int16_t *in, int count,
     }
 }
 
+/* min(best + best * ratio / 100, kCostExcluded - 1) for 16 costs (>= 0), in
+ * two halves of 8: GCC splits a 16 x int32 vector's narrowing to int16 into
+ * scalar moves on AVX2 (166 instructions, 60 this way). */
+typedef int16_t I16x8 __attribute__((vector_size(16)));
+typedef uint32_t U32x8 __attribute__((vector_size(32)));
+inline __attribute__((always_inline)) I16x16 uniquenessThreshold(I16x16 best, unsigned ratio)
+{
+    auto half = [ratio](I16x8 costs) {
+        U32x8 wide = __builtin_convertvector(costs, U32x8);
+        wide = wide + wide * ratio / 100u;
+        wide = wide < kCostExcluded - 1u ? wide : U32x8{} + (kCostExcluded - 1u);
+        return __builtin_convertvector(wide, I16x8);
+    };
+    const I16x8 low = __builtin_shufflevector(best, best, 0, 1, 2, 3, 4, 5, 6, 7);
+    const I16x8 high = __builtin_shufflevector(best, best, 8, 9, 10, 11, 12, 13, 14, 15);
+    return __builtin_shufflevector(half(low), half(high), 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+
 /* The range guard's rule (computeDisparity) for 16 pixels: -1 where `past`,
  * the best cost past the range, is under 1/kGuardCostFactor of the best
  * inside (`inside`), or within the uniqueness ratio of it while that is a
@@ -639,10 +657,7 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
                 bestLane = lower ? I16x16{} + static_cast<int16_t>(k) : bestLane;
             }
             /* threshold = best + best * ratio / 100, as the lane matcher rounds it */
-            const U32x16 bestWide = __builtin_convertvector(best, U32x16);
-            U32x16 thresholdWide = bestWide + bestWide * static_cast<unsigned>(params.uniquenessRatio) / 100u;
-            thresholdWide = thresholdWide < kCostExcluded - 1u ? thresholdWide : U32x16{} + (kCostExcluded - 1u);
-            const I16x16 threshold = __builtin_convertvector(thresholdWide, I16x16);
+            const I16x16 threshold = uniquenessThreshold(best, static_cast<unsigned>(params.uniquenessRatio));
             I16x16 ambiguous = {}, before = {}, after = {};
             for (int k = 0; k < numDisp; ++k) {
                 const I16x16 cost = loadVec<I16x16>(candidates.data() + static_cast<size_t>(k) * kNarrowWidth);
