@@ -385,6 +385,7 @@ constexpr int kGuardedNarrowMax = 72;
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef int16_t I16x16 __attribute__((vector_size(32)));
 typedef uint8_t U8x16 __attribute__((vector_size(16)));
+typedef uint8_t U8x32 __attribute__((vector_size(32)));
 typedef int32_t I32x16 __attribute__((vector_size(64)));
 typedef uint32_t U32x16 __attribute__((vector_size(64)));
 typedef float F32x16 __attribute__((vector_size(64)));
@@ -423,7 +424,14 @@ inline __attribute__((always_inline)) I16x16 absDiffWide(U8x16 a, U8x16 b)
     /* max - min: x86 has no unsigned byte compare, so `a > b ? a - b : b - a`
      * took 4 more instructions (sign flips, a compare and a blend) */
     const U8x16 diff = (a > b ? a : b) - (a < b ? a : b);
-    return __builtin_convertvector(diff, I16x16);
+    /* widened as bytes interleaved with zeros: one vpmovzxbw on AVX2, where
+     * GCC 12 makes __builtin_convertvector four instructions (little-endian,
+     * as the x86 targets of target_clones are) */
+    const U8x32 wide = __builtin_shufflevector(diff, U8x16{}, 0, 16, 1, 16, 2, 16, 3, 16, 4, 16, 5, 16, 6, 16, 7, 16,
+                                               8, 16, 9, 16, 10, 16, 11, 16, 12, 16, 13, 16, 14, 16, 15, 16);
+    I16x16 words;
+    std::memcpy(&words, &wide, sizeof words);
+    return words;
 }
 
 /* Sums of `length` consecutive values: out[j] = sum in[j .. j+length-1] for
