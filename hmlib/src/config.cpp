@@ -85,7 +85,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"locateHeadDispPx", &m.locateHeadDispPx}, {"locateHeadFillPct", &m.locateHeadFillPct},
           {"locateTorsoDispPx", &m.locateTorsoDispPx}, {"locateTorsoFillPct", &m.locateTorsoFillPct},
           {"locateHandDispPx", &m.locateHandDispPx}, {"locateHandFillPct", &m.locateHandFillPct},
-          {"headMinRatio", &m.headMinRatio}, {"headMaxRatio", &m.headMaxRatio},
+          {"headMinRatio", &m.headMinRatio}, {"headMaxRatio", &m.headMaxRatio}, {"extentGapPx", &m.extentGapPx},
           {"trackHeadDispPx", &m.trackHeadDispPx}, {"trackHeadFillPct", &m.trackHeadFillPct},
           {"trackHandDispPx", &m.trackHandDispPx}, {"trackHandFillPct", &m.trackHandFillPct},
           {"headMaxShapeChangePct", &m.headMaxShapeChangePct},
@@ -102,6 +102,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"furnitureMinAreaCm2", &m.furnitureMinAreaCm2}, {"furnitureMinSideCm", &m.furnitureMinSideCm},
           {"furnitureMemoryMs", &m.furnitureMemoryMs},
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
+          {"handMaxExtentCm", &m.handMaxExtentCm}, {"handExtentDispPx", &m.handExtentDispPx},
           {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"handOverFaceWinCm", &m.handOverFaceWinCm},
           {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };

@@ -120,9 +120,9 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
 // is searched again. A candidate `accept` rejects as the face (hands) is
 // searched past in front of it (hlModuleParams::handPastFaceMinGapPx): a
 // hand within the locate tolerance of the face's depth has its plane taken
-// by the face, the fuller blob. `accept` gets the candidate and whether it
-// is furniture (hlModuleParams::furnitureMinAreaCm2, ...SideCm), and
-// returns a Verdict.
+// by the face, the fuller blob. `accept` gets the candidate, whether it
+// is furniture (hlModuleParams::furnitureMinAreaCm2, ...SideCm) and
+// whether it was found in front of a rejected face, and returns a Verdict.
 // Searches are breadth first, at most `maxSearches`, and all of them are
 // made. With `reference` NULL the accepted candidate nearest to the camera
 // (largest disparity) wins: the first accepted one in breadth-first order
@@ -155,6 +155,7 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
         // range above is a matching request, and the tracker's cache
         // answers it with values outside it.
         double minFoundDisp = -1.0;
+        bool pastFace = false; // searched in front of a rejected face
     };
     int minDisp, maxDisp;
     fullRange(tracker, minDisp, maxDisp);
@@ -224,7 +225,7 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
         const double extentCm2 = extentWidthCm * extentHeightCm;
         const bool furniture = extentCm2 > state.params.furnitureMinAreaCm2 ||
                                std::max(extentWidthCm, extentHeightCm) > state.params.furnitureMinSideCm;
-        const Verdict verdict = accept(found, furniture);
+        const Verdict verdict = accept(found, furniture, search.pastFace);
         if (verdict == Verdict::Accepted) {
             // Smaller is better: the distance to the reference, or minus the disparity.
             const double distance = reference ? distanceCm(found, *reference) : -found.id;
@@ -265,6 +266,7 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
             past.farDisp = std::max(search.farDisp, found.id + kExcludedDispPx);
             past.nearDisp = std::min(search.nearDisp, found.id + object->locateDispTolerance);
             past.minFoundDisp = found.id + state.params.handPastFaceMinGapPx;
+            past.pastFace = true;
             queue.push_back(std::move(past));
         }
         if (searchAround) {
@@ -301,7 +303,7 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
         searched.iwidth = geometry.width;
         searched.iheight = geometry.height;
     }
-    const int status = locateConstrained(tracker, state, location, searched, object, kMaxHeadSearches, true, false, false, nullptr, [&](const tlPoint &found, bool) {
+    const int status = locateConstrained(tracker, state, location, searched, object, kMaxHeadSearches, true, false, false, nullptr, [&](const tlPoint &found, bool, bool) {
         return found.wy >= state.params.headMinHeightCm && found.wz <= state.params.headMaxDistanceCm &&
                        headShapeOk(tracker, state, *object, found, geometry) &&
                        torsoBelow(tracker, state, found, geometry)
@@ -379,8 +381,10 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
                  memory.end());
     for (const std::pair<tlBox, double> &f : memory)
         remembered.push_back(f.first);
-    const int status = locateConstrained(tracker, state, location, box, object, kMaxHandSearches, false, true, true, &reference, [&](const tlPoint &found, bool furniture) {
+    const int status = locateConstrained(tracker, state, location, box, object, kMaxHandSearches, false, true, true, &reference, [&](const tlPoint &found, bool furniture, bool pastFace) {
         if (furniture || distanceCm(found, head) > p.armLengthCm)
+            return Verdict::Rejected;
+        if (pastFace && !handSized(tracker, state, *object, found, geometry))
             return Verdict::Rejected;
         // Not the face: a hand blob inside the head's box is the head.
         if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&

@@ -3,6 +3,7 @@
 
 #include "hand_end.h"
 
+#include <tracklib/tlFilter.h>
 #include <tracklib/tlUtility.h>
 
 #include <opencv2/imgproc.hpp>
@@ -222,6 +223,31 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
         return;
     measured.ix = u;
     measured.iy = v;
+}
+
+bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+               const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    if (p.handMaxExtentCm <= 0.0 || found.id <= 0.0)
+        return true;
+    // Twice the bound, so that a larger surface shows larger than it.
+    const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, p.handMaxExtentCm, found.id);
+    const tlWindow window = centredWindow(found.ix, found.iy, sidePx, sidePx, geometry.width, geometry.height);
+    if (window.width < 4 || window.height < 4)
+        return true;
+    tlImage colour;
+    tlImage plane = maskView(state.plane, geometry.width, geometry.height);
+    tlDispImage disp;
+    if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp) ||
+        tlExtractPlane(&disp, &colour, found.id - p.handExtentDispPx, found.id + p.handExtentDispPx, &window, &plane) <= 0)
+        return true;
+    int widthPx = 0, heightPx = 0;
+    if (!planeExtentPx(state, plane, window, found.ix, found.iy, p.extentGapPx, widthPx, heightPx))
+        return true;
+    const double widthCm = tlScaleImage2World(&geometry, widthPx, found.id);
+    const double heightCm = tlScaleImage2World(&geometry, heightPx, found.id);
+    return std::max(widthCm, heightCm) <= p.handMaxExtentCm;
 }
 
 } // namespace hlmodule

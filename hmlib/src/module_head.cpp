@@ -64,28 +64,16 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     if (tlExtractPlane(&disp, &colour, head.id - p.locateHeadDispPx, head.id + p.locateHeadDispPx,
                        &window, &plane) <= 0)
         return false;
-    std::vector<int> columns(static_cast<std::size_t>(window.width), 0), rows(static_cast<std::size_t>(window.height), 0);
-    for (int y = 0; y < window.height; ++y) {
-        const unsigned char *row = plane.data + static_cast<std::size_t>(window.y + y) * plane.stride + window.x;
-        for (int x = 0; x < window.width; ++x)
-            if (row[x]) {
-                ++columns[static_cast<std::size_t>(x)];
-                ++rows[static_cast<std::size_t>(y)];
-            }
-    }
-    auto extent = [](const std::vector<int> &counts) {
-        const int peak = *std::max_element(counts.begin(), counts.end());
-        int first = -1, last = -1;
-        for (int i = 0; i < static_cast<int>(counts.size()); ++i)
-            if (counts[static_cast<std::size_t>(i)] * 5 >= peak) {
-                if (first < 0)
-                    first = i;
-                last = i;
-            }
-        return first < 0 ? 0 : last - first + 1;
-    };
-    const double widthCm = tlScaleImage2World(&geometry, extent(columns), head.id);
-    const double heightCm = tlScaleImage2World(&geometry, extent(rows), head.id);
+    // Only the candidate's own skin counts: skin-coloured furniture beside
+    // the face at its depth (+- locateHeadDispPx) is no part of the head
+    // (typing skinFurniture: the cabinet 2.8 px behind the face and 15 px
+    // beside it widened the face to 27 cm, under the ratio bound; head
+    // found in 68 of 90 frames).
+    int widthPx = 0, heightPx = 0;
+    if (!planeExtentPx(state, plane, window, head.ix, head.iy, p.extentGapPx, widthPx, heightPx))
+        return false;
+    const double widthCm = tlScaleImage2World(&geometry, widthPx, head.id);
+    const double heightCm = tlScaleImage2World(&geometry, heightPx, head.id);
     if (widthCm < 0.5 * p.headWidthCm || widthCm > 2.0 * p.headWidthCm)
         return false;
     const double ratio = heightCm / widthCm;

@@ -27,6 +27,7 @@ struct hlModule::State {
     hlmodule::ArmSkin handEndArm;
     std::vector<double> handEndOrder;
     cv::Mat handEndMarks, handEndMask; // its flood fill's marks and the skin at the hand's depth
+    cv::Mat extentJoined, extentLabels; // planeExtentPx's scratch: the plane with gaps closed, its components
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.
@@ -68,6 +69,16 @@ void fullRange(const tlTracker *tracker, int &minDisp, int &maxDisp);
 // call), or a map with data NULL on failure.
 tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow &window, int minDisp,
                             int maxDisp, int blockSize = 0);
+// The extent [px] of one part's pixels in `plane` (a full-frame mask)
+// inside `window`: the plane's 8-connected component (gaps up to `gapPx`
+// closed) holding image point (u, v), or the one nearest it; rows and
+// columns count only where they hold at least a fifth of the fullest one
+// (speckle and a thin neck do not stretch it). Skin beside the part at its
+// depth but not joined to it (a cabinet beside the face) is left out;
+// with gapPx < 0 every pixel of the plane in `window` counts.
+// RETURN false (extents 0) when the plane is empty in `window`.
+bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow &window, double u, double v, int gapPx,
+                   int &widthPx, int &heightPx);
 // A part's centroid from its measured surface point: `aboveCm` up, and
 // `behindCm` away from the camera along the ray through the point (the
 // camera's centre is at world (0, h, 0)). Only the world members move;
@@ -86,10 +97,8 @@ void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindC
 // torsoMinValidPct) is not a torso; one cut off by the image border cannot
 // be judged and passes.
 bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head, const tlRectified &geometry);
-// Head size and ratio: the extent of the skin pixels in the head's
-// disparity plane around the candidate, rows and columns counting only
-// where they hold at least a fifth of the fullest one (speckle and a thin
-// neck do not stretch it).
+// Head size and ratio: the extent (planeExtentPx) of the candidate's own
+// skin pixels in the head's disparity plane around it.
 bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                  const tlRectified &geometry);
 // The face's mean normalised chromaticity (nr, ng on the 0-255 scale of
@@ -101,6 +110,12 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location);
 
 // Hand measurements (module_hand.cpp).
+// The hand size rule (the seed's section 5.5.2): the extent
+// (planeExtentPx) of the candidate's skin at its depth (+- handExtentDispPx,
+// the full-range disparity) is at most handMaxExtentCm each way. RETURN
+// true also when it cannot be judged (no skin matched, clipped away).
+bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+               const tlRectified &geometry);
 // A hand's disparity from its own skin pixels. At 320x240 a resting hand is
 // 8-10 px, under the tracker's 15 px block, whose match is the shirt's
 // behind it (measured 19.1 px against the hand's 20.1: 10-13 cm too deep).

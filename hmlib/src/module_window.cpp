@@ -6,8 +6,11 @@
 
 #include <Eigen/Core>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hlmodule {
 
@@ -116,6 +119,71 @@ void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindC
     point.wx += ray.x();
     point.wy += ray.y() + aboveCm;
     point.wz += ray.z();
+}
+
+bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow &window, double u, double v, int gapPx,
+                   int &widthPx, int &heightPx)
+{
+    widthPx = heightPx = 0;
+    if (window.width <= 0 || window.height <= 0)
+        return false;
+    const cv::Mat inPlane(window.height, window.width, CV_8U,
+                          plane.data + static_cast<std::size_t>(window.y) * plane.stride + window.x,
+                          static_cast<std::size_t>(plane.stride));
+    cv::Mat &joined = state.extentJoined, &labels = state.extentLabels;
+    if (gapPx > 0)
+        cv::dilate(inPlane, joined, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(gapPx + 1, gapPx + 1)));
+    else
+        inPlane.copyTo(joined);
+    if (gapPx < 0) {
+        // Every pixel of the plane counts, as one component (label 1).
+        if (cv::countNonZero(joined) == 0)
+            return false;
+        cv::threshold(joined, joined, 0, 1, cv::THRESH_BINARY);
+        joined.convertTo(labels, CV_32S);
+    } else if (cv::connectedComponents(joined, labels, 8, CV_32S) < 2) {
+        return false;
+    }
+    // The component holding (u, v), or the one nearest it (the first in
+    // row order among equally near ones).
+    const int cx = static_cast<int>(std::lround(u)) - window.x, cy = static_cast<int>(std::lround(v)) - window.y;
+    int label = 0;
+    double nearest = 0.0;
+    for (int y = 0; y < labels.rows; ++y) {
+        const int *row = labels.ptr<int>(y);
+        for (int x = 0; x < labels.cols; ++x)
+            if (const int l = row[x]; l > 0) {
+                const double d2 = double(x - cx) * (x - cx) + double(y - cy) * (y - cy);
+                if (label == 0 || d2 < nearest) {
+                    nearest = d2;
+                    label = l;
+                }
+            }
+    }
+    std::vector<int> columns(static_cast<std::size_t>(window.width), 0), rows(static_cast<std::size_t>(window.height), 0);
+    for (int y = 0; y < window.height; ++y) {
+        const unsigned char *row = inPlane.ptr<unsigned char>(y);
+        const int *labelled = labels.ptr<int>(y);
+        for (int x = 0; x < window.width; ++x)
+            if (row[x] && labelled[x] == label) {
+                ++columns[static_cast<std::size_t>(x)];
+                ++rows[static_cast<std::size_t>(y)];
+            }
+    }
+    auto extent = [](const std::vector<int> &counts) {
+        const int peak = *std::max_element(counts.begin(), counts.end());
+        int first = -1, last = -1;
+        for (int i = 0; i < static_cast<int>(counts.size()); ++i)
+            if (peak > 0 && counts[static_cast<std::size_t>(i)] * 5 >= peak) {
+                if (first < 0)
+                    first = i;
+                last = i;
+            }
+        return first < 0 ? 0 : last - first + 1;
+    };
+    widthPx = extent(columns);
+    heightPx = extent(rows);
+    return widthPx > 0;
 }
 
 } // namespace hlmodule

@@ -280,3 +280,55 @@ TEST(hlModule, RememberedFurnitureIsSearchedPast)
     EXPECT_LT(median(remembered.rightHand), 4.0);
     EXPECT_EQ(remembered.headOk, remembered.frames);
 }
+
+// The seated person beside a skin-coloured cabinet 2.8 px behind the face
+// and 15 px beside it in the image: within the head's disparity plane
+// (+- 4 px), the cabinet's edge widened the face to 27 cm and its ratio
+// fell under 0.8, and the head was refused until frame 22 (hot_eval
+// typing/skinFurniture: 68 of 90 frames). Measured on the face's own
+// connected skin (hlModuleParams::extentGapPx) it is 15 cm wide and found
+// from the first frame.
+TEST(hlModule, HeadBesideSkinColouredCabinetIsFound)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "typing";
+    options.skinFurniture = true;
+    options.seconds = 0.4;
+    const RunErrors own = runScene(options);
+    report("typing, skin furniture", own);
+    EXPECT_EQ(own.headOk, own.frames);
+    EXPECT_LT(median(own.head), 2.0);
+
+    hlModuleParams wholePlane;
+    wholePlane.extentGapPx = -1;
+    const RunErrors whole = runScene(options, wholePlane);
+    report("typing, skin furniture, the whole plane's extent", whole);
+    EXPECT_EQ(whole.headOk, 0);
+}
+
+// Under the lighting drift the desk is skin-coloured: the left hand, joined
+// to it, is furniture, and the search in front of the rejected face found a
+// slice of the desk 22 px deep, 15 cm from the hand, and kept it
+// (hot_eval typing/lightingChanges: left hand 15.2 cm median). Its skin at
+// its depth is 38-61 cm wide, over the hand size rule's 30 cm
+// (hlModuleParams::handMaxExtentCm): refused (the hand, joined to the
+// desk, is then not found in these 15 frames; found in 40 of 90 in
+// hot_eval, 1.7 cm median).
+TEST(hlModule, DeskSliceInFrontOfTheFaceIsNoHand)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "typing";
+    options.lightingChanges = true;
+    options.seconds = 1.0;
+    const RunErrors sized = runScene(options);
+    report("typing, lighting changes", sized);
+    for (double error : sized.leftHand) // never on the desk's slice
+        EXPECT_LT(error, 10.0);
+
+    hlModuleParams unsized;
+    unsized.handMaxExtentCm = 0.0;
+    const RunErrors any = runScene(options, unsized);
+    report("typing, lighting changes, no hand size rule", any);
+    EXPECT_GT(any.leftOk, any.frames / 2);
+    EXPECT_GT(median(any.leftHand), 10.0);
+}

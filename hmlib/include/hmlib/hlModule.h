@@ -114,6 +114,20 @@ struct hlModuleParams {
     double locateHandDispPx = 4.0, locateHandFillPct = 60.0;
     /// Head size ratio bounds: blob height / width in the image.
     double headMinRatio = 0.8, headMaxRatio = 2.0;
+    /// The head's size and ratio (and the hand size rule below) are
+    /// measured on the candidate's own skin: its connected part of the
+    /// disparity plane, gaps up to this [px] closed (the eyes, speckle).
+    /// Skin-coloured furniture beside the face at its depth is left out
+    /// (typing skinFurniture: head 68 -> 90 of 90 frames). 0: only touching
+    /// pixels join; negative: all skin of the plane in the window counts.
+    int extentGapPx = 4;
+    /// The seed's hand size rule, on a hand found in front of a rejected
+    /// face: its skin at its depth (+- handExtentDispPx [px], full-range
+    /// disparity), the part joined to it, is at most handMaxExtentCm [cm]
+    /// each way (strokes: the hand before the face measures 4-9 cm; the desk's slice
+    /// under the lighting drift 38-61 cm wide). 0: off.
+    double handMaxExtentCm = 30.0;
+    double handExtentDispPx = 2.0;
     /// A skin-coloured region at one depth whose extent is larger than
     /// furnitureMinAreaCm2 [cm^2] or longer than furnitureMinSideCm [cm] is
     /// furniture (a door, a cabinet): three heads' 15 x 20 cm, more than a
