@@ -433,9 +433,34 @@ bool onLargeSurface(tlTracker *tracker, hlModule::State &state, const tlObject &
     tlDispImage disp;
     if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp))
         return false;
-    const int inPlane = tlExtractPlane(&disp, &colour, found.id - kExcludedDispPx, found.id + kExcludedDispPx,
-                                       &window, &plane);
-    return 100.0 * inPlane >= kSurfaceMinFillPct * window.width * window.height;
+    const double needed = kSurfaceMinFillPct * window.width * window.height / 100.0;
+    if (tlExtractPlane(&disp, &colour, found.id - kExcludedDispPx, found.id + kExcludedDispPx, &window, &plane) >= needed)
+        return true;
+    // The blob's depth may be an alias of the surface's: inside a
+    // skin-coloured cabinet's wood grain the tracked range (2 px around a
+    // hand's) holds mismatches of the cabinet 6 px behind (typing
+    // skinFurniture: the left hand tracked onto the cabinet at 22.2 px, the
+    // cabinet at 16.6). The surface's own depth is the median full-range
+    // disparity of the skin under the blob.
+    const tlWindow core = centredWindow(found.ix, found.iy, std::max(2.0, object.sizePx[0]),
+                                        std::max(2.0, object.sizePx[1]), geometry.width, geometry.height);
+    std::vector<float> &values = state.handDepths;
+    values.clear();
+    for (int y = core.y; y < core.y + core.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                                           static_cast<std::size_t>(y) * disp.stride);
+        const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = core.x; x < core.x + core.width; ++x)
+            if (skin[x] && row[x] != TL_DISP_INVALID)
+                values.push_back(row[x]);
+    }
+    if (values.size() < 6)
+        return false;
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+    const double surfaceDisp = values[values.size() / 2];
+    return std::abs(surfaceDisp - found.id) > kExcludedDispPx &&
+           tlExtractPlane(&disp, &colour, surfaceDisp - kExcludedDispPx, surfaceDisp + kExcludedDispPx, &window,
+                          &plane) >= needed;
 }
 
 // A tracking result that breaks a rule becomes a miss, as tlTrackStdObject
@@ -611,9 +636,12 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     }
     // A hand is small: a blob inside a large surface of its colour is
     // furniture. Checked once per kSurfaceCheckMs (the window's stereo
-    // doubled the cost of a tracked frame when made every frame).
+    // doubled the cost of a tracked frame when made every frame), and on
+    // every frame found again after a miss: the occluded window is twice
+    // as large and not bound by the hand's speed (typing skinFurniture: the
+    // left hand, missed for a frame, was found again on the cabinet).
     const double now = tlTrackerTime(tracker);
-    if (std::floor(now / kSurfaceCheckMs) != std::floor(before.timeMs / kSurfaceCheckMs)) {
+    if (before.status != TL_OK || std::floor(now / kSurfaceCheckMs) != std::floor(before.timeMs / kSurfaceCheckMs)) {
         if (tlRectified geometry; tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
                                   onLargeSurface(tracker, state, *object, *location, geometry))
             return rejectTrack(object, before);
