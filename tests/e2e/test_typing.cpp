@@ -9,7 +9,10 @@ using hot::e2e::runOnce;
 // than 500 ms, arm angles within 5 degrees median, and the priority
 // threshold of table 4.6 for agitation without motion (medium). The bounds
 // are the promises themselves. The variants are those under which all of
-// them hold today (hot_eval's table, docs/BENCHMARKS.md, has the others).
+// them hold today (hot_eval's table, docs/BENCHMARKS.md, has the others):
+// skinFurniture since the head's extent is its own connected skin and a
+// hand tracked onto the cabinet's alias is dropped, lightingChanges since
+// the hand size rule refuses the desk's slice in front of the face.
 class TypingE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(TypingE2E, AllPromisesHold)
@@ -19,5 +22,6 @@ TEST_P(TypingE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, TypingE2E,
                          testing::Values("clean", "beigeShirt", "jpeg", "noise", "motionBlur", "secondPerson",
-                                         "weakTexture", "realLens", "tilt", "bareForearms"),
+                                         "weakTexture", "realLens", "tilt", "bareForearms", "skinFurniture",
+                                         "lightingChanges"),
                          hot::e2e::variantName);
