@@ -111,7 +111,9 @@ Pipeline::Pipeline(const tlCalib &calib, const DemoConfig &config) : config_(con
         error_ = tlTrackerError(tracker_);
         return;
     }
-    backend_ = std::make_unique<hlTrackLibBackend>(tracker_);
+    // The objects' sizes, fills and disparity ranges come from the module's
+    // parameters, so a config's module section reaches them too.
+    backend_ = std::make_unique<hlTrackLibBackend>(tracker_, &module_->params());
     human_ = std::make_unique<hlHuman>(*backend_, config_.human);
     human_->init();
 }
