@@ -101,3 +101,27 @@ TEST(hotEval, PipelineGeometryIsTheTruthGeometry)
         EXPECT_NEAR(geometry.baselineCm, rig.rectBaselineCm, 0.01) << "realLens " << realLens;
     }
 }
+
+// The config's module section reaches the objects the pipeline tracks: the
+// head's and hands' sizes, disparity ranges and window margins are
+// hlModuleObjectDefaults of the pipeline's module parameters, not of the
+// compiled defaults (a 'module: trackHeadDispPx' override once changed
+// nothing in hot_eval).
+TEST(hotEval, PipelineObjectsTakeTheConfigsModuleParameters)
+{
+    hot::scene::SceneRenderer renderer(hot::scene::SceneOptions{});
+    hot::demo::DemoConfig config;
+    config.module.headWidthCm = 17.0;
+    config.module.trackHeadDispPx = 0.7;
+    config.module.handWidthCm = 6.5;
+    config.module.handTrackWinXCm = 12.0;
+    hot::demo::Pipeline pipeline(hot::eval::calibOf(renderer.calibration()), config);
+    ASSERT_TRUE(pipeline.ok()) << pipeline.error();
+    const tlObject &head = pipeline.human().head().trackerObject();
+    EXPECT_DOUBLE_EQ(head.widthCm, 17.0);
+    EXPECT_DOUBLE_EQ(head.trackDispRange, 0.7);
+    for (const hlObject *hand : {&pipeline.human().rightHand(), &pipeline.human().leftHand()}) {
+        EXPECT_DOUBLE_EQ(hand->trackerObject().widthCm, 6.5);
+        EXPECT_DOUBLE_EQ(hand->trackerObject().trackWinExtraCm, 12.0);
+    }
+}
