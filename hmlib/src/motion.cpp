@@ -114,6 +114,8 @@ void hlMotion::finish(double endMs, const Eigen::Vector3d &end)
     state_ = hlMotionState::Finished;
     endMs_ = endMs;
     endPoint_ = end;
+    if (linear_ && !periodic_ && bentInImagePlane())
+        linear_ = false;
     if (periodic_)
         setAnglesFromChord(axisSum_); // the oscillation axis
     else if (linear_)
@@ -139,6 +141,33 @@ Eigen::Vector3d hlMotion::fittedDirection(const Eigen::Vector3d &sense) const
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
     Eigen::Vector3d direction = solver.eigenvectors().col(2);
     return direction.dot(sense) < 0.0 ? Eigen::Vector3d(-direction) : direction;
+}
+
+bool hlMotion::bentInImagePlane() const
+{
+    if (static_cast<int>(history_.size()) < std::max(params_.minBendPoints, 2))
+        return false;
+    // Distances from the chord, start to end, in the XY plane; a chord of
+    // no length leaves the distances from the start.
+    const Eigen::Vector2d start = startPoint_.head<2>();
+    const Eigen::Vector2d chord = endPoint_.head<2>() - start;
+    const double length = chord.norm();
+    const Eigen::Vector2d normal = length > 0.0 ? Eigen::Vector2d(-chord.y() / length, chord.x() / length)
+                                                : Eigen::Vector2d::Zero();
+    double worst = 0.0, second = 0.0;
+    for (const Eigen::Vector3d &point : history_) {
+        const Eigen::Vector2d offset = point.head<2>() - start;
+        const double distance = length > 0.0 ? std::abs(normal.dot(offset)) : offset.norm();
+        if (distance > worst) {
+            second = worst;
+            worst = distance;
+        } else if (distance > second) {
+            second = distance;
+        }
+    }
+    // The worst point is left out: one frame of a hand found on something
+    // else must not bend a straight stroke.
+    return second > params_.maxBendCm;
 }
 
 void hlMotion::setAnglesFromChord(const Eigen::Vector3d &chord)
@@ -170,31 +199,40 @@ void hlMotion::checkLinearity(const Eigen::Vector3d &point)
 {
     if (!linear_ || iteration_ < params_.minIteration)
         return;
-    // Local direction of travel over at least localBaselineCm of path.
+    // Local direction of travel over at least localBaselineCm of path, with
+    // depth weighted by depthWeight: depth from disparity is the noisy axis,
+    // and a depth step of a still hand must not read as a turn.
+    const Eigen::Vector3d weight(1.0, 1.0, params_.depthWeight);
     const Eigen::Vector3d *from = nullptr;
     for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-        if ((point - *it).norm() >= params_.localBaselineCm) {
+        if ((point - *it).cwiseProduct(weight).norm() >= params_.localBaselineCm) {
             from = &*it;
             break;
         }
     }
     if (!from)
         return;
-    const Eigen::Vector3d local = point - *from;
+    const Eigen::Vector3d local = (point - *from).cwiseProduct(weight);
+    // The filtered angles, seen in the same depth-weighted space.
+    const auto weighted = [&](double angleDeg) {
+        const double a = angleDeg / kDegPerRad;
+        return std::atan2(params_.depthWeight * std::sin(a), std::cos(a)) * kDegPerRad;
+    };
     struct Projection {
         hlAngleFilter &filter;
         double length;
         double angle;
+        double estimate;
     };
-    Projection projections[] = {{kaxy_, lengthXY(local), angleXY(local)},
-                                {kaxz_, lengthXZ(local), angleXZ(local)},
-                                {kayz_, lengthYZ(local), angleYZ(local)}};
+    Projection projections[] = {{kaxy_, lengthXY(local), angleXY(local), kaxy_.estimate},
+                                {kaxz_, lengthXZ(local), angleXZ(local), weighted(kaxz_.estimate)},
+                                {kayz_, lengthYZ(local), angleYZ(local), weighted(kayz_.estimate)}};
     for (Projection &projection : projections) {
         // An ill-conditioned projection (little extent in its plane) says
         // nothing about linearity: skip it rather than count its noise.
         if (!projection.filter.valid || projection.length < params_.minCheckedProjectionCm)
             continue;
-        const double off = std::abs(hlWrapDeg(projection.angle - projection.filter.estimate));
+        const double off = std::abs(hlWrapDeg(projection.angle - projection.estimate));
         projection.filter.offCounter = off > params_.maxOffAngleDeg ? projection.filter.offCounter + 1 : 0;
         if (projection.filter.offCounter > params_.maxOffCount)
             linear_ = false;

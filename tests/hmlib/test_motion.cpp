@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace {
@@ -16,9 +17,10 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 
 // Feeds scripted samples to a hand the way hlHuman does (the tracker says
 // Ok with this world position) and collects the movements that end.
-std::vector<hlMotion> segment(const std::vector<trajectories::Sample> &samples)
+std::vector<hlMotion> segment(const std::vector<trajectories::Sample> &samples,
+                              const hlMotionParams &params = {})
 {
-    hlObject hand(TL_HL_R_HAND);
+    hlObject hand(TL_HL_R_HAND, {}, params);
     std::vector<hlMotion> motions;
     for (const auto &sample : samples)
         if (auto ended = hand.integrate(sample.tMs, hlStatus::Ok, sample.position, 0.0))
@@ -166,5 +168,94 @@ TEST(hlMotionSegmenter, WavingIsOnePeriodicMovement)
         EXPECT_NEAR(wave.extentCm(), 20.0, 3.0);
         // The oscillation axis is X: axy near 0 or 180.
         EXPECT_LT(std::min(angleError(wave.axy(), 0.0), angleError(wave.axy(), 180.0)), 10.0);
+    }
+}
+
+// The rendered S-curve's hand is often lost where the S starts (hot_eval
+// strokes noise, tilt, weakTexture: its movement starts half-way), leaving
+// the second half of the S: an L-turn of 9 points, too few for the local
+// check (minIteration 10). The bend test at the end calls it curved, and
+// leaves a straight stroke of the same chord and sampling straight.
+TEST(hlMotionSegmenter, HalfAnSCurveIsNotLinear)
+{
+    const trajectories::Stroke s = trajectories::figure413()[3];
+    const trajectories::Stroke straight{s.from, s.to, s.durationMs};
+    const int kFrames = 12;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        SCOPED_TRACE(seed);
+        for (const trajectories::Stroke &stroke : {s, straight}) {
+            std::mt19937 rng(seed);
+            std::normal_distribution<double> noise(0.0, 1.0);
+            const auto noisy = [&](const Eigen::Vector3d &p) {
+                return Eigen::Vector3d(p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+            };
+            // From the middle of the stroke, sped up to the rendered S's
+            // 1200 ms: 9 frames of movement, then rest.
+            const Eigen::Vector3d middle = trajectories::strokeAt(stroke, 0.5);
+            std::vector<trajectories::Sample> samples;
+            double t = 0.0;
+            for (int i = 0; i < 8; ++i, t += trajectories::kFrameMs)
+                samples.push_back({t, noisy(middle)});
+            for (int i = 0; i < kFrames; ++i, t += trajectories::kFrameMs) {
+                const double tau = 0.5 + 0.5 * i / kFrames;
+                samples.push_back({t, noisy(trajectories::strokeAt(stroke, tau))});
+            }
+            for (int i = 0; i < 15; ++i, t += trajectories::kFrameMs)
+                samples.push_back({t, noisy(stroke.to)});
+            const auto motions = segment(samples);
+            ASSERT_EQ(motions.size(), 1u);
+            EXPECT_EQ(motions[0].linear(), stroke.linear());
+        }
+    }
+}
+
+// Depth is the noisy axis of stereo: on the rendered strokes (hot_eval
+// strokes noise) the still hand's depth steps 12 cm at the end of a stroke
+// where its disparity locks onto the chest.
+// Weighted by depthWeight the local check keeps the triangle straight; with
+// depth weighed as x and y, these steps turn the strokes "curved".
+TEST(hlMotionSegmenter, DepthStepsDoNotBendStraightStrokes)
+{
+    const auto strokes = trajectories::figure413();
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        SCOPED_TRACE(seed);
+        auto samples = trajectories::sampleStrokes(strokes, 500.0, 1.0, seed);
+        // The step: from 200 ms before each stroke's end, through the pause,
+        // to 300 ms into the next stroke (as rendered: a step of the moving
+        // hand, held while it is still).
+        for (auto &sample : samples) {
+            for (int i = 0; i < 3; ++i) {
+                const double endMs = 500.0 + i * 1500.0 + 1000.0;
+                if (sample.tMs >= endMs - 200.0 && sample.tMs < endMs + 800.0)
+                    sample.position.z() -= 12.0;
+            }
+        }
+        const auto motions = segment(samples);
+        ASSERT_EQ(motions.size(), 4u);
+        for (int i = 0; i < 3; ++i) {
+            SCOPED_TRACE(i);
+            EXPECT_TRUE(motions[i].linear());
+        }
+        EXPECT_FALSE(motions[3].linear());
+    }
+}
+
+// The bend test leaves out the worst point: one frame of the hand found
+// 15 cm off a straight stroke (a tracking outlier, hot_eval strokes jpeg)
+// does not make it curved; two such frames do. Eight points: under
+// minIteration, the local check does not run.
+TEST(hlMotion, OneOutlierDoesNotBendAStroke)
+{
+    for (int outliers : {1, 2}) {
+        SCOPED_TRACE(outliers);
+        hlMotion motion;
+        const Eigen::Vector3d from(-20, 115, 165), step(4, 0, 0);
+        motion.init(0.0, from, 67.0, from + step);
+        for (int i = 2; i < 8; ++i) {
+            const bool off = i == 4 || (outliers == 2 && i == 5);
+            motion.update(67.0 * i, from + i * step + Eigen::Vector3d(0, off ? 15.0 : 0.0, 0));
+        }
+        motion.finish(67.0 * 8, from + 8 * step);
+        EXPECT_EQ(motion.linear(), outliers == 1);
     }
 }

@@ -45,6 +45,25 @@ struct hlMotionParams {
     /// than this is skipped (1 cm noise over 10 cm is 8 degrees of angle
     /// noise; over the 4 cm of a steep stroke's minor plane it would be 20).
     double minCheckedProjectionCm = 10.0;
+    /// The local check weighs depth by this (x and y by 1): depth from
+    /// disparity is the noisy axis. Measured on the rendered strokes
+    /// (hot_eval, 13 variants, the tracked hand against the truth): 90 % of
+    /// the x, y errors within about 3 cm, of the depth errors within 12 cm
+    /// (steps where the hand's disparity locks onto the chest); 3 / 12.
+    double depthWeight = 0.25;
+    /// Bend test when a movement ends (after the local check above, which
+    /// needs minIteration points and misses a curve seen over fewer, such as
+    /// an S whose start the tracker lost): the movement is non-linear if the
+    /// second-largest distance of its kept points from the chord, start to
+    /// end, in the image plane (XY) exceeds maxBendCm. XY only: depth from
+    /// disparity is the noisy axis (steps of 12 cm on the rendered strokes).
+    /// The second largest: one frame of a hand found on something else must
+    /// not bend a straight stroke. Measured on the rendered strokes (hot_eval,
+    /// 13 variants): straight strokes at most 4.0 cm (3.3 but one), S-curves
+    /// at least 6.3 cm (the S bends 5 cm each side of its chord).
+    double maxBendCm = 5.0;
+    /// Fewer kept points than this are not bend-tested.
+    int minBendPoints = 6;
 
     /// Constant scalar Kalman filter per angle (HL_MOTION_A**_P, _Q, _R).
     double axyP = 0.1, axzP = 0.1, ayzP = 0.1;
@@ -145,6 +164,8 @@ private:
     void accumulate(const Eigen::Vector3d &point);
     /// Direction of the least-squares line through the points, oriented along `sense`.
     Eigen::Vector3d fittedDirection(const Eigen::Vector3d &sense) const;
+    /// The bend test of hlMotionParams::maxBendCm on the kept points.
+    bool bentInImagePlane() const;
 
     hlMotionParams params_;
     hlMotionState state_ = hlMotionState::Reset;
