@@ -28,6 +28,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
          {{"startSpeedCmPerS", &p.motion.startSpeedCmPerS},
           {"endSpeedCmPerS", &p.motion.endSpeedCmPerS},
           {"minStartMs", &p.motion.minStartMs},
+          {"startLeadMs", &p.motion.startLeadMs},
           {"minPauseMs", &p.motion.minPauseMs},
           {"maxOffAngleDeg", &p.motion.maxOffAngleDeg},
           {"maxOffCount", &p.motion.maxOffCount},

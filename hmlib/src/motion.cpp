@@ -300,7 +300,8 @@ void hlMotionSegmenter::reset()
     last_.reset();
     rising_ = false;
     recent_.clear();
-    riseMs_ = lastMs_ = 0.0;
+    riseMs_ = startMs_ = lastMs_ = 0.0;
+    hasLast_ = false;
 }
 
 std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vector3d &position,
@@ -311,11 +312,15 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
         if (speedCmPerS > params_.startSpeedCmPerS) {
             if (!rising_) {
                 rising_ = true;
-                riseMs_ = tMs;
-                risePoint_ = position;
+                riseMs_ = startMs_ = tMs;
+                startPoint_ = position;
+                if (hasLast_ && tMs - lastMs_ <= params_.startLeadMs) {
+                    startMs_ = lastMs_;
+                    startPoint_ = lastPosition_;
+                }
             }
             if (tMs - riseMs_ >= params_.minStartMs) {
-                current_.init(riseMs_, risePoint_, tMs, position);
+                current_.init(startMs_, startPoint_, tMs, position);
                 rising_ = false;
                 recent_.clear();
             }
@@ -351,6 +356,7 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
     }
     lastMs_ = tMs;
     lastPosition_ = position;
+    hasLast_ = true;
     return ended;
 }
 
@@ -358,6 +364,7 @@ std::optional<hlMotion> hlMotionSegmenter::interrupt()
 {
     rising_ = false;
     recent_.clear();
+    hasLast_ = false; // the next point starts a new track
     if (!current_.inProgress())
         return std::nullopt;
     current_.finish(lastMs_, lastPosition_);

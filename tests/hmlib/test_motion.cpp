@@ -259,3 +259,26 @@ TEST(hlMotion, OneOutlierDoesNotBendAStroke)
         EXPECT_EQ(motion.linear(), outliers == 1);
     }
 }
+
+// The start is the frame before the first one over the start threshold
+// (the damped speed lags the hand), unless that frame is of another track:
+// after a loss the first frame over the threshold is the start.
+TEST(hlMotionSegmenter, StartsAtTheFrameBeforeTheRise)
+{
+    for (bool lost : {false, true}) {
+        SCOPED_TRACE(lost);
+        hlMotionSegmenter segmenter;
+        const double frameMs = trajectories::kFrameMs;
+        const auto at = [](int frame) { return Eigen::Vector3d(3.0 * frame, 100, 70); };
+        segmenter.update(0.0, at(0), 0.0);
+        segmenter.update(frameMs, at(1), 5.0);
+        if (lost)
+            segmenter.interrupt();
+        for (int frame = 2; frame < 6; ++frame)
+            segmenter.update(frame * frameMs, at(frame), 40.0);
+        ASSERT_TRUE(segmenter.inMotion());
+        const int startFrame = lost ? 2 : 1;
+        EXPECT_DOUBLE_EQ(segmenter.current().startMs(), startFrame * frameMs);
+        EXPECT_EQ(segmenter.current().startPoint(), at(startFrame));
+    }
+}

@@ -20,6 +20,11 @@ struct hlMotionParams {
     double endSpeedCmPerS = 15.0;
     /// The speed must stay over the start threshold this long to open a movement.
     double minStartMs = 100.0;
+    /// A movement's start is the frame before the first one over the start
+    /// threshold, if that frame is at most this much earlier (0: the first
+    /// frame over it). The damped speed lags the hand by a frame or more:
+    /// the frame before is nearer where the hand set off.
+    double startLeadMs = 100.0;
     /// ... and its mean over the last minPauseMs under the end threshold to
     /// close it: longer than the speed dip at the turn of a 2 Hz wave
     /// (< 100 ms), shorter than the half-second pauses of figure 4.13. The
@@ -49,8 +54,10 @@ struct hlMotionParams {
     /// disparity is the noisy axis. Measured on the rendered strokes
     /// (hot_eval, 13 variants, the tracked hand against the truth): 90 % of
     /// the x, y errors within about 3 cm, of the depth errors within 12 cm
-    /// (steps where the hand's disparity locks onto the chest); 3 / 12.
-    double depthWeight = 0.25;
+    /// (steps where the hand's disparity locks onto the chest): 0.25, taken
+    /// a little under (at 0.25, 2 of the 20 draws of the depth-step test of
+    /// tests/hmlib/test_motion.cpp call a straight stroke curved).
+    double depthWeight = 0.2;
     /// Bend test when a movement ends (after the local check above, which
     /// needs minIteration points and misses a curve seen over fewer, such as
     /// an S whose start the tracker lost): the movement is non-linear if the
@@ -198,8 +205,8 @@ private:
 
 /// Velocity-based segmentation of one object's trajectory into movements
 /// (CONTRACTS.md section 3): a movement starts when the speed has stayed over
-/// startSpeedCmPerS for minStartMs (its start is the first point over the
-/// threshold) and ends when its mean over the last minPauseMs has fallen
+/// startSpeedCmPerS for minStartMs (its start is the point before the first
+/// one over the threshold, see startLeadMs) and ends when its mean over the last minPauseMs has fallen
 /// under endSpeedCmPerS (its end is the first point of that window under the
 /// threshold).
 class hlMotionSegmenter {
@@ -229,7 +236,8 @@ private:
     // candidate start (speed over the threshold, not yet long enough)
     bool rising_ = false;
     double riseMs_ = 0.0;
-    Eigen::Vector3d risePoint_ = Eigen::Vector3d::Zero();
+    double startMs_ = 0.0; // the movement's start: the rise, or the frame before
+    Eigen::Vector3d startPoint_ = Eigen::Vector3d::Zero();
     // the frames of the last minPauseMs of a movement, for its end
     struct Recent {
         double tMs;
@@ -237,6 +245,7 @@ private:
         double speedCmPerS;
     };
     std::deque<Recent> recent_;
+    bool hasLast_ = false; // lastMs_, lastPosition_ are of this track (none since a loss)
     double lastMs_ = 0.0;
     Eigen::Vector3d lastPosition_ = Eigen::Vector3d::Zero();
 };
