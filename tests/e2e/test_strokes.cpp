@@ -6,7 +6,12 @@ using hot::e2e::runOnce;
 // Every promise, the four strokes segmented (F1 >= 0.9) and classified
 // included: the hand found in front of the face it was shadowed by
 // (hlModuleParams::handPastFaceMinGapPx) and kept over its brief losses
-// (hlObjectParams::lossHoldMs).
+// (hlObjectParams::lossHoldMs). Under noise, realLens, weakTexture and tilt
+// the S's movement starts half-way (its hand lost where the S crosses the
+// chest): called curved by hlMotion's bend test at its end, matched in tilt
+// since movements start a frame before the speed rise
+// (hlMotionParams::maxBendCm, startLeadMs); noise's first stroke stays
+// straight over its depth step (hlMotionParams::depthWeight).
 class StrokesE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesE2E, AllPromisesHold)
@@ -14,7 +19,7 @@ TEST_P(StrokesE2E, AllPromisesHold)
     hot::e2e::expectAllHold(runOnce("strokes", GetParam()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E, testing::Values("clean", "lightingChanges"),
+INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E, testing::Values("clean", "lightingChanges", "noise", "realLens", "weakTexture", "tilt"),
                          hot::e2e::variantName);
 
 // secondPerson held every promise with the parabola sub-pixel fit; with
