@@ -92,7 +92,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headMinRatio", &m.headMinRatio}, {"headMaxRatio", &m.headMaxRatio}, {"extentGapPx", &m.extentGapPx},
           {"trackHeadDispPx", &m.trackHeadDispPx}, {"trackHeadFillPct", &m.trackHeadFillPct},
           {"trackHandDispPx", &m.trackHandDispPx}, {"trackHandFillPct", &m.trackHandFillPct},
-          {"headMaxShapeChangePct", &m.headMaxShapeChangePct},
+          {"headMaxShapeChangePct", &m.headMaxShapeChangePct}, {"headRegrowWhole", &m.headRegrowWhole},
           {"minSeparationCm", &m.minSeparationCm},
           {"headMaxDistanceCm", &m.headMaxDistanceCm}, {"headRecheckMs", &m.headRecheckMs},
           {"torsoSearchDispPx", &m.torsoSearchDispPx}, {"torsoMinValidPct", &m.torsoMinValidPct},

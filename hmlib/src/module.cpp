@@ -287,6 +287,32 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
     return TL_LOST;
 }
 
+// True when the tracked head's blob grew, but to no more than
+// headMaxShapeChangePct beyond its whole size (State::headWholeAreaPx, at
+// the blob's disparity: the area grows with its square). The area the
+// tracker compares with is the last frame's, which a hand covering the face
+// shrank frame by frame within the rule; the face coming out from behind
+// the leaving hand then grows 53-81 % in a frame (crossing noise, realLens:
+// the face 390-460 px under the hand, 660-750 px whole again), and the head
+// was lost with 70-96 % of it in view. A hand merging with the face cannot
+// grow the blob past that either: the blob is the head's own box.
+bool regrowsWhole(const hlModule::State &state, const tlObject &tracked, const tlObject &before)
+{
+    if (!state.params.headRegrowWhole || state.headWholeAreaPx <= 0.0 || tracked.areaPx <= before.areaPx)
+        return false;
+    const double scale = tracked.location.id / state.headWholeDispPx;
+    return tracked.areaPx <= (1.0 + state.params.headMaxShapeChangePct / 100.0) * state.headWholeAreaPx * scale * scale;
+}
+
+// Records the head's blob as whole when it fills as much as a located head must.
+void rememberWholeHead(hlModule::State &state, const tlObject &head)
+{
+    if (head.confidence < state.params.locateHeadFillPct || head.location.id <= 0.0)
+        return;
+    state.headWholeAreaPx = head.areaPx;
+    state.headWholeDispPx = head.location.id;
+}
+
 int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject *object,
                void *, void *moduleData)
 {
@@ -312,6 +338,7 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
     });
     if (status == TL_OK) {
         state.lastHeadCheckMs = tlTrackerTime(tracker);
+        rememberWholeHead(state, *object);
         correctLocation(state, tracker, object, location);
     }
     return status;
@@ -526,8 +553,11 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     if (status != TL_OK)
         return status;
     // The head's size cannot change suddenly (a hand passing in front of it
-    // doubles the blob); a hand-sized blob is not the head either.
-    if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct)
+    // doubles the blob); a hand-sized blob is not the head either. A blob
+    // growing back towards the head's whole size is the face reappearing
+    // from behind a leaving hand (regrowsWhole).
+    if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct &&
+        !regrowsWhole(state, *object, before))
         return rejectTrack(object, before);
     hidden = false;
     // A head tracked onto something else (or located there when the person
@@ -558,6 +588,7 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS && !torsoBelow(tracker, state, *location, geometry))
             return rejectTrack(object, before);
     }
+    rememberWholeHead(state, *object);
     correctLocation(state, tracker, object, location);
     return TL_OK;
 }

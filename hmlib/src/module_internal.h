@@ -29,6 +29,10 @@ struct hlModule::State {
     cv::Mat handEndMarks, handEndMask; // its flood fill's marks and the skin at the hand's depth
     cv::Mat extentJoined, extentLabels; // planeExtentPx's scratch: the plane with gaps closed, its components
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
+    // The head's blob area [px] and disparity [px] when it was last seen
+    // whole (located, or tracked with a fill of at least locateHeadFillPct):
+    // the size the shape rule compares a regrowing face with (0: none yet).
+    double headWholeAreaPx = 0.0, headWholeDispPx = 0.0;
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.
     // The furniture volumes each hand's search found (index 0 left, 1

@@ -163,6 +163,11 @@ struct hlModuleParams {
     double trackHandDispPx = 2.0, trackHandFillPct = 30.0;
     /// The head's apparent area cannot change by more than this between frames [%].
     double headMaxShapeChangePct = 50.0;
+    /// A tracked head's blob may grow back to its whole size (last seen with
+    /// a fill of locateHeadFillPct) plus headMaxShapeChangePct however
+    /// much it grew since the last frame: a face reappearing from behind a
+    /// hand (false: every change is compared with the last frame's area).
+    bool headRegrowWhole = true;
     /// A head missed while a tracked hand covers it stays occluded (tracked
     /// at its last place) for up to this long since it was last seen [ms]
     /// instead of being lost (0: off). A hand crossing the face hides it for
