@@ -107,7 +107,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"furnitureMemoryMs", &m.furnitureMemoryMs},
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
           {"handMaxExtentCm", &m.handMaxExtentCm}, {"handExtentDispPx", &m.handExtentDispPx},
-          {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"handOverFaceWinCm", &m.handOverFaceWinCm},
+          {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"trackCoveredHeadFillPct", &m.trackCoveredHeadFillPct},
+          {"handOverFaceWinCm", &m.handOverFaceWinCm},
           {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };
 }

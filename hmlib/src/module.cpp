@@ -599,7 +599,12 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     const tlObject before = *object;
     const bool covered = handCoversHead(tracker, state.params, static_cast<const hlHuman *>(objectParam), before);
     bool hidden = false;
+    // A covered face is tracked from its visible part: the blob needs only
+    // trackCoveredHeadFillPct of the head's box.
+    if (covered && state.params.trackCoveredHeadFillPct > 0.0)
+        object->trackThreshold = std::min(object->trackThreshold, state.params.trackCoveredHeadFillPct);
     const int status = trackHeadRules(tracker, location, object, state, hidden);
+    object->trackThreshold = before.trackThreshold;
     if (status < 0)
         return status;
     // While a hand covers the face, the shape rule keeps comparing with the

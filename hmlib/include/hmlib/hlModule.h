@@ -173,6 +173,12 @@ struct hlModuleParams {
     /// instead of being lost (0: off). A hand crossing the face hides it for
     /// about 0.5 s in the crossing scenario.
     double headOcclusionHoldMs = 1500.0;
+    /// While a tracked hand covers the head, its tracked blob needs this
+    /// fill [%] instead of trackHeadFillPct (0: no change): the face's part
+    /// beside the hand, 59-70 % of the head in view, filled 42-50 % of the
+    /// head's box (crossing noise, realLens, tilt: the block matcher gives
+    /// the face's pixels along the hand's edge the hand's disparity).
+    double trackCoveredHeadFillPct = 40.0;
     /// A hand tracked onto the face it passes in front of is tracked again
     /// with a window margin of handOverFaceWinCm [cm] (instead of
     /// handTrackWinXCm) around its prediction when its last disparity is at
