@@ -42,7 +42,7 @@ TEST_P(CrossingAllE2E, AllPromises)
 
 INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
                          testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "jpeg",
-                                         "motionBlur", "secondPerson", "weakTexture"),
+                                         "noise", "motionBlur", "realLens", "secondPerson", "weakTexture", "tilt"),
                          hot::e2e::variantName);
 
 // A tracked hand does not jump (hlModuleParams::handMaxSpeedCmS): with the
@@ -63,4 +63,32 @@ TEST(CrossingRule, TrackedHandDoesNotJump)
                 without.swaps.longestMs);
     EXPECT_LE(with.swaps.longestMs, 500.0);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
+}
+
+// A hand passing in front of a face still half in view leaves the head
+// tracked (docs/HMLIB.md, the trackLib module): the face regrowing from
+// behind the leaving hand is no size change (hlModuleParams::
+// headRegrowWhole), and a covered face is tracked from its visible part
+// (trackCoveredHeadFillPct). Under noise the head was found in 86 of 92
+// visible frames without either (91 with the first alone): the face,
+// 70-96 % in view, refused by the shape rule, then lost.
+TEST(CrossingRule, HalfVisibleHeadStaysTracked)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "crossing";
+    ASSERT_TRUE(hot::eval::applyVariant("noise", scene));
+    const hot::eval::Metrics &with = runOnce("crossing", "noise");
+    hot::eval::EvalOptions options;
+    options.config.module.headRegrowWhole = false;
+    const hot::eval::Metrics noRegrow = hot::eval::evaluate(scene, options);
+    options.config.module.headRegrowWhole = true;
+    options.config.module.trackCoveredHeadFillPct = 0.0;
+    const hot::eval::Metrics noCoveredFill = hot::eval::evaluate(scene, options);
+    std::printf("crossing noise: head %d/%d, %d without regrowing, %d without the covered fill\n",
+                with.head.detectedFrames, with.head.visibleFrames, noRegrow.head.detectedFrames,
+                noCoveredFill.head.detectedFrames);
+    EXPECT_GE(with.head.detectionRate, 0.98);
+    EXPECT_LE(with.head.medianErrorCm, 2.0);
+    EXPECT_LT(noRegrow.head.detectionRate, 0.98);
+    EXPECT_LT(noCoveredFill.head.detectedFrames, with.head.detectedFrames);
 }
