@@ -600,12 +600,8 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     const bool covered = handCoversHead(tracker, state.params, static_cast<const hlHuman *>(objectParam), before);
     bool hidden = false;
     // A covered face is tracked from its visible part: the blob needs only
-    // trackCoveredHeadFillPct of the head's box. A part that small which a
-    // rule then refuses (the jump's shape check on a sliver beside the
-    // hand) is a hidden face too: held, not lost (pointing: the arm across
-    // the face for 20 frames, the head lost and the hands with it).
-    const bool lowered = covered && state.params.trackCoveredHeadFillPct > 0.0;
-    if (lowered)
+    // trackCoveredHeadFillPct of the head's box.
+    if (covered && state.params.trackCoveredHeadFillPct > 0.0)
         object->trackThreshold = std::min(object->trackThreshold, state.params.trackCoveredHeadFillPct);
     const int status = trackHeadRules(tracker, location, object, state, hidden);
     object->trackThreshold = before.trackThreshold;
@@ -618,7 +614,7 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     // disparity range).
     if (status == TL_OK && covered)
         object->areaPx = std::max(object->areaPx, before.areaPx);
-    return holdCoveredHead(tracker, state.params, covered && (hidden || lowered), object, before, status);
+    return holdCoveredHead(tracker, state.params, covered && hidden, object, before, status);
 }
 
 // A hand passing in front of the face is tracked within +-trackDispRange of
