@@ -11,7 +11,11 @@ using hot::e2e::runOnce;
 // chest): called curved by hlMotion's bend test at its end, matched in tilt
 // since movements start a frame before the speed rise
 // (hlMotionParams::maxBendCm, startLeadMs); noise's first stroke stays
-// straight over its depth step (hlMotionParams::depthWeight).
+// straight over its depth step (hlMotionParams::depthWeight). Short
+// sleeves (bareForearms): the resting left arm bent towards the camera is
+// told from a hand alone by its skin's area
+// (hlModuleParams::forearmMinAreaCm2) and the left hand is its end (13.9 ->
+// 2.5 cm).
 class StrokesE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesE2E, AllPromisesHold)
@@ -19,7 +23,9 @@ TEST_P(StrokesE2E, AllPromisesHold)
     hot::e2e::expectAllHold(runOnce("strokes", GetParam()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E, testing::Values("clean", "lightingChanges", "noise", "realLens", "weakTexture", "tilt"),
+INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E,
+                         testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "motionBlur", "noise",
+                                         "realLens", "weakTexture", "tilt", "bareForearms"),
                          hot::e2e::variantName);
 
 // secondPerson held every promise with the parabola sub-pixel fit; with
@@ -29,16 +35,6 @@ INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E, testing::Values("clean", "lightin
 TEST(StrokesE2ESecondPerson, EveryPromiseButF1)
 {
     hot::e2e::expectAllHoldBut(runOnce("strokes", "secondPerson"), {"strokes F1 >= 0.9"});
-}
-
-// Short sleeves: the resting left arm bent towards the camera is told from
-// a hand alone by its skin's area (hlModuleParams::forearmMinAreaCm2) and
-// the left hand is its end (13.9 -> 2.5 cm); the strokes are segmented (F1
-// 0.86 -> 1.00) but one of the four is classified wrong (3 of 4), not
-// diagnosed; every other promise is asserted.
-TEST(StrokesE2EBareForearms, EveryPromiseButClassification)
-{
-    hot::e2e::expectAllHoldBut(runOnce("strokes", "bareForearms"), {"strokes linear/non-linear correct"});
 }
 
 // The head, found in >= 98 % of the visible frames within 2 cm median,
