@@ -233,20 +233,9 @@ bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &objec
         return true;
     // Twice the bound, so that a larger surface shows larger than it.
     const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, p.handMaxExtentCm, found.id);
-    const tlWindow window = centredWindow(found.ix, found.iy, sidePx, sidePx, geometry.width, geometry.height);
-    if (window.width < 4 || window.height < 4)
+    double widthCm = 0.0, heightCm = 0.0;
+    if (!skinExtentCm(tracker, state, object, found, sidePx, p.handExtentDispPx, geometry, widthCm, heightCm))
         return true;
-    tlImage colour;
-    tlImage plane = maskView(state.plane, geometry.width, geometry.height);
-    tlDispImage disp;
-    if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp) ||
-        tlExtractPlane(&disp, &colour, found.id - p.handExtentDispPx, found.id + p.handExtentDispPx, &window, &plane) <= 0)
-        return true;
-    int widthPx = 0, heightPx = 0;
-    if (!planeExtentPx(state, plane, window, found.ix, found.iy, p.extentGapPx, widthPx, heightPx))
-        return true;
-    const double widthCm = tlScaleImage2World(&geometry, widthPx, found.id);
-    const double heightCm = tlScaleImage2World(&geometry, heightPx, found.id);
     return std::max(widthCm, heightCm) <= p.handMaxExtentCm;
 }
 

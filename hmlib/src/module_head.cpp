@@ -53,27 +53,14 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
 {
     const hlModuleParams &p = state.params;
     const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, std::max(p.headWidthCm, p.headHeightCm), head.id);
-    const tlWindow window = centredWindow(head.ix, head.iy, sidePx, sidePx, geometry.width, geometry.height);
-    if (window.width < 4 || window.height < 4)
-        return false;
-    tlImage colour;
-    tlImage plane = maskView(state.plane, geometry.width, geometry.height);
-    tlDispImage disp;
-    if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp))
-        return false;
-    if (tlExtractPlane(&disp, &colour, head.id - p.locateHeadDispPx, head.id + p.locateHeadDispPx,
-                       &window, &plane) <= 0)
-        return false;
     // Only the candidate's own skin counts: skin-coloured furniture beside
     // the face at its depth (+- locateHeadDispPx) is no part of the head
     // (typing skinFurniture: the cabinet 2.8 px behind the face and 15 px
     // beside it widened the face to 27 cm, under the ratio bound; head
     // found in 68 of 90 frames).
-    int widthPx = 0, heightPx = 0;
-    if (!planeExtentPx(state, plane, window, head.ix, head.iy, p.extentGapPx, widthPx, heightPx))
+    double widthCm = 0.0, heightCm = 0.0;
+    if (!skinExtentCm(tracker, state, object, head, sidePx, p.locateHeadDispPx, geometry, widthCm, heightCm))
         return false;
-    const double widthCm = tlScaleImage2World(&geometry, widthPx, head.id);
-    const double heightCm = tlScaleImage2World(&geometry, heightPx, head.id);
     if (widthCm < 0.5 * p.headWidthCm || widthCm > 2.0 * p.headWidthCm)
         return false;
     const double ratio = heightCm / widthCm;

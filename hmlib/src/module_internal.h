@@ -83,6 +83,13 @@ tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tl
 // RETURN false (extents 0) when the plane is empty in `window`.
 bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow &window, double u, double v, int gapPx,
                    int &widthPx, int &heightPx);
+// The extent [cm] (planeExtentPx, gaps up to extentGapPx) of `object`'s
+// skin within `dispHalfPx` of `centre`'s disparity (the full-range map), in
+// a window `sidePx` square around it. RETURN false (extents 0) when it
+// cannot be judged: window clipped under 4 px, trackLib refused the skin or
+// the disparity, or no skin in that plane.
+bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
+                  double sidePx, double dispHalfPx, const tlRectified &geometry, double &widthCm, double &heightCm);
 // A part's centroid from its measured surface point: `aboveCm` up, and
 // `behindCm` away from the camera along the ray through the point (the
 // camera's centre is at world (0, h, 0)). Only the world members move;

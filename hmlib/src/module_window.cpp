@@ -186,4 +186,25 @@ bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow 
     return widthPx > 0;
 }
 
+bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
+                  double sidePx, double dispHalfPx, const tlRectified &geometry, double &widthCm, double &heightCm)
+{
+    widthCm = heightCm = 0.0;
+    const tlWindow window = centredWindow(centre.ix, centre.iy, sidePx, sidePx, geometry.width, geometry.height);
+    if (window.width < 4 || window.height < 4)
+        return false;
+    tlImage colour;
+    tlImage plane = maskView(state.plane, geometry.width, geometry.height);
+    tlDispImage disp;
+    if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp) ||
+        tlExtractPlane(&disp, &colour, centre.id - dispHalfPx, centre.id + dispHalfPx, &window, &plane) <= 0)
+        return false;
+    int widthPx = 0, heightPx = 0;
+    if (!planeExtentPx(state, plane, window, centre.ix, centre.iy, state.params.extentGapPx, widthPx, heightPx))
+        return false;
+    widthCm = tlScaleImage2World(&geometry, widthPx, centre.id);
+    heightCm = tlScaleImage2World(&geometry, heightPx, centre.id);
+    return true;
+}
+
 } // namespace hlmodule
