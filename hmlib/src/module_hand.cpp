@@ -1,9 +1,8 @@
-/// @file module_hand.cpp - hmLib module: a hand's depth from its own skin and its end along a bare forearm.
+/// @file module_hand.cpp - hmLib module: a hand's depth from its own skin, its end along a bare forearm, and the hand size rule.
 #include "module_internal.h"
 
 #include "hand_end.h"
 
-#include <tracklib/tlFilter.h>
 #include <tracklib/tlUtility.h>
 
 #include <opencv2/imgproc.hpp>
