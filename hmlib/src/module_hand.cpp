@@ -107,6 +107,8 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     // joined to the blob at its depth is part of that. When the centre
     // pixel itself is not at the blob's depth, the component nearest it may
     // lie anywhere in the window: all of the window's skin is matched.
+    // Disparities are read at skin pixels only, so only they are matched
+    // (tlTrackerMaskedDisparity: the box's strips over their own skin).
     const int centreX = static_cast<int>(std::lround(measured.ix)), centreY = static_cast<int>(std::lround(measured.iy));
     const bool centreInWindow = centreX >= window.x && centreX < window.x + window.width && centreY >= window.y &&
                                 centreY < window.y + window.height;
@@ -137,7 +139,7 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
                            static_cast<std::size_t>(colour.stride));
         const cv::Rect joined = fillFrom(skin, cv::Point(centreX - window.x, centreY - window.y), marks);
         box = tlWindow{window.x + joined.x, window.y + joined.y, joined.width, joined.height};
-        if (tlTrackerDisparity(tracker, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
+        if (tlTrackerMaskedDisparity(tracker, &colour, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
             return;
         // Everything reachable from the centre through skin at its depth is
         // in the skin joined to it, so inside `box`.
@@ -157,7 +159,7 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     }
     if (!filled) {
         box = skinBox(colour, window);
-        if (box.width == 0 || tlTrackerDisparity(tracker, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
+        if (box.width == 0 || tlTrackerMaskedDisparity(tracker, &colour, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
             return;
         cv::Mat mask(box.height, box.width, CV_8U, cv::Scalar(0));
         for (int y = 0; y < box.height; ++y) {

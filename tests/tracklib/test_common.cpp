@@ -169,4 +169,52 @@ TEST(TrackerImages, RectifiedPairIsCopiedAndCacheEmptied)
     EXPECT_EQ(cv::countNonZero((matOf(disp) != TL_DISP_INVALID) & outside), 0);
 }
 
+/* tlTrackerMaskedDisparity: every set pixel of the mask reads what matching
+ * the whole window gives (to the bit), and a strip of the window without a
+ * set pixel is not matched (left invalid, the frame's map being reset). */
+TEST(TrackerImages, MaskedDisparityEqualsTheWholeWindowsAtTheMask)
+{
+    tlCalib calib;
+    tlCalibRectifiedPair(&calib, 320, 240, 300.0, 10.0, 120.0, 0.0);
+    TrackerPtr tracker(tlTrackerCreate(nullptr));
+    ASSERT_EQ(tlTrackerSetCalib(tracker.get(), &calib), TL_SUCCESS);
+    cv::Mat left = texture(cv::Size(320, 240), 6), right = left.clone();
+    left(cv::Rect(8, 0, 312, 240)).copyTo(right(cv::Rect(0, 0, 312, 240)));
+    tlImage l = tlImageView(left), r = tlImageView(right);
+    ASSERT_EQ(tlTrackerSetImages(tracker.get(), &l, &r, 0.0), TL_SUCCESS);
+
+    // An L (a hand and the furniture beside it) and a far speck, with
+    // empty rows between them: strips of the window that hold no set pixel.
+    const tlWindow window{40, 20, 240, 200};
+    cv::Mat mask(240, 320, CV_8U, cv::Scalar(0));
+    mask(cv::Rect(50, 25, 30, 110)).setTo(255);
+    mask(cv::Rect(50, 110, 200, 25)).setTo(255);
+    mask(cv::Rect(260, 205, 3, 3)).setTo(255);
+    mask.at<unsigned char>(140, 30) = 255; // outside the window: not asked for
+    mask.at<unsigned char>(10, 100) = 255;
+    tlImage maskView = tlImageView(mask);
+    tlDispImage disp;
+    ASSERT_EQ(tlTrackerMaskedDisparity(tracker.get(), &maskView, &window, 4, 12, &disp), TL_SUCCESS);
+    const cv::Mat masked = matOf(disp).clone();
+    cv::Mat inWindow(240, 320, CV_8U, cv::Scalar(0));
+    inWindow(cv::Rect(window.x, window.y, window.width, window.height)).setTo(255);
+    const cv::Mat asked = mask & inWindow;
+    EXPECT_GT(cv::countNonZero((masked != TL_DISP_INVALID) & asked), cv::countNonZero(asked) * 9 / 10);
+    // rows 150-200 of the window hold no set pixel
+    EXPECT_EQ(cv::countNonZero(masked(cv::Rect(window.x, 150, window.width, 50)) != TL_DISP_INVALID), 0);
+
+    ASSERT_EQ(tlTrackerSetImages(tracker.get(), &l, &r, 66.7), TL_SUCCESS);
+    ASSERT_EQ(tlTrackerDisparity(tracker.get(), &window, 4, 12, &disp), TL_SUCCESS);
+    const cv::Mat whole = matOf(disp);
+    cv::Mat differs;
+    cv::compare(masked, whole, differs, cv::CMP_NE);
+    EXPECT_EQ(cv::countNonZero(differs & asked), 0);
+
+    cv::Mat small(120, 160, CV_8U, cv::Scalar(255));
+    tlImage smallView = tlImageView(small);
+    EXPECT_EQ(tlTrackerMaskedDisparity(tracker.get(), &smallView, &window, 4, 12, &disp), TL_EINVAL);
+    EXPECT_EQ(tlTrackerMaskedDisparity(tracker.get(), &maskView, nullptr, 4, 12, &disp), TL_EINVAL);
+    EXPECT_EQ(tlTrackerMaskedDisparity(tracker.get(), &maskView, &window, 12, 4, &disp), TL_EINVAL);
+}
+
 } // namespace

@@ -1074,6 +1074,41 @@ extern "C" int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window, in
     return TL_SUCCESS;
 }
 
+/* Rows of one strip of tlTrackerMaskedDisparity: each strip costs the
+ * block's height (15 rows by default) of column sums beyond its own rows,
+ * so short strips waste that and tall ones take in the gaps between the
+ * mask's parts. */
+constexpr int kMaskStripRows = 40;
+
+extern "C" int tlTrackerMaskedDisparity(tlTracker *tracker, const tlImage *mask, const tlWindow *window,
+                                        int minDisp, int maxDisp, tlDispImage *view)
+{
+    if (!tracker || !view)
+        return TL_EINVAL;
+    if (!window)
+        return _tlFail(tracker, TL_EINVAL, "tlTrackerMaskedDisparity: NULL window");
+    /* an empty request: the argument checks and the view, nothing matched */
+    const tlWindow none{0, 0, 0, 0};
+    if (const int status = tlTrackerDisparity(tracker, &none, minDisp, maxDisp, view); status != TL_SUCCESS)
+        return status;
+    if (!_tlValidImage(mask, 1) || mask->width != view->width || mask->height != view->height)
+        return _tlFail(tracker, TL_EINVAL, "tlTrackerMaskedDisparity: mask must be a 1-channel full-frame image");
+    if (window->width < 0 || window->height < 0)
+        return _tlFail(tracker, TL_EINVAL, "window has a negative size");
+    const tlWindow clipped = _tlClipWindow(window, mask->width, mask->height);
+    const cv::Mat maskMat(mask->height, mask->width, CV_8U, mask->data, static_cast<size_t>(mask->stride));
+    for (int y = clipped.y; y < clipped.y + clipped.height; y += kMaskStripRows) {
+        const cv::Rect strip(clipped.x, y, clipped.width, std::min(kMaskStripRows, clipped.y + clipped.height - y));
+        const cv::Rect part = cv::boundingRect(maskMat(strip)) + strip.tl();
+        if (part.empty())
+            continue;
+        const tlWindow partWindow{part.x, part.y, part.width, part.height};
+        if (const int status = tlTrackerDisparity(tracker, &partWindow, minDisp, maxDisp, view); status != TL_SUCCESS)
+            return status;
+    }
+    return TL_SUCCESS;
+}
+
 extern "C" int tlTrackerMatchWindow(tlTracker *tracker, const tlWindow *window, int minDisp,
                                     int maxDisp, const tlStereoParams *params, tlDispImage *out)
 {

@@ -118,13 +118,16 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
     tlMorph(&binaryMask, &window, object->erodeCoeff, object->dilateCoeff);
 
     /* Stereo only where the filtered colour is: the mask's bounding box is
-     * usually a fraction of the window, and no other pixel is ever read. */
+     * usually a fraction of the window, and no other pixel is ever read
+     * (on the hard scene the box takes in skin-coloured furniture beside the
+     * hand: tlTrackerMaskedDisparity skips the parts of the box's rows that
+     * hold no mask pixel). */
     const cv::Rect colourBox = cv::boundingRect(tracker->scratchBinary(rect)) + rect.tl();
     if (colourBox.empty())
         return _tlTrackMiss(object, window);
     const tlWindow stereoWindow{colourBox.x, colourBox.y, colourBox.width, colourBox.height};
     tlDispImage disp;
-    const int status = tlTrackerDisparity(tracker, &stereoWindow, minDisp, maxDisp, &disp);
+    const int status = tlTrackerMaskedDisparity(tracker, &binaryMask, &stereoWindow, minDisp, maxDisp, &disp);
     if (status != TL_SUCCESS)
         return status;
 

@@ -35,6 +35,15 @@ int tlStereoCompute(const tlImage *left, const tlImage *right,
 int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window,
                        int minDisp, int maxDisp, tlDispImage *view);
 
+/* tlTrackerDisparity for the set pixels of `mask` (1 channel, the frame's
+ * size) inside `window`: the window is matched in strips of rows, each over
+ * its own bounding box of the mask (strips without a set pixel are
+ * skipped). A pixel's disparity does not depend on the window it is matched
+ * in, so every set pixel reads what matching the whole window gives; the
+ * window's other pixels are not meaningful. RETURN as tlTrackerDisparity. */
+int tlTrackerMaskedDisparity(tlTracker *tracker, const tlImage *mask, const tlWindow *window,
+                             int minDisp, int maxDisp, tlDispImage *view);
+
 /* A module's own matching of the tracker's current pair: disparity inside
  * `window` for d in [minDisp, maxDisp] with `params` (NULL: the tracker's),
  * written into the caller's full-frame `out` and NOT cached (the cache keeps
