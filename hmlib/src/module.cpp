@@ -471,20 +471,9 @@ bool onLargeSurface(tlTracker *tracker, hlModule::State &state, const tlObject &
     // disparity of the skin under the blob.
     const tlWindow core = centredWindow(found.ix, found.iy, std::max(2.0, object.sizePx[0]),
                                         std::max(2.0, object.sizePx[1]), geometry.width, geometry.height);
-    std::vector<float> &values = state.handDepths;
-    values.clear();
-    for (int y = core.y; y < core.y + core.height; ++y) {
-        const float *row = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
-                                                           static_cast<std::size_t>(y) * disp.stride);
-        const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
-        for (int x = core.x; x < core.x + core.width; ++x)
-            if (skin[x] && row[x] != TL_DISP_INVALID)
-                values.push_back(row[x]);
-    }
-    if (values.size() < 6)
+    double surfaceDisp = 0.0;
+    if (!skinDisparityAt(disp, colour, core, 0.5, state.handDepths, surfaceDisp))
         return false;
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-    const double surfaceDisp = values[values.size() / 2];
     return std::abs(surfaceDisp - found.id) > kExcludedDispPx &&
            tlExtractPlane(&disp, &colour, surfaceDisp - kExcludedDispPx, surfaceDisp + kExcludedDispPx, &window,
                           &plane) >= needed;

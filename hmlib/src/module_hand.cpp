@@ -65,21 +65,9 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
                                              static_cast<int>(std::ceil(location.id + 6.0)), p.handBlockPx);
     if (!disp.data)
         return;
-    std::vector<float> &values = state.handDepths;
-    values.clear();
-    for (int y = box.y; y < box.y + box.height; ++y) {
-        const float *row = reinterpret_cast<const float *>(
-            reinterpret_cast<const unsigned char *>(disp.data) + static_cast<std::size_t>(y) * disp.stride);
-        const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
-        for (int x = box.x; x < box.x + box.width; ++x)
-            if (skin[x] && row[x] != TL_DISP_INVALID)
-                values.push_back(row[x]);
-    }
-    if (values.size() < 6)
+    double nearDisp = 0.0;
+    if (!skinDisparityAt(disp, colour, box, p.handNearPercentile, state.handDepths, nearDisp))
         return;
-    const std::size_t rank = std::min(values.size() - 1, static_cast<std::size_t>(p.handNearPercentile * values.size()));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
-    const double nearDisp = values[rank];
     if (nearDisp <= location.id)
         return;
     moveToDisparity(geometry, nearDisp, location);

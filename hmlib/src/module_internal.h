@@ -21,7 +21,7 @@ struct hlModule::State {
     int width = 0, height = 0;
     // The module's own narrow-range matching (tlTrackerMatchWindow) writes here.
     cv::Mat localDisp;
-    std::vector<float> handDepths; // refineHandDepth's per-frame scratch, reused
+    std::vector<float> handDepths; // skinDisparityAt's per-frame scratch, reused
     // findHandEnd's per-frame scratch, reused: the arm's pixels (image point,
     // distance from the shoulder [cm]) and the distances to select from.
     hlmodule::ArmSkin handEndArm;
@@ -90,6 +90,11 @@ bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow 
 // the disparity, or no skin in that plane.
 bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
                   double sidePx, double dispHalfPx, const tlRectified &geometry, double &widthCm, double &heightCm);
+// The disparity at `share` (0-1, 0.5 the median) of the valid disparities
+// of `disp` at the skin pixels of `colour` inside `box`, with `scratch` as
+// reusable storage. RETURN false when fewer than 6 pixels qualify.
+bool skinDisparityAt(const tlDispImage &disp, const tlImage &colour, const tlWindow &box, double share,
+                     std::vector<float> &scratch, double &disparity);
 // A part's centroid from its measured surface point: `aboveCm` up, and
 // `behindCm` away from the camera along the ray through the point (the
 // camera's centre is at world (0, h, 0)). Only the world members move;

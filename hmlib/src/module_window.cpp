@@ -186,6 +186,26 @@ bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow 
     return widthPx > 0;
 }
 
+bool skinDisparityAt(const tlDispImage &disp, const tlImage &colour, const tlWindow &box, double share,
+                     std::vector<float> &scratch, double &disparity)
+{
+    scratch.clear();
+    for (int y = box.y; y < box.y + box.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                                           static_cast<std::size_t>(y) * disp.stride);
+        const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = box.x; x < box.x + box.width; ++x)
+            if (skin[x] && row[x] != TL_DISP_INVALID)
+                scratch.push_back(row[x]);
+    }
+    if (scratch.size() < 6)
+        return false;
+    const std::size_t rank = std::min(scratch.size() - 1, static_cast<std::size_t>(share * scratch.size()));
+    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(rank), scratch.end());
+    disparity = scratch[rank];
+    return true;
+}
+
 bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
                   double sidePx, double dispHalfPx, const tlRectified &geometry, double &widthCm, double &heightCm)
 {
