@@ -15,7 +15,9 @@ using hot::e2e::runOnce;
 // sleeves (bareForearms): the resting left arm bent towards the camera is
 // told from a hand alone by its skin's area
 // (hlModuleParams::forearmMinAreaCm2) and the left hand is its end (13.9 ->
-// 2.5 cm).
+// 2.5 cm). secondPerson: the first stroke's hand, lost for two frames as
+// it set off, starts its movement at the last frame it was seen
+// (hlMotionParams::startLeadMs).
 class StrokesE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesE2E, AllPromisesHold)
@@ -25,17 +27,8 @@ TEST_P(StrokesE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E,
                          testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "motionBlur", "noise",
-                                         "realLens", "weakTexture", "tilt", "bareForearms"),
+                                         "realLens", "weakTexture", "tilt", "bareForearms", "secondPerson"),
                          hot::e2e::variantName);
-
-// secondPerson held every promise with the parabola sub-pixel fit; with
-// the equiangular fit one of its four strokes is not matched (F1 0.75): a
-// measured regression (docs/BENCHMARKS.md), not diagnosed; every other
-// promise is asserted.
-TEST(StrokesE2ESecondPerson, EveryPromiseButF1)
-{
-    hot::e2e::expectAllHoldBut(runOnce("strokes", "secondPerson"), {"strokes F1 >= 0.9"});
-}
 
 // The head, found in >= 98 % of the visible frames within 2 cm median,
 // also in the hard room and under each hard case (tilt since trackLib's

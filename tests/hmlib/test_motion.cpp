@@ -282,3 +282,37 @@ TEST(hlMotionSegmenter, StartsAtTheFrameBeforeTheRise)
         EXPECT_EQ(segmenter.current().startPoint(), at(startFrame));
     }
 }
+
+// A hand lost for two frames, within hlObjectParams::lossHoldMs, keeps its
+// track: the speed measured when it is found again is taken over the whole
+// gap, from the last frame it was seen, so that frame is the movement's
+// start (strokes secondPerson: the first stroke's hand lost for two frames
+// as it set off; starting at the frame it was found again, 200 ms late,
+// the movement covered 367 of the stroke's 800 ms). Lost longer than the
+// hold, the track restarts and so does the movement.
+TEST(hlMotionSegmenter, StartReachesBackOverABriefLoss)
+{
+    for (int lostFrames : {2, 5}) {
+        SCOPED_TRACE(lostFrames);
+        hlObject hand(TL_HL_R_HAND);
+        const double frameMs = trajectories::kFrameMs;
+        const Eigen::Vector3d rest(-20, 115, 165);
+        const Eigen::Vector3d step(-1.5, 3.5, 0); // 3.8 cm a frame: 57 cm/s
+        int frame = 0;
+        for (; frame < 6; ++frame)
+            hand.integrate(frame * frameMs, hlStatus::Ok, rest, 0.0);
+        const int lastSeen = frame - 1;
+        for (int k = 0; k < lostFrames; ++k, ++frame)
+            hand.integrate(frame * frameMs, hlStatus::Lost, Eigen::Vector3d::Zero(), 0.0);
+        for (int k = 1; k <= 5; ++k, ++frame)
+            hand.integrate(frame * frameMs, hlStatus::Ok, rest + (lostFrames + k) * step, 0.0);
+        ASSERT_TRUE(hand.inMotion());
+        if (lostFrames == 2) {
+            EXPECT_DOUBLE_EQ(hand.currentMotion().startMs(), lastSeen * frameMs);
+            EXPECT_EQ(hand.currentMotion().startPoint(), rest);
+        } else {
+            // Found afresh: nothing before the frame it was found again.
+            EXPECT_GE(hand.currentMotion().startMs(), (lastSeen + lostFrames + 1) * frameMs);
+        }
+    }
+}

@@ -23,8 +23,13 @@ struct hlMotionParams {
     /// A movement's start is the frame before the first one over the start
     /// threshold, if that frame is at most this much earlier (0: the first
     /// frame over it). The damped speed lags the hand by a frame or more:
-    /// the frame before is nearer where the hand set off.
-    double startLeadMs = 100.0;
+    /// the frame before is nearer where the hand set off. 300, as
+    /// hlObjectParams::lossHoldMs: over a brief loss the track holds, the
+    /// first speed after it is measured from the last frame seen, and the
+    /// hand set off from there (strokes secondPerson: lost for two frames
+    /// as it set off, the first stroke started 200 ms late at 100 and was
+    /// not matched). After a longer loss there is no frame before.
+    double startLeadMs = 300.0;
     /// ... and its mean over the last minPauseMs under the end threshold to
     /// close it: longer than the speed dip at the turn of a 2 Hz wave
     /// (< 100 ms), shorter than the half-second pauses of figure 4.13. The
