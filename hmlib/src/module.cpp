@@ -413,6 +413,8 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
             return Verdict::Rejected;
         if (pastFace && !handSized(tracker, state, *object, found, geometry))
             return Verdict::Rejected;
+        if (handBehindBlob(tracker, state, *object, found, geometry))
+            return Verdict::Rejected;
         // Not the face: a hand blob inside the head's box is the head.
         if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
             std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0)

@@ -73,6 +73,35 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     moveToDisparity(geometry, nearDisp, location);
 }
 
+bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                    const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    if (p.handBlockPx <= 0 || p.handBehindBlobMaxPx <= 0.0 || found.id <= 0.0)
+        return false;
+    const double sidePx = tlScaleWorld2Image(&geometry, std::max(p.handWidthCm, p.handHeightCm), found.id);
+    const double widthPx = std::max(sidePx, object.sizePx[0]) + 4.0, heightPx = std::max(sidePx, object.sizePx[1]) + 4.0;
+    const tlWindow window = centredWindow(found.ix, found.iy, widthPx, heightPx, geometry.width, geometry.height);
+    if (window.width < 3 || window.height < 3)
+        return false;
+    tlImage colour;
+    if (!skinInWindow(tracker, state, window, object.color, geometry, colour))
+        return false;
+    const tlWindow box = skinBox(colour, window);
+    if (box.width == 0)
+        return false;
+    int minDisp, maxDisp;
+    fullRange(tracker, minDisp, maxDisp);
+    const tlDispImage disp = narrowDisparity(tracker, state, box, minDisp,
+                                             static_cast<int>(std::ceil(found.id + 6.0)), p.handBlockPx);
+    if (!disp.data)
+        return false;
+    double median = 0.0;
+    if (!skinDisparityAt(disp, colour, box, 0.5, state.handDepths, median))
+        return false;
+    return median < found.id - p.handBehindBlobMaxPx;
+}
+
 void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                  const tlRectified &geometry, tlPoint &measured)
 {
@@ -223,7 +252,7 @@ bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &objec
     // Twice the bound, so that a larger surface shows larger than it.
     const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, p.handMaxExtentCm, found.id);
     double widthCm = 0.0, heightCm = 0.0;
-    if (!skinExtentCm(tracker, state, object, found, sidePx, p.handExtentDispPx, geometry, widthCm, heightCm))
+    if (!skinExtentCm(tracker, state, object, found, sidePx, p.handExtentDispPx, p.handExtentDispPx, geometry, widthCm, heightCm))
         return true;
     return std::max(widthCm, heightCm) <= p.handMaxExtentCm;
 }

@@ -48,6 +48,14 @@ bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
     return 100.0 * inPlane / valid >= p.locateTorsoFillPct;
 }
 
+double headShapeBandPx(const hlModuleParams &p, const tlRectified &geometry, double disparityPx)
+{
+    if (p.headShapeDepthCm <= 0.0 || disparityPx <= 0.0)
+        return p.locateHeadDispPx;
+    const double bandPx = disparityPx * disparityPx * p.headShapeDepthCm / (geometry.focalPx * geometry.baselineCm);
+    return std::clamp(bandPx, std::min(p.headShapeMinDispPx, p.locateHeadDispPx), p.locateHeadDispPx);
+}
+
 bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &object,
                  const tlPoint &head, const tlRectified &geometry)
 {
@@ -59,7 +67,8 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     // beside it widened the face to 27 cm, under the ratio bound; head
     // found in 68 of 90 frames).
     double widthCm = 0.0, heightCm = 0.0;
-    if (!skinExtentCm(tracker, state, object, head, sidePx, p.locateHeadDispPx, geometry, widthCm, heightCm))
+    const double bandPx = headShapeBandPx(p, geometry, head.id);
+    if (!skinExtentCm(tracker, state, object, head, sidePx, p.locateHeadDispPx, bandPx, geometry, widthCm, heightCm))
         return false;
     if (widthCm < 0.5 * p.headWidthCm || widthCm > 2.0 * p.headWidthCm)
         return false;

@@ -84,12 +84,13 @@ tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tl
 bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow &window, double u, double v, int gapPx,
                    int &widthPx, int &heightPx);
 // The extent [cm] (planeExtentPx, gaps up to extentGapPx) of `object`'s
-// skin within `dispHalfPx` of `centre`'s disparity (the full-range map), in
-// a window `sidePx` square around it. RETURN false (extents 0) when it
+// skin from `farHalfPx` behind to `nearHalfPx` in front of `centre`'s
+// disparity (the full-range map), in a window `sidePx` square around it. RETURN false (extents 0) when it
 // cannot be judged: window clipped under 4 px, trackLib refused the skin or
 // the disparity, or no skin in that plane.
 bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
-                  double sidePx, double dispHalfPx, const tlRectified &geometry, double &widthCm, double &heightCm);
+                  double sidePx, double nearHalfPx, double farHalfPx, const tlRectified &geometry, double &widthCm,
+                  double &heightCm);
 // The disparity at `share` (0-1, 0.5 the median) of the valid disparities
 // of `disp` at the skin pixels of `colour` inside `box`, with `scratch` as
 // reusable storage. RETURN false when fewer than 6 pixels qualify.
@@ -115,6 +116,9 @@ void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindC
 bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head, const tlRectified &geometry);
 // Head size and ratio: the extent (planeExtentPx) of the candidate's own
 // skin pixels in the head's disparity plane around it.
+// How far behind a head candidate at `disparityPx` [px] its shape's skin
+// is taken [px] (hlModuleParams::headShapeDepthCm).
+double headShapeBandPx(const hlModuleParams &p, const tlRectified &geometry, double disparityPx);
 bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                  const tlRectified &geometry);
 // The face's mean normalised chromaticity (nr, ng on the 0-255 scale of
@@ -143,6 +147,13 @@ bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &objec
 // the blob's disparity, keep the blob's.
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
                      const tlRectified &geometry);
+// A hand candidate whose own skin, matched again with a handBlockPx block
+// over the full range up to the blob's disparity + 6 px, lies in the median
+// more than handBehindBlobMaxPx behind the blob: background skin (a cabinet
+// beside the torso) that the tracker's 15 px block gave the nearer
+// person's disparity. RETURN false also when it cannot be judged.
+bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                    const tlRectified &geometry);
 // A bare forearm is skin at the hand's depth, joined to the hand: the blob
 // found may lie anywhere along it (bareForearms: hands 13-25 cm off). The
 // hand is the end of that skin farthest from the shoulder (estimated from

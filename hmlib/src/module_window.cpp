@@ -207,7 +207,8 @@ bool skinDisparityAt(const tlDispImage &disp, const tlImage &colour, const tlWin
 }
 
 bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
-                  double sidePx, double dispHalfPx, const tlRectified &geometry, double &widthCm, double &heightCm)
+                  double sidePx, double nearHalfPx, double farHalfPx, const tlRectified &geometry, double &widthCm,
+                  double &heightCm)
 {
     widthCm = heightCm = 0.0;
     const tlWindow window = centredWindow(centre.ix, centre.iy, sidePx, sidePx, geometry.width, geometry.height);
@@ -217,7 +218,7 @@ bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &ob
     tlImage plane = maskView(state.plane, geometry.width, geometry.height);
     tlDispImage disp;
     if (!skinAndDisparity(tracker, state, window, object.color, geometry, colour, disp) ||
-        tlExtractPlane(&disp, &colour, centre.id - dispHalfPx, centre.id + dispHalfPx, &window, &plane) <= 0)
+        tlExtractPlane(&disp, &colour, centre.id - farHalfPx, centre.id + nearHalfPx, &window, &plane) <= 0)
         return false;
     int widthPx = 0, heightPx = 0;
     if (!planeExtentPx(state, plane, window, centre.ix, centre.iy, state.params.extentGapPx, widthPx, heightPx))

@@ -42,6 +42,9 @@ struct hlModuleParams {
     /// hand the disparity of the shirt behind it), taking this percentile
     /// (0-1) of their disparities: the hand is the nearest skin there.
     int handBlockPx = 7;
+    /// A located hand is refused when its skin, matched with handBlockPx,
+    /// lies more than this [px] behind the blob in the median (0: off).
+    double handBehindBlobMaxPx = 4.5;
     double handNearPercentile = 0.75;
     /// Bare forearms: skin joined to the hand and reaching more than this
     /// far [cm] (farthest minus nearest from the shoulder) is a forearm, and
@@ -114,6 +117,12 @@ struct hlModuleParams {
     double locateHandDispPx = 4.0, locateHandFillPct = 60.0;
     /// Head size ratio bounds: blob height / width in the image.
     double headMinRatio = 0.8, headMaxRatio = 2.0;
+    /// The head's shape (size and ratio) is measured on its skin within
+    /// +- this depth [cm] of the candidate, converted to disparity at the
+    /// candidate's own (+- d^2 * cm / (focal * baseline) [px]), at least
+    /// headShapeMinDispPx and at most locateHeadDispPx. 0: locateHeadDispPx.
+    double headShapeDepthCm = 20.0;
+    double headShapeMinDispPx = 0.5;
     /// The head's size and ratio (and the hand size rule below) are
     /// measured on the candidate's own skin: its connected part of the
     /// disparity plane, gaps up to this [px] closed (the eyes, speckle).
