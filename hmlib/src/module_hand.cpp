@@ -42,6 +42,22 @@ cv::Rect fillFrom(const cv::Mat &image, cv::Point seed, cv::Mat &marks)
     return box;
 }
 
+// The hand's skin around `point` (a hand's size, or the blob's, plus 2 px
+// each side) in `colour`, and its bounding box. RETURN false when the
+// window is clipped under 3 px, trackLib refused the skin, or none is there.
+bool handSkin(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &point,
+              const tlRectified &geometry, tlImage &colour, tlWindow &box)
+{
+    const hlModuleParams &p = state.params;
+    const double sidePx = tlScaleWorld2Image(&geometry, std::max(p.handWidthCm, p.handHeightCm), point.id);
+    const double widthPx = std::max(sidePx, object.sizePx[0]) + 4.0, heightPx = std::max(sidePx, object.sizePx[1]) + 4.0;
+    const tlWindow window = centredWindow(point.ix, point.iy, widthPx, heightPx, geometry.width, geometry.height);
+    if (window.width < 3 || window.height < 3 || !skinInWindow(tracker, state, window, object.color, geometry, colour))
+        return false;
+    box = skinBox(colour, window);
+    return box.width > 0;
+}
+
 } // namespace
 
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
@@ -50,16 +66,9 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     const hlModuleParams &p = state.params;
     if (p.handBlockPx <= 0 || location.id <= 0.0)
         return;
-    const double sidePx = tlScaleWorld2Image(&geometry, std::max(p.handWidthCm, p.handHeightCm), location.id);
-    const double widthPx = std::max(sidePx, object.sizePx[0]) + 4.0, heightPx = std::max(sidePx, object.sizePx[1]) + 4.0;
-    const tlWindow window = centredWindow(location.ix, location.iy, widthPx, heightPx, geometry.width, geometry.height);
-    if (window.width < 3 || window.height < 3)
-        return;
     tlImage colour;
-    if (!skinInWindow(tracker, state, window, object.color, geometry, colour))
-        return;
-    const tlWindow box = skinBox(colour, window);
-    if (box.width == 0)
+    tlWindow box;
+    if (!handSkin(tracker, state, object, location, geometry, colour, box))
         return;
     const tlDispImage disp = narrowDisparity(tracker, state, box, static_cast<int>(std::floor(location.id - 2.0)),
                                              static_cast<int>(std::ceil(location.id + 6.0)), p.handBlockPx);
@@ -79,16 +88,9 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
     const hlModuleParams &p = state.params;
     if (p.handBlockPx <= 0 || p.handBehindBlobMaxPx <= 0.0 || found.id <= 0.0)
         return false;
-    const double sidePx = tlScaleWorld2Image(&geometry, std::max(p.handWidthCm, p.handHeightCm), found.id);
-    const double widthPx = std::max(sidePx, object.sizePx[0]) + 4.0, heightPx = std::max(sidePx, object.sizePx[1]) + 4.0;
-    const tlWindow window = centredWindow(found.ix, found.iy, widthPx, heightPx, geometry.width, geometry.height);
-    if (window.width < 3 || window.height < 3)
-        return false;
     tlImage colour;
-    if (!skinInWindow(tracker, state, window, object.color, geometry, colour))
-        return false;
-    const tlWindow box = skinBox(colour, window);
-    if (box.width == 0)
+    tlWindow box;
+    if (!handSkin(tracker, state, object, found, geometry, colour, box))
         return false;
     int minDisp, maxDisp;
     fullRange(tracker, minDisp, maxDisp);

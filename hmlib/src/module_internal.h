@@ -85,9 +85,10 @@ bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow 
                    int &widthPx, int &heightPx);
 // The extent [cm] (planeExtentPx, gaps up to extentGapPx) of `object`'s
 // skin from `farHalfPx` behind to `nearHalfPx` in front of `centre`'s
-// disparity (the full-range map), in a window `sidePx` square around it. RETURN false (extents 0) when it
-// cannot be judged: window clipped under 4 px, trackLib refused the skin or
-// the disparity, or no skin in that plane.
+// disparity (the full-range map), in a window `sidePx` square around it.
+// RETURN false (extents 0) when it cannot be judged: window clipped under
+// 4 px, trackLib refused the skin or the disparity, or no skin in that
+// plane.
 bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
                   double sidePx, double nearHalfPx, double farHalfPx, const tlRectified &geometry, double &widthCm,
                   double &heightCm);
@@ -114,11 +115,12 @@ void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindC
 // torsoMinValidPct) is not a torso; one cut off by the image border cannot
 // be judged and passes.
 bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head, const tlRectified &geometry);
-// Head size and ratio: the extent (planeExtentPx) of the candidate's own
-// skin pixels in the head's disparity plane around it.
 // How far behind a head candidate at `disparityPx` [px] its shape's skin
 // is taken [px] (hlModuleParams::headShapeDepthCm).
 double headShapeBandPx(const hlModuleParams &p, const tlRectified &geometry, double disparityPx);
+// Head size and ratio: the extent (planeExtentPx) of the candidate's own
+// skin pixels in the head's disparity plane around it (headShapeBandPx
+// behind it, locateHeadDispPx in front).
 bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                  const tlRectified &geometry);
 // The face's mean normalised chromaticity (nr, ng on the 0-255 scale of

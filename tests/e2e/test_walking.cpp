@@ -43,6 +43,16 @@ TEST(WalkingE2E, LightingChangesEveryPromiseButTheLeftHand)
     hot::e2e::expectAllHoldBut(runOnce("walking", "lightingChanges"), {"left hand median <= 4 cm"});
 }
 
+// In front of the skin-coloured cabinet at 3 m the head's shape is measured
+// on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):
+// the head median holds (2.3 -> 1.9 cm), and the right hand is not taken on
+// the cabinet's edge (handBehindBlobMaxPx). The head is still missed in 8
+// of 120 frames (112/120; docs/BENCHMARKS.md, "What changed" 23).
+TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
+{
+    hot::e2e::expectAllHoldBut(runOnce("walking", "skinFurniture"), {"head detected >= 98%"});
+}
+
 // The head walking to 3 m (Z 210-310 cm, a 15x20 px face at the far end):
 // tracked through the far end (trackLib's core correlation) and measured
 // there by the median of the face's disparities. These variants hold both

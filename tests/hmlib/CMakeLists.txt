@@ -7,6 +7,8 @@ hot_add_test(test_hl_advisor SOURCES test_advisor.cpp LIBS hmLib::hmLib)
 hot_add_test(test_hl_object SOURCES test_object.cpp LIBS hmLib::hmLib)
 hot_add_test(test_hl_human SOURCES test_human.cpp LIBS hmLib::hmLib)
 hot_add_test(test_hl_module SOURCES test_module.cpp LIBS hmLib::hmLib hot::scene ${OpenCV_LIBS})
+# test_module.cpp also checks an internal rule's arithmetic (module_internal.h).
+target_include_directories(test_hl_module PRIVATE ${PROJECT_SOURCE_DIR}/hmlib/src)
 hot_add_test(test_hl_config SOURCES test_config.cpp LIBS hmLib::hmLib)
 # the module's hand-end rule, compiled in: an internal function on scripted masks
 hot_add_test(test_hl_hand_end SOURCES test_hand_end.cpp ${PROJECT_SOURCE_DIR}/hmlib/src/hand_end.cpp LIBS hmLib::hmLib)

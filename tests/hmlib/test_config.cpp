@@ -72,7 +72,8 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_on.yml", "module:\n  handSkinFromFace: 1\n  handBlockPx: 9\n"
                                                     "  headCentreBehindFaceCm: 3\n  furnitureMinAreaCm2: 1200\n"
                                                     "  handPastFaceMinGapPx: -1\n  headRegrowWhole: 0\n"
-                                                    "  trackCoveredHeadFillPct: 45\n"),
+                                                    "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
+                                                    "  headShapeMinDispPx: 1\n  handBehindBlobMaxPx: 3\n"),
                              nullptr, &module, &error)) << error;
     EXPECT_TRUE(module.handSkinFromFace);
     EXPECT_EQ(module.handBlockPx, 9);
@@ -81,6 +82,9 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_DOUBLE_EQ(module.handPastFaceMinGapPx, -1.0); // no search in front of a rejected face
     EXPECT_FALSE(module.headRegrowWhole); // default on
     EXPECT_DOUBLE_EQ(module.trackCoveredHeadFillPct, 45.0); // default 40
+    EXPECT_DOUBLE_EQ(module.headShapeDepthCm, 0.0); // default 20: the shape plane's far side in cm
+    EXPECT_DOUBLE_EQ(module.headShapeMinDispPx, 1.0); // default 0.5
+    EXPECT_DOUBLE_EQ(module.handBehindBlobMaxPx, 3.0); // default 4.5
     /* The face's re-measures that made up for the block matcher's pixel
      * locking are gone with it: their keys are unknown. */
     EXPECT_FALSE(hlParamsLoad(writeYaml("hl_gone.yml", "module:\n  headMeanPlanePx: 1\n"), nullptr, &module, &error));

@@ -1,6 +1,7 @@
 // test_module.cpp - hlModule with trackLib end to end on rendered scenes: head, hands and pose against exact truth.
 #include <hmlib/hlHuman.h>
 #include <hmlib/hlModule.h>
+#include "module_internal.h"
 
 #include <scene/scene.h>
 #include <tracklib/tlOpenCV.h>
@@ -331,4 +332,64 @@ TEST(hlModule, DeskSliceInFrontOfTheFaceIsNoHand)
     report("typing, lighting changes, no hand size rule", any);
     EXPECT_GT(any.leftOk, any.frames / 2);
     EXPECT_GT(median(any.leftHand), 10.0);
+}
+
+// The person walking in front of the skin-coloured cabinet at 3 m (walking
+// skinFurniture, frames 0-53: the face at 280-310 cm, the cabinet's front at
+// 332). Within the shape rule's +- 4 px plane (225-450 cm at 3 m) the face
+// and the cabinet were one, 29-41 cm wide: the face was refused and the
+// cabinet taken as the head (70-130 cm off). Measured on the skin at most
+// headShapeDepthCm (20 cm, 0.8 px there) behind the candidate, the face is
+// found again. With the head on the face, the right hand's search meets the
+// cabinet's edge beside the shoulder, which the 15 px block gives the
+// person's disparity; matched again with the hand's 7 px block it lies
+// 5.7-5.9 px behind its blob and is refused (handBehindBlobMaxPx), where it
+// was taken as the right hand, 30-117 cm off.
+TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "walking";
+    options.skinFurniture = true;
+    options.seconds = 3.6;
+    const RunErrors banded = runScene(options);
+    report("walking, skin furniture", banded);
+    hlModuleParams wholePlane;
+    wholePlane.headShapeDepthCm = 0.0;
+    const RunErrors whole = runScene(options, wholePlane);
+    report("walking, skin furniture, +- 4 px shape plane", whole);
+    hlModuleParams noBehindRule;
+    noBehindRule.handBehindBlobMaxPx = 0.0;
+    const RunErrors anyHand = runScene(options, noBehindRule);
+    report("walking, skin furniture, no hand-behind-blob rule", anyHand);
+
+    auto within = [](const std::vector<double> &errors, double boundCm) {
+        return std::count_if(errors.begin(), errors.end(), [&](double e) { return e < boundCm; });
+    };
+    std::printf("head within 5 cm: %ld of %d (banded), %ld (whole plane)\n", long(within(banded.head, 5.0)),
+                banded.frames, long(within(whole.head, 5.0)));
+    EXPECT_GT(within(banded.head, 5.0), within(whole.head, 5.0) + 10);
+    EXPECT_LT(median(banded.head), 3.0);
+    EXPECT_GT(median(whole.head), 20.0);
+    for (double error : banded.rightHand) // never on the cabinet
+        EXPECT_LT(error, 10.0);
+    EXPECT_GT(std::count_if(anyHand.rightHand.begin(), anyHand.rightHand.end(), [](double e) { return e > 30.0; }), 5);
+}
+
+// The shape plane's far side is headShapeDepthCm converted at the
+// candidate's disparity (d^2 x cm / (f B)), between headShapeMinDispPx and
+// locateHeadDispPx: with f B = 3600 px cm (the rendered rig at 320x240),
+// 20 cm is 0.8 px at 3 m (d 12) and 1.8 px at 2 m (d 18); at 1 m (d 36,
+// 7.2 px) it is the 4 px of before; 0 cm is the old +- 4 px.
+TEST(hlModule, HeadShapeBandIsADepthAtTheCandidatesDisparity)
+{
+    tlRectified geometry{};
+    geometry.focalPx = 300.0;
+    geometry.baselineCm = 12.0;
+    hlModuleParams p;
+    EXPECT_NEAR(hlmodule::headShapeBandPx(p, geometry, 12.0), 0.8, 1e-9);
+    EXPECT_NEAR(hlmodule::headShapeBandPx(p, geometry, 18.0), 1.8, 1e-9);
+    EXPECT_DOUBLE_EQ(hlmodule::headShapeBandPx(p, geometry, 36.0), p.locateHeadDispPx);
+    EXPECT_DOUBLE_EQ(hlmodule::headShapeBandPx(p, geometry, 3.0), p.headShapeMinDispPx);
+    p.headShapeDepthCm = 0.0;
+    EXPECT_DOUBLE_EQ(hlmodule::headShapeBandPx(p, geometry, 12.0), p.locateHeadDispPx);
 }

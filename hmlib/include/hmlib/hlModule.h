@@ -42,8 +42,12 @@ struct hlModuleParams {
     /// hand the disparity of the shirt behind it), taking this percentile
     /// (0-1) of their disparities: the hand is the nearest skin there.
     int handBlockPx = 7;
-    /// A located hand is refused when its skin, matched with handBlockPx,
-    /// lies more than this [px] behind the blob in the median (0: off).
+    /// A located hand is refused when its skin, matched again with
+    /// handBlockPx over the full range, lies more than this [px] behind the
+    /// blob in the median: background skin the 15 px block gave a nearer
+    /// surface's disparity (walking skinFurniture: the cabinet's edge beside
+    /// the shoulder, 5.7-5.9 px behind; a true 3 m hand, smaller than the
+    /// block, 3.3 px). 0: off.
     double handBehindBlobMaxPx = 4.5;
     double handNearPercentile = 0.75;
     /// Bare forearms: skin joined to the hand and reaching more than this
@@ -117,11 +121,21 @@ struct hlModuleParams {
     double locateHandDispPx = 4.0, locateHandFillPct = 60.0;
     /// Head size ratio bounds: blob height / width in the image.
     double headMinRatio = 0.8, headMaxRatio = 2.0;
-    /// The head's shape (size and ratio) is measured on its skin within
-    /// +- this depth [cm] of the candidate, converted to disparity at the
-    /// candidate's own (+- d^2 * cm / (focal * baseline) [px]), at least
-    /// headShapeMinDispPx and at most locateHeadDispPx. 0: locateHeadDispPx.
+    /// The head's shape (size and ratio) is measured on its skin from
+    /// this depth [cm] behind the candidate, converted to disparity at the
+    /// candidate's own (d^2 * cm / (focal * baseline) [px]; at least
+    /// headShapeMinDispPx, at most locateHeadDispPx), to locateHeadDispPx
+    /// in front of it. At 3 m the +- 4 px plane spans 225-450 cm and took in
+    /// a skin-coloured cabinet 25 cm behind the face (walking
+    /// skinFurniture: the face 29-41 cm wide, refused); 20 cm is 0.8 px
+    /// there and 2 px at 2 m (10 cm let a bare forearm's piece pass as the
+    /// covered head in pointing bareForearms). In front the plane stays
+    /// wide: a hand covering the face lends the face's pixels beside it
+    /// its disparity (crossing realLens). 0: locateHeadDispPx both ways.
     double headShapeDepthCm = 20.0;
+    /// The far side's least width [px], so that it never narrows to nothing
+    /// (not reached in the rendered rooms: 20 cm is 0.75 px at 310 cm, the
+    /// walking person's farthest).
     double headShapeMinDispPx = 0.5;
     /// The head's size and ratio (and the hand size rule below) are
     /// measured on the candidate's own skin: its connected part of the
