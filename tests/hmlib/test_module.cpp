@@ -300,10 +300,17 @@ TEST(hlModule, HeadBesideSkinColouredCabinetIsFound)
     EXPECT_EQ(own.headOk, own.frames);
     EXPECT_LT(median(own.head), 2.0);
 
+    // The shape plane's far side at 20 cm (headShapeDepthCm: 2 px at the
+    // face's 190 cm) leaves the cabinet out as well: either rule finds the
+    // head, neither refuses it.
     hlModuleParams wholePlane;
     wholePlane.extentGapPx = -1;
+    const RunErrors wholeBanded = runScene(options, wholePlane);
+    report("typing, skin furniture, the whole plane's extent, 20 cm behind", wholeBanded);
+    EXPECT_EQ(wholeBanded.headOk, wholeBanded.frames);
+    wholePlane.headShapeDepthCm = 0.0;
     const RunErrors whole = runScene(options, wholePlane);
-    report("typing, skin furniture, the whole plane's extent", whole);
+    report("typing, skin furniture, the whole plane's extent, +- 4 px", whole);
     EXPECT_EQ(whole.headOk, 0);
 }
 
