@@ -101,6 +101,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handMaxSpeedCmS", &m.handMaxSpeedCmS},
+          {"handRetrackWinCm", &m.handRetrackWinCm},
           {"shoulderOffsetXCm", &m.shoulderOffsetXCm},
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
           {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift},

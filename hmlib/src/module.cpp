@@ -640,14 +640,14 @@ void retrackBeforeFace(tlTracker *tracker, const hlModuleParams &p, const tlPoin
     *location = retryLocation;
 }
 
-int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *objectParam,
-              void *moduleData)
+// The hand's tracking and its rules; RETURN TL_OK, a miss or a tlError.
+// `elsewhere`: the miss is the surface rule's or the speed rule's (the
+// tracking window held another surface, and its blob won).
+int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlModule::State &state,
+                   const hlHuman *human, bool &elsewhere)
 {
-    auto &state = *static_cast<hlModule::State *>(moduleData);
     const hlModuleParams &p = state.params;
-    const auto *human = static_cast<const hlHuman *>(objectParam);
-    if (p.handSkinFromFace && state.haveFaceColour)
-        object->color = state.handColour;
+    elsewhere = false;
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
     if (status != TL_OK || !human)
@@ -670,8 +670,10 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     const double now = tlTrackerTime(tracker);
     if (before.status != TL_OK || std::floor(now / kSurfaceCheckMs) != std::floor(before.timeMs / kSurfaceCheckMs)) {
         if (tlRectified geometry; tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
-                                  onLargeSurface(tracker, state, *object, *location, geometry))
+                                  onLargeSurface(tracker, state, *object, *location, geometry)) {
+            elsewhere = true;
             return rejectTrack(object, before);
+        }
     }
     // Two objects cannot occupy one place: the other hand keeps it when it
     // was there first (it is tracked before this one, or is still there).
@@ -694,8 +696,44 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     // disparity range, was replaced by the striped poster's alias 39 cm
     // away one frame later).
     if (p.handMaxSpeedCmS > 0.0 && before.status == TL_OK && object->timeMs > before.timeMs &&
-        distanceCm(object->location, before.location) > p.handMaxSpeedCmS * (object->timeMs - before.timeMs) / 1000.0)
+        distanceCm(object->location, before.location) > p.handMaxSpeedCmS * (object->timeMs - before.timeMs) / 1000.0) {
+        elsewhere = true;
         return rejectTrack(object, before);
+    }
+    return TL_OK;
+}
+
+// A hand track refused as another surface (the surface rule or the speed
+// rule) is tracked again, with all its rules, in a small window around the
+// prediction (margin handRetrackWinCm instead of handTrackWinXCm): the
+// large window's fullest disparity bin was that surface, the hand may still
+// be where it was predicted (the bench's hard waving scene at 640x480: the
+// resting left hand's window took in the skin-coloured cabinet, whose wood
+// grain matched 10 px in front of it, within the hand's depth +- 2 px; its
+// blob won the histogram in a third of the frames and the hand was dropped,
+// then located again).
+int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *objectParam,
+              void *moduleData)
+{
+    auto &state = *static_cast<hlModule::State *>(moduleData);
+    const hlModuleParams &p = state.params;
+    const auto *human = static_cast<const hlHuman *>(objectParam);
+    if (p.handSkinFromFace && state.haveFaceColour)
+        object->color = state.handColour;
+    const tlObject before = *object;
+    bool elsewhere = false;
+    const int status = trackHandRules(tracker, location, object, state, human, elsewhere);
+    if (!elsewhere || p.handRetrackWinCm <= 0.0 || before.trackWinExtraCm <= p.handRetrackWinCm)
+        return status;
+    tlObject retry = before;
+    retry.trackWinExtraCm = p.handRetrackWinCm;
+    tlPoint retryLocation = before.location;
+    bool elsewhereAgain = false;
+    if (trackHandRules(tracker, &retryLocation, &retry, state, human, elsewhereAgain) != TL_OK)
+        return status;
+    retry.trackWinExtraCm = before.trackWinExtraCm;
+    *object = retry;
+    *location = retryLocation;
     return TL_OK;
 }
 

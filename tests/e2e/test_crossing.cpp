@@ -92,3 +92,24 @@ TEST(CrossingRule, HalfVisibleHeadStaysTracked)
     EXPECT_LT(noRegrow.head.detectionRate, 0.98);
     EXPECT_LT(noCoveredFill.head.detectedFrames, with.head.detectedFrames);
 }
+
+// In the hard room a hand track refused as another surface (by the
+// large-surface rule or the speed bound) is tracked again in a small window around its prediction
+// (hlModuleParams::handRetrackWinCm) instead of being dropped and located
+// again: crossing hard's left hand 4.5 -> 2.9 cm, longest swap 600 ->
+// 467 ms, left arm angles 3/7 -> 2/3 deg (hot_eval).
+TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "crossing";
+    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
+    const hot::eval::Metrics &with = runOnce("crossing", "hard");
+    hot::eval::EvalOptions options;
+    options.config.module.handRetrackWinCm = 0.0;
+    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    std::printf("crossing hard: left hand %.1f cm, longest swap %.0f ms; without retracking %.1f cm, %.0f ms\n",
+                with.leftHand.medianErrorCm, with.swaps.longestMs, without.leftHand.medianErrorCm,
+                without.swaps.longestMs);
+    hot::e2e::expectHolds(with, {"left hand median <= 4 cm", "no swap > 500 ms", "left arm angles median <= 5 deg"});
+    EXPECT_GT(without.swaps.longestMs, 500.0);
+}

@@ -400,3 +400,36 @@ TEST(hlModule, HeadShapeBandIsADepthAtTheCandidatesDisparity)
     p.headShapeDepthCm = 0.0;
     EXPECT_DOUBLE_EQ(hlmodule::headShapeBandPx(p, geometry, 12.0), p.locateHeadDispPx);
 }
+
+// The resting left hand of the waving person at 640x480 beside the
+// skin-coloured cabinet, under noise and JPEG (bench_pipeline's hard
+// scene): its tracking window, 20 cm around it, takes in the cabinet, whose
+// wood grain matches 10 px in front of the cabinet, within the hand's
+// tracked depth +- 2 px; in about a third of the frames that blob won the
+// window's histogram, was refused by the surface or the speed rule, and the
+// hand was dropped and located again. Tracked again in a 3 cm margin around
+// its prediction (hlModuleParams::handRetrackWinCm) it stays tracked (30 of
+// 30 frames, 2.0 cm median; one frame's blob on the cabinet 19.6 cm away,
+// just under the speed bound's 20 cm a frame, is kept: no rule here
+// catches it), and 16 of 30 without.
+TEST(hlModule, HandBesideCabinetAliasIsTrackedAgainNearItsPrediction)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "waving";
+    options.width = 640;
+    options.height = 480;
+    options.seconds = 2.0;
+    options.skinFurniture = true;
+    options.noiseSigma = 2.0;
+    options.jpegQuality = 85;
+    const RunErrors retracked = runScene(options);
+    report("waving 640x480, skin furniture, noise, JPEG", retracked);
+    hlModuleParams dropped;
+    dropped.handRetrackWinCm = 0.0;
+    const RunErrors without = runScene(options, dropped);
+    report("waving 640x480, skin furniture, noise, JPEG, no retracking", without);
+    EXPECT_GE(retracked.leftOk, retracked.frames - 2);
+    EXPECT_LT(median(retracked.leftHand), 4.0);
+    EXPECT_LE(std::count_if(retracked.leftHand.begin(), retracked.leftHand.end(), [](double e) { return e > 5.0; }), 1);
+    EXPECT_LT(without.leftOk, without.frames * 4 / 5);
+}

@@ -74,6 +74,13 @@ struct hlModuleParams {
     /// rendered scenes' hands move at most 230 cm/s (pointing, walking).
     /// 0: off.
     double handMaxSpeedCmS = 300.0;
+    /// A track refused as another surface (by the large-surface rule or
+    /// handMaxSpeedCmS) is tracked again with this window margin [cm]
+    /// around the prediction (instead of handTrackWinXCm), and kept when it
+    /// passes every rule: the large window's fullest disparity bin was that
+    /// surface (a skin-coloured cabinet's alias), the hand may still be
+    /// where it was predicted. 0: off.
+    double handRetrackWinCm = 3.0;
     /// The hands' skin bounds follow the face: the seed's box centred on the
     /// located face's mean chromaticity, moved at most handSkinMaxShift
     /// (0-255 nr/ng units) from the seed's centre. Off by default: on the
