@@ -100,7 +100,9 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handBlockPx", &m.handBlockPx}, {"handBehindBlobMaxPx", &m.handBehindBlobMaxPx}, {"handNearPercentile", &m.handNearPercentile},
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
-          {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handMaxSpeedCmS", &m.handMaxSpeedCmS},
+          {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handFaceGapPx", &m.handFaceGapPx},
+          {"handEndBeforeFaceMaxWidthCm", &m.handEndBeforeFaceMaxWidthCm},
+          {"handMaxSpeedCmS", &m.handMaxSpeedCmS},
           {"handRetrackWinCm", &m.handRetrackWinCm},
           {"shoulderOffsetXCm", &m.shoulderOffsetXCm},
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
@@ -110,6 +112,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
           {"handMaxExtentCm", &m.handMaxExtentCm}, {"handExtentDispPx", &m.handExtentDispPx},
           {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"trackCoveredHeadFillPct", &m.trackCoveredHeadFillPct},
+          {"headCoveredWinCm", &m.headCoveredWinCm},
           {"handOverFaceWinCm", &m.handOverFaceWinCm},
           {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };

@@ -83,13 +83,21 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
         // its skin); the tracker's image members stay where trackLib put them.
         tlPoint measured = *location;
         if (head) {
-            findHandEnd(tracker, state, *object, *head, geometry, measured);
-            tlImage2WorldGeom(&geometry, &measured, &measured);
             // A hand's end is never on the face: skin joining a hand before
             // the chin to the face reads as a forearm whose far end is the
             // face (crossing under noise: moved 20 cm up onto it).
-            if (std::abs(measured.wx - head->wx) < p.headWidthCm / 2.0 &&
-                std::abs(measured.wy - head->wy) < p.headHeightCm / 2.0)
+            auto onFace = [&](const tlPoint &point) {
+                return std::abs(point.wx - head->wx) < p.headWidthCm / 2.0 &&
+                       std::abs(point.wy - head->wy) < p.headHeightCm / 2.0;
+            };
+            // A blob off the face (on a bare forearm below the face) whose
+            // hand is raised before the face: the face is left out of the
+            // arm (handFaceGapPx), and the end found before it is the hand.
+            // A blob already before the face is the hand itself.
+            const bool excludeFace = p.handFaceGapPx > 0.0 && !onFace(*location);
+            findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured);
+            tlImage2WorldGeom(&geometry, &measured, &measured);
+            if (!excludeFace && onFace(measured))
                 measured = *location;
         }
         refineHandDepth(tracker, state, *object, measured, geometry);
@@ -505,8 +513,13 @@ bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlH
     const double halfW = tlScaleWorld2Image(&geometry, (p.headWidthCm + p.handWidthCm) / 2.0, head.location.id);
     const double halfH = tlScaleWorld2Image(&geometry, (p.headHeightCm + p.handHeightCm) / 2.0, head.location.id);
     for (const hlObject *hand : {&human->rightHand(), &human->leftHand()}) {
-        const tlPoint &at = hand->trackerObject().location;
-        if (hand->present() && at.id > head.location.id && std::abs(at.ix - head.location.ix) < halfW &&
+        // Where the hand was measured (its end along a bare forearm), not
+        // the tracked blob's image point: the blob may lie on the forearm
+        // below the face while the hand covers it (crossing bareForearms).
+        tlPoint at = hand->trackerObject().location;
+        if (!hand->present() || tlWorld2ImageGeom(&geometry, &at, &at) != TL_SUCCESS)
+            continue;
+        if (at.id > head.location.id && std::abs(at.ix - head.location.ix) < halfW &&
             std::abs(at.iy - head.location.iy) < halfH)
             return true;
     }
@@ -536,7 +549,8 @@ int holdCoveredHead(const tlTracker *tracker, const hlModuleParams &p, bool cove
 // The head's tracking rules; RETURN TL_OK, a miss or a tlError. `hidden`:
 // the miss is the tracker's or the shape rule's (what a covering hand
 // causes), not a rule that found the track elsewhere.
-int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlModule::State &state, bool &hidden)
+int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlModule::State &state, bool covered,
+                   bool &hidden)
 {
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
@@ -546,9 +560,12 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // The head's size cannot change suddenly (a hand passing in front of it
     // doubles the blob); a hand-sized blob is not the head either. A blob
     // growing back towards the head's whole size is the face reappearing
-    // from behind a leaving hand (regrowsWhole).
+    // from behind a leaving hand (regrowsWhole); one shrinking while a hand
+    // covers it is the face going behind the hand (its fill is still
+    // judged: trackCoveredHeadFillPct).
+    const bool hiding = covered && object->areaPx < before.areaPx;
     if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct &&
-        !regrowsWhole(state, *object, before))
+        !regrowsWhole(state, *object, before) && !hiding)
         return rejectTrack(object, before);
     hidden = false;
     // A head tracked onto something else (or located there when the person
@@ -568,10 +585,15 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             const double halfHeadPx = tlScaleWorld2Image(&geometry, state.params.headWidthCm / 2.0, location->id);
             const bool jumped = std::hypot(location->ix - before.location.ix, location->iy - before.location.iy) > halfHeadPx ||
                                 std::abs(location->id - before.location.id) > 1.0;
+            // A jumped blob without a head's shape is what a covering arm
+            // leaves the track (crossing: the forearm below the hidden
+            // face): a hidden head, as a miss of the tracker's is.
+            hidden = jumped;
             if (jumped && !headShapeOk(tracker, state, *object, *location, geometry))
                 return rejectTrack(object, before);
         }
     }
+    hidden = false;
     const double now = tlTrackerTime(tracker);
     if (state.params.headRecheckMs > 0.0 && now - state.lastHeadCheckMs >= state.params.headRecheckMs) {
         state.lastHeadCheckMs = now;
@@ -594,7 +616,27 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     // trackCoveredHeadFillPct of the head's box.
     if (covered && state.params.trackCoveredHeadFillPct > 0.0)
         object->trackThreshold = std::min(object->trackThreshold, state.params.trackCoveredHeadFillPct);
-    const int status = trackHeadRules(tracker, location, object, state, hidden);
+    int status = trackHeadRules(tracker, location, object, state, covered, hidden);
+    // The covering arm at nearly the face's depth fills the window around
+    // the face (the occluded window is twice as large) and takes the track
+    // (crossing bareForearms: the forearm below the face, 69 % of the face
+    // in view): tracked again in a window headCoveredWinCm around the face.
+    if (status >= 0 && status != TL_OK && covered && hidden && state.params.headCoveredWinCm >= 0.0 &&
+        state.params.headCoveredWinCm < before.trackWinExtraCm) {
+        tlObject retry = before;
+        retry.trackThreshold = object->trackThreshold;
+        retry.trackWinExtraCm = state.params.headCoveredWinCm;
+        retry.velocity[0] = retry.velocity[1] = retry.velocity[2] = 0.0;
+        tlPoint retryLocation = *location;
+        bool retryHidden = false;
+        const int retried = trackHeadRules(tracker, &retryLocation, &retry, state, covered, retryHidden);
+        if (retried == TL_OK) {
+            retry.trackWinExtraCm = before.trackWinExtraCm;
+            *object = retry;
+            *location = retryLocation;
+            status = retried;
+        }
+    }
     object->trackThreshold = before.trackThreshold;
     if (status < 0)
         return status;

@@ -105,7 +105,7 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
 }
 
 void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
-                 const tlRectified &geometry, tlPoint &measured)
+                 const tlRectified &geometry, bool excludeFace, tlPoint &measured)
 {
     const hlModuleParams &p = state.params;
     if (p.forearmMinExtentCm <= 0.0 || measured.id <= 0.0)
@@ -139,11 +139,26 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
         return reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
                                                static_cast<std::size_t>(y) * disp.stride)[x];
     };
+    // The face is no part of the arm: a hand raised in front of it is 2-3 px
+    // nearer, within the +-6 px that join the arm, and the face's skin
+    // joined to it made the arm's end wider than a hand (crossing: the hand
+    // before the face left at its forearm, 13-24 cm off). Inside the head's
+    // box, skin less than handFaceGapPx nearer than the face is the face.
+    const bool faceKnown = excludeFace && p.handFaceGapPx > 0.0 && head.id > 0.0;
+    const double faceHalfW = faceKnown ? tlScaleWorld2Image(&geometry, p.headWidthCm / 2.0, head.id) : 0.0;
+    const double faceHalfH = faceKnown ? tlScaleWorld2Image(&geometry, p.headHeightCm / 2.0, head.id) : 0.0;
+    int facePixels = 0; // skin left out as the face
+    auto onFace = [&](int x, int y, float d) {
+        const bool face = faceKnown && std::abs(x - head.ix) <= faceHalfW && std::abs(y - head.iy) <= faceHalfH &&
+                          d < head.id + p.handFaceGapPx;
+        facePixels += face;
+        return face;
+    };
     auto atDepth = [&](int x, int y) {
         if (!skinAt(x, y))
             return false;
         const float d = dispAt(x, y);
-        return d != TL_DISP_INVALID && std::abs(d - measured.id) <= 6.0;
+        return d != TL_DISP_INVALID && std::abs(d - measured.id) <= 6.0 && !onFace(x, y, d);
     };
     // The arm's pixels: where marks(y - markY + 1, x - markX + 1) is set
     // (fillFrom's frame) or labels(y - markY, x - markX) == label.
@@ -239,7 +254,14 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
         }
     }
     double u = 0.0, v = 0.0;
-    if (!handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), p, state.handEndOrder, u, v))
+    // An arm that reached the face is a hand raised before it, often seen
+    // flat, its forearm along the line of sight: its end is wider than a
+    // hand's edge, and no furniture joins it there (what lies behind the
+    // face at its depth was left out with it).
+    hlModuleParams endParams = p;
+    if (facePixels > 0)
+        endParams.handEndMaxWidthCm = std::max(p.handEndMaxWidthCm, p.handEndBeforeFaceMaxWidthCm);
+    if (!handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), endParams, state.handEndOrder, u, v))
         return;
     measured.ix = u;
     measured.iy = v;

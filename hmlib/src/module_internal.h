@@ -167,7 +167,7 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
 // stray match does not decide), unless that end is too wide to be a hand.
 // Only `measured`'s image members change.
 void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
-                 const tlRectified &geometry, tlPoint &measured);
+                 const tlRectified &geometry, bool excludeFace, tlPoint &measured);
 
 } // namespace hlmodule
 

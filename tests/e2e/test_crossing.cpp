@@ -42,7 +42,8 @@ TEST_P(CrossingAllE2E, AllPromises)
 
 INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
                          testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "jpeg",
-                                         "noise", "motionBlur", "realLens", "secondPerson", "weakTexture", "tilt"),
+                                         "noise", "motionBlur", "realLens", "secondPerson", "weakTexture", "tilt",
+                                         "bareForearms"),
                          hot::e2e::variantName);
 
 // A tracked hand does not jump (hlModuleParams::handMaxSpeedCmS): with the
@@ -112,4 +113,26 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
                 without.swaps.longestMs);
     hot::e2e::expectHolds(with, {"left hand median <= 4 cm", "no swap > 500 ms", "left arm angles median <= 5 deg"});
     EXPECT_GT(without.swaps.longestMs, 500.0);
+}
+
+// A bare forearm whose hand is raised before the face (docs/HMLIB.md, the
+// trackLib module): the tracked blob stays on the forearm below the face,
+// and the face, at the arm's depth within 3 px, joined the arm's skin and
+// made its end too wide for a hand; the hand was measured at the forearm,
+// 13-24 cm off, the head was not held covered and was lost with 69 % of it
+// in view. The face left out of the arm (hlModuleParams::handFaceGapPx),
+// the head is found in every visible frame; without it in 90 of 92.
+TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "crossing";
+    ASSERT_TRUE(hot::eval::applyVariant("bareForearms", scene));
+    const hot::eval::Metrics &with = runOnce("crossing", "bareForearms");
+    hot::eval::EvalOptions options;
+    options.config.module.handFaceGapPx = 0.0;
+    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    std::printf("crossing bareForearms: head %d/%d, %d with the face in the arm\n", with.head.detectedFrames,
+                with.head.visibleFrames, without.head.detectedFrames);
+    EXPECT_GE(with.head.detectionRate, 0.98);
+    EXPECT_LT(without.head.detectionRate, 0.98);
 }

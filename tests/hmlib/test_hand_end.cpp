@@ -145,3 +145,23 @@ TEST(HandEnd, WideEndIsNoHand)
     shortArm.rect(38, 0, 64, 40);
     EXPECT_FALSE(hlmodule::handEndOf(shortArm.arm(0.55), kPixelCm, params, order, u, v));
 }
+
+// A palm raised before the face, seen flat, its forearm side on (crossing
+// bareForearms: the end's band measured 103 cm2, 12.9 cm over the 8 cm
+// band), here 10.8 cm tall with 97 cm2 in its band: wider than
+// handEndMaxWidthCm allows a hand's end, within the bound the module uses
+// for an arm that reached the face (handEndBeforeFaceMaxWidthCm).
+TEST(HandEnd, RaisedPalmNeedsTheBeforeFaceBound)
+{
+    hlModuleParams params;
+    std::vector<double> order;
+    double u = 0.0, v = 0.0;
+    Mask raised;
+    raised.rect(0, 10, 64, 28); // 38 x 10.8 cm of forearm and palm
+    const hlmodule::ArmSkin arm = raised.arm(kPixelCm);
+    EXPECT_FALSE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    params.handEndMaxWidthCm = params.handEndBeforeFaceMaxWidthCm;
+    ASSERT_TRUE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    EXPECT_NEAR(u, 56.0, 1.5); // the band's columns 49-63
+    EXPECT_NEAR(v, 18.5, 0.5);
+}

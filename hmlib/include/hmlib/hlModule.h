@@ -68,6 +68,17 @@ struct hlModuleParams {
     double handEndShortBandCm = 3.0;
     /// A hand's end wider on average than this [cm] is furniture joined to the arm.
     double handEndMaxWidthCm = 12.0;
+    /// The face is no part of an arm: skin inside the head's box less than
+    /// this much nearer than the face [px] is left out of the arm whose end
+    /// is the hand (a hand raised before the face is 2.5-3 px nearer at 2 m,
+    /// within the arm's +-6 px). 0: off.
+    double handFaceGapPx = 1.5;
+    /// The end of an arm that reached the face (skin left out as the face)
+    /// may be this wide [cm] instead of handEndMaxWidthCm: a palm raised
+    /// before the face, seen flat, measured 12.9 cm (crossing
+    /// bareForearms), where the desk joined to a typing hand under the
+    /// lighting drift measures just over 12.
+    double handEndBeforeFaceMaxWidthCm = 15.0;
     /// A tracked hand whose measured location moved faster than this
     /// [cm/s] since the last frame is rejected (occluded, then lost and
     /// located again): the tracking window holds another surface. The
@@ -209,6 +220,10 @@ struct hlModuleParams {
     /// head's box (crossing noise, realLens, tilt: the block matcher gives
     /// the face's pixels along the hand's edge the hand's disparity).
     double trackCoveredHeadFillPct = 40.0;
+    /// A covered head missed in its window (or jumped onto the covering
+    /// arm) is tracked again with this window margin [cm] around its last
+    /// place instead of headTrackWinXCm (negative: off).
+    double headCoveredWinCm = 0.0;
     /// A hand tracked onto the face it passes in front of is tracked again
     /// with a window margin of handOverFaceWinCm [cm] (instead of
     /// handTrackWinXCm) around its prediction when its last disparity is at
