@@ -527,7 +527,7 @@ bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlH
 }
 
 // A head missed while a hand covers it (the tracker found too little of it,
-// or the shape rule refused it) stays occluded (searched for at its last
+// the shape rule refused it, or it jumped onto the covering arm) stays occluded (searched for at its last
 // place with the occluded window) for up to headOcclusionHoldMs since
 // it was last seen, instead of being lost and located afresh: a located
 // face needs locateHeadFillPct of its blob, which a face two thirds
@@ -547,8 +547,10 @@ int holdCoveredHead(const tlTracker *tracker, const hlModuleParams &p, bool cove
 }
 
 // The head's tracking rules; RETURN TL_OK, a miss or a tlError. `hidden`:
-// the miss is the tracker's or the shape rule's (what a covering hand
-// causes), not a rule that found the track elsewhere.
+// the miss is the tracker's, the shape rule's or a jump onto a blob without
+// a head's shape (what a covering hand and its arm cause), not a rule that
+// found the track elsewhere. `covered`: a tracked hand covers the head
+// (handCoversHead), so a shrinking blob is the face going behind it.
 int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlModule::State &state, bool covered,
                    bool &hidden)
 {
