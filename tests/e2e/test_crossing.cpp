@@ -71,27 +71,32 @@ TEST(CrossingRule, TrackedHandDoesNotJump)
 // behind the leaving hand is no size change (hlModuleParams::
 // headRegrowWhole), and a covered face is tracked from its visible part
 // (trackCoveredHeadFillPct). Under noise the head was found in 86 of 92
-// visible frames without either (91 with the first alone): the face,
-// 70-96 % in view, refused by the shape rule, then lost.
+// visible frames without either; since the covered head is also held when
+// it shrinks behind the hand (change 23), noise needs only the covered fill
+// (91 of 92 without it), and realLens the regrowing (88 of 92 without it).
 TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "crossing";
-    ASSERT_TRUE(hot::eval::applyVariant("noise", scene));
-    const hot::eval::Metrics &with = runOnce("crossing", "noise");
+    hot::scene::SceneOptions noise, realLens;
+    noise.scenario = realLens.scenario = "crossing";
+    ASSERT_TRUE(hot::eval::applyVariant("noise", noise));
+    ASSERT_TRUE(hot::eval::applyVariant("realLens", realLens));
+    const hot::eval::Metrics &withNoise = runOnce("crossing", "noise");
+    const hot::eval::Metrics &withRealLens = runOnce("crossing", "realLens");
     hot::eval::EvalOptions options;
     options.config.module.headRegrowWhole = false;
-    const hot::eval::Metrics noRegrow = hot::eval::evaluate(scene, options);
+    const hot::eval::Metrics noRegrow = hot::eval::evaluate(realLens, options);
     options.config.module.headRegrowWhole = true;
     options.config.module.trackCoveredHeadFillPct = 0.0;
-    const hot::eval::Metrics noCoveredFill = hot::eval::evaluate(scene, options);
-    std::printf("crossing noise: head %d/%d, %d without regrowing, %d without the covered fill\n",
-                with.head.detectedFrames, with.head.visibleFrames, noRegrow.head.detectedFrames,
-                noCoveredFill.head.detectedFrames);
-    EXPECT_GE(with.head.detectionRate, 0.98);
-    EXPECT_LE(with.head.medianErrorCm, 2.0);
+    const hot::eval::Metrics noCoveredFill = hot::eval::evaluate(noise, options);
+    std::printf("crossing: head %d/%d (noise), %d/%d (realLens); %d without regrowing (realLens), %d without the "
+                "covered fill (noise)\n",
+                withNoise.head.detectedFrames, withNoise.head.visibleFrames, withRealLens.head.detectedFrames,
+                withRealLens.head.visibleFrames, noRegrow.head.detectedFrames, noCoveredFill.head.detectedFrames);
+    EXPECT_GE(withNoise.head.detectionRate, 0.98);
+    EXPECT_LE(withNoise.head.medianErrorCm, 2.0);
+    EXPECT_GE(withRealLens.head.detectionRate, 0.98);
     EXPECT_LT(noRegrow.head.detectionRate, 0.98);
-    EXPECT_LT(noCoveredFill.head.detectedFrames, with.head.detectedFrames);
+    EXPECT_LT(noCoveredFill.head.detectedFrames, withNoise.head.detectedFrames);
 }
 
 // In the hard room a hand track refused as another surface (by the
