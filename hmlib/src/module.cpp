@@ -130,7 +130,9 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
 // hand within the locate tolerance of the face's depth has its plane taken
 // by the face, the fuller blob. `accept` gets the candidate, whether it
 // is furniture (hlModuleParams::furnitureMinAreaCm2, ...SideCm) and
-// whether it was found in front of a rejected face, and returns a Verdict.
+// whether it was found in front of a rejected face, and returns a Verdict
+// (Furniture: rejected, and searched past as furniture is, as when
+// `accept` found it furniture by measures of its own).
 // Searches are breadth first, at most `maxSearches`, and all of them are
 // made. With `reference` NULL the accepted candidate nearest to the camera
 // (largest disparity) wins: the first accepted one in breadth-first order
@@ -143,7 +145,7 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
 // The first search leaves out `initialExcluded`; the furniture volumes left
 // out of later searches are appended to *furnitureFound (when not NULL).
 // RETURN TL_OK, TL_LOST or a tlError.
-enum class Verdict { Accepted, Rejected, Face };
+enum class Verdict { Accepted, Rejected, Face, Furniture };
 
 template <typename Accept>
 int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint *location, const tlBox &box, tlObject *object,
@@ -257,7 +259,7 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
         volume.iheight = extent.height;
         volume.id = found.id;
         volume.idisp = 2.0 * kExcludedDispPx;
-        if (excludeFound && furniture) {
+        if (excludeFound && (furniture || verdict == Verdict::Furniture)) {
             // The same window and depths without them.
             Search past = search;
             past.excluded.push_back(volume);
@@ -434,6 +436,11 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         // left one 10.3 cm from it in 3D, 6.5 cm in the image).
         if (other.present() && imageSeparationCm(geometry, found, other.trackerObject().location) < p.minSeparationCm)
             return Verdict::Rejected;
+        // Furniture by its own skin at its depth, where the blob's extent
+        // saw only a hand-sized part of it (the door's matched strip at the
+        // image's edge, narrower than the blob, broken up in the hard room).
+        if (onSkinFurniture(tracker, state, *object, found, kExcludedDispPx, geometry))
+            return Verdict::Furniture;
         return Verdict::Accepted;
     }, remembered, &furnitureFound);
     if (p.furnitureMemoryMs > 0.0)

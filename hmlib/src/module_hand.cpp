@@ -276,9 +276,25 @@ bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &objec
     // Twice the bound, so that a larger surface shows larger than it.
     const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, p.handMaxExtentCm, found.id);
     double widthCm = 0.0, heightCm = 0.0;
-    if (!skinExtentCm(tracker, state, object, found, sidePx, p.handExtentDispPx, p.handExtentDispPx, geometry, widthCm, heightCm))
+    if (!skinExtentCm(tracker, state, object, found, sidePx, p.handExtentDispPx, p.handExtentDispPx, p.extentGapPx,
+                      geometry, widthCm, heightCm))
         return true;
     return std::max(widthCm, heightCm) <= p.handMaxExtentCm;
+}
+
+bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                     double dispHalfPx, const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    if (p.furnitureSkinGapPx < 0 || found.id <= 0.0)
+        return false;
+    // Twice the bound, so that a longer surface shows longer than it.
+    const double sidePx = 2.0 * tlScaleWorld2Image(&geometry, p.furnitureMinSideCm, found.id);
+    double widthCm = 0.0, heightCm = 0.0;
+    if (!skinExtentCm(tracker, state, object, found, sidePx, dispHalfPx, dispHalfPx, p.furnitureSkinGapPx, geometry,
+                      widthCm, heightCm))
+        return false;
+    return heightCm > p.furnitureMinSideCm;
 }
 
 } // namespace hlmodule

@@ -68,7 +68,8 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     // found in 68 of 90 frames).
     double widthCm = 0.0, heightCm = 0.0;
     const double bandPx = headShapeBandPx(p, geometry, head.id);
-    if (!skinExtentCm(tracker, state, object, head, sidePx, p.locateHeadDispPx, bandPx, geometry, widthCm, heightCm))
+    if (!skinExtentCm(tracker, state, object, head, sidePx, p.locateHeadDispPx, bandPx, p.extentGapPx, geometry, widthCm,
+                      heightCm))
         return false;
     if (widthCm < 0.5 * p.headWidthCm || widthCm > 2.0 * p.headWidthCm)
         return false;

@@ -83,15 +83,15 @@ tlDispImage narrowDisparity(tlTracker *tracker, hlModule::State &state, const tl
 // RETURN false (extents 0) when the plane is empty in `window`.
 bool planeExtentPx(hlModule::State &state, const tlImage &plane, const tlWindow &window, double u, double v, int gapPx,
                    int &widthPx, int &heightPx);
-// The extent [cm] (planeExtentPx, gaps up to extentGapPx) of `object`'s
+// The extent [cm] (planeExtentPx, gaps up to `gapPx`) of `object`'s
 // skin from `farHalfPx` behind to `nearHalfPx` in front of `centre`'s
 // disparity (the full-range map), in a window `sidePx` square around it.
 // RETURN false (extents 0) when it cannot be judged: window clipped under
 // 4 px, trackLib refused the skin or the disparity, or no skin in that
 // plane.
 bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
-                  double sidePx, double nearHalfPx, double farHalfPx, const tlRectified &geometry, double &widthCm,
-                  double &heightCm);
+                  double sidePx, double nearHalfPx, double farHalfPx, int gapPx, const tlRectified &geometry,
+                  double &widthCm, double &heightCm);
 // The disparity at `share` (0-1, 0.5 the median) of the valid disparities
 // of `disp` at the skin pixels of `colour` inside `box`, with `scratch` as
 // reusable storage. RETURN false when fewer than 6 pixels qualify.
@@ -138,6 +138,13 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
 // true also when it cannot be judged (no skin matched, clipped away).
 bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
                const tlRectified &geometry);
+// True when the candidate's own skin at its depth (+- dispHalfPx [px], the
+// full-range disparity; planeExtentPx with gaps up to furnitureSkinGapPx
+// closed, in a window twice furnitureMinSideCm wide) is taller than
+// furnitureMinSideCm. False when it cannot be judged, or
+// furnitureSkinGapPx < 0.
+bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                     double dispHalfPx, const tlRectified &geometry);
 // A hand's disparity from its own skin pixels. At 320x240 a resting hand is
 // 8-10 px, under the tracker's 15 px block, whose match is the shirt's
 // behind it (measured 19.1 px against the hand's 20.1: 10-13 cm too deep).

@@ -207,8 +207,8 @@ bool skinDisparityAt(const tlDispImage &disp, const tlImage &colour, const tlWin
 }
 
 bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &centre,
-                  double sidePx, double nearHalfPx, double farHalfPx, const tlRectified &geometry, double &widthCm,
-                  double &heightCm)
+                  double sidePx, double nearHalfPx, double farHalfPx, int gapPx, const tlRectified &geometry,
+                  double &widthCm, double &heightCm)
 {
     widthCm = heightCm = 0.0;
     const tlWindow window = centredWindow(centre.ix, centre.iy, sidePx, sidePx, geometry.width, geometry.height);
@@ -221,7 +221,7 @@ bool skinExtentCm(tlTracker *tracker, hlModule::State &state, const tlObject &ob
         tlExtractPlane(&disp, &colour, centre.id - farHalfPx, centre.id + nearHalfPx, &window, &plane) <= 0)
         return false;
     int widthPx = 0, heightPx = 0;
-    if (!planeExtentPx(state, plane, window, centre.ix, centre.iy, state.params.extentGapPx, widthPx, heightPx))
+    if (!planeExtentPx(state, plane, window, centre.ix, centre.iy, gapPx, widthPx, heightPx))
         return false;
     widthCm = tlScaleImage2World(&geometry, widthPx, centre.id);
     heightCm = tlScaleImage2World(&geometry, heightPx, centre.id);

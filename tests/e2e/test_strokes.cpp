@@ -64,7 +64,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, StrokesHandE2E,
 
 // The stroking right arm's damped angles within 5 degrees median: the hand's
 // damping about its predicted position (hlObject) keeps the pose from
-// lagging the moving hand.
+// lagging the moving hand. In the hard room too since the door piece at the
+// image's edge is judged by its own skin's height
+// (hlModuleParams::furnitureSkinGapPx: 44/35 -> 2/3 deg).
 class StrokesArmE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesArmE2E, RightArm)
@@ -74,5 +76,5 @@ TEST_P(StrokesArmE2E, RightArm)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StrokesArmE2E,
                          testing::Values("clean", "bareForearms", "beigeShirt", "lightingChanges", "noise", "motionBlur",
-                                         "realLens", "tilt", "secondPerson", "weakTexture", "jpeg"),
+                                         "realLens", "tilt", "secondPerson", "weakTexture", "jpeg", "hard"),
                          hot::e2e::variantName);

@@ -282,6 +282,32 @@ TEST(hlModule, RememberedFurnitureIsSearchedPast)
     EXPECT_EQ(remembered.headOk, remembered.frames);
 }
 
+// In the hard room the skin-coloured door at the image's edge is matched
+// only along a strip at its edge, narrower than a hand's blob, and broken
+// up (the second person passes beside it): the located blob's extent was a
+// hand-sized 10 x 19 cm, and the right hand was found on the door (x -86 cm,
+// 86 cm from the head) and kept there for 3 s (hot_eval strokes/hard: right
+// hand 74.7 cm median). The candidate's own skin at its depth stands 93 cm
+// tall: furniture (hlModuleParams::furnitureSkinGapPx).
+TEST(hlModule, DoorStripAtTheImageEdgeIsNoHand)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "strokes";
+    options.setHard();
+    options.seconds = 0.4;
+    const RunErrors judged = runScene(options);
+    report("strokes, hard", judged);
+    for (double error : judged.rightHand) // never on the door
+        EXPECT_LT(error, 50.0);
+
+    hlModuleParams blobOnly;
+    blobOnly.furnitureSkinGapPx = -1;
+    const RunErrors onDoor = runScene(options, blobOnly);
+    report("strokes, hard, the blob's extent only", onDoor);
+    EXPECT_GT(onDoor.rightOk, onDoor.frames / 2);
+    EXPECT_GT(median(onDoor.rightHand), 50.0);
+}
+
 // The seated person beside a skin-coloured cabinet 2.8 px behind the face
 // and 15 px beside it in the image: within the head's disparity plane
 // (+- 4 px), the cabinet's edge widened the face to 27 cm and its ratio

@@ -178,6 +178,18 @@ struct hlModuleParams {
     /// 71 cm measured). It is never a hand, and hands are searched past it.
     double furnitureMinAreaCm2 = 900.0;
     double furnitureMinSideCm = 60.0;
+    /// A hand candidate is furniture too when its own skin at its depth
+    /// (+- 2 px, full-range disparity; the part joined to it, gaps up to
+    /// this [px] closed) stands taller than furnitureMinSideCm: the located
+    /// blob's extent misses an upright surface whose matched strip is
+    /// narrower than the blob (the door at the image's edge in strokes hard:
+    /// 5 x 93 cm of skin at its depth, a 10 x 19 cm blob). Height only: a
+    /// desk's skin at one depth is a wide band the hands rest on (typing
+    /// under the lighting drift, 68-109 cm wide). 0: touching pixels only
+    /// (1 and 2 judge the same candidates of the rendered scenes; 4, the
+    /// extentGapPx, joins sparse skin around a true hand under noise into
+    /// regions up to 66 cm tall); negative: off.
+    int furnitureSkinGapPx = 0;
     /// How long a hand's search remembers the furniture it found [ms]; 0:
     /// never. A lost hand is searched for every frame, and each search found
     /// the same cabinet again before searching past it (a fifth of the
