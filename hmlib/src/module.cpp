@@ -68,6 +68,13 @@ SearchKey searchKey(const tlBox &box, int fullMin, int fullMax, const std::vecto
     return key;
 }
 
+// Whether a point (world, cm) lies before the face: inside the head's
+// width and height around its centre, at any depth.
+bool onFace(const hlModuleParams &p, const tlPoint &point, const tlPoint &head)
+{
+    return std::abs(point.wx - head.wx) < p.headWidthCm / 2.0 && std::abs(point.wy - head.wy) < p.headHeightCm / 2.0;
+}
+
 void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location,
                      const tlPoint *head = nullptr)
 {
@@ -86,18 +93,14 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             // A hand's end is never on the face: skin joining a hand before
             // the chin to the face reads as a forearm whose far end is the
             // face (crossing under noise: moved 20 cm up onto it).
-            auto onFace = [&](const tlPoint &point) {
-                return std::abs(point.wx - head->wx) < p.headWidthCm / 2.0 &&
-                       std::abs(point.wy - head->wy) < p.headHeightCm / 2.0;
-            };
             // A blob off the face (on a bare forearm below the face) whose
             // hand is raised before the face: the face is left out of the
             // arm (handFaceGapPx), and the end found before it is the hand.
             // A blob already before the face is the hand itself.
-            const bool excludeFace = p.handFaceGapPx > 0.0 && !onFace(*location);
+            const bool excludeFace = p.handFaceGapPx > 0.0 && !onFace(p, *location, *head);
             findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured);
             tlImage2WorldGeom(&geometry, &measured, &measured);
-            if (!excludeFace && onFace(measured))
+            if (!excludeFace && onFace(p, measured, *head))
                 measured = *location;
         }
         refineHandDepth(tracker, state, *object, measured, geometry);
@@ -762,7 +765,13 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
 // resting left hand's window took in the skin-coloured cabinet, whose wood
 // grain matched 10 px in front of it, within the hand's depth +- 2 px; its
 // blob won the histogram in a third of the frames and the hand was dropped,
-// then located again).
+// then located again). Not for a hand last measured before the face: its
+// window there holds the face, the other hand and both arms, and the end
+// found beyond the face's skin may have been the other hand raised before
+// it (crossing jpeg: the right hand measured on the rising left one 12 cm
+// up, its true blob next frame refused by the speed bound from there, and
+// the 3 cm window around that point kept it on the crossed arms: the
+// hands swapped for 5067 ms); refused, the hand is located again.
 int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *objectParam,
               void *moduleData)
 {
@@ -775,6 +784,8 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     bool elsewhere = false;
     const int status = trackHandRules(tracker, location, object, state, human, elsewhere);
     if (!elsewhere || p.handRetrackWinCm <= 0.0 || before.trackWinExtraCm <= p.handRetrackWinCm)
+        return status;
+    if (human && human->head().present() && onFace(p, before.location, human->head().trackerObject().location))
         return status;
     tlObject retry = before;
     retry.trackWinExtraCm = p.handRetrackWinCm;
