@@ -556,6 +556,27 @@ int holdCoveredHead(const tlTracker *tracker, const hlModuleParams &p, bool cove
     return TL_OCCLUDED;
 }
 
+// Tracks `retry` (the object as it was before this frame's track, with
+// what the caller changed) again with the window margin `marginCm`, from
+// `start`, through `track(tlPoint *, tlObject *)`, which tracks and says
+// whether the result is kept; a kept result, its own margin back, replaces
+// *object and *location. RETURN whether it was kept. The covered head, the
+// hand before the face and the hand refused as another surface are all
+// tracked again this way in a window narrower than their own.
+template <typename Track>
+bool trackAgainInWindow(tlObject retry, double marginCm, tlPoint start, Track &&track, tlObject *object,
+                        tlPoint *location)
+{
+    const double ownMarginCm = retry.trackWinExtraCm;
+    retry.trackWinExtraCm = marginCm;
+    if (!track(&start, &retry))
+        return false;
+    retry.trackWinExtraCm = ownMarginCm;
+    *object = retry;
+    *location = start;
+    return true;
+}
+
 // The head's tracking rules; RETURN TL_OK, a miss or a tlError. `hidden`:
 // the miss is the tracker's, the shape rule's or a jump onto a blob without
 // a head's shape (what a covering hand and its arm cause), not a rule that
@@ -637,17 +658,13 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
         state.params.headCoveredWinCm < before.trackWinExtraCm) {
         tlObject retry = before;
         retry.trackThreshold = object->trackThreshold;
-        retry.trackWinExtraCm = state.params.headCoveredWinCm;
         retry.velocity[0] = retry.velocity[1] = retry.velocity[2] = 0.0;
-        tlPoint retryLocation = *location;
         bool retryHidden = false;
-        const int retried = trackHeadRules(tracker, &retryLocation, &retry, state, covered, retryHidden);
-        if (retried == TL_OK) {
-            retry.trackWinExtraCm = before.trackWinExtraCm;
-            *object = retry;
-            *location = retryLocation;
-            status = retried;
-        }
+        auto track = [&](tlPoint *at, tlObject *again) {
+            return trackHeadRules(tracker, at, again, state, covered, retryHidden) == TL_OK;
+        };
+        if (trackAgainInWindow(retry, state.params.headCoveredWinCm, *location, track, object, location))
+            status = TL_OK;
     }
     object->trackThreshold = before.trackThreshold;
     if (status < 0)
@@ -680,18 +697,15 @@ void retrackBeforeFace(tlTracker *tracker, const hlModuleParams &p, const tlPoin
         return;
     tlObject retry = before;
     retry.velocity[2] = 0.0;
-    retry.trackWinExtraCm = std::min(before.trackWinExtraCm, p.handOverFaceWinCm);
-    tlPoint retryLocation = *location;
-    const int status = tlTrackStdObject(tracker, &retryLocation, &retry);
-    // Still in front of the face: a blob at the face's depth beside it is
-    // the arm or the shirt (strokes: the S-curve's hand replaced by a blob
-    // 0.8 px in front of the face, 20 cm behind the hand).
-    if (status != TL_OK || distanceCm(retryLocation, head) < p.minSeparationCm ||
-        retryLocation.id - head.id < p.handOverFaceMinGapPx / 2.0)
-        return;
-    retry.trackWinExtraCm = before.trackWinExtraCm;
-    *object = retry;
-    *location = retryLocation;
+    // Kept only still in front of the face: a blob at the face's depth
+    // beside it is the arm or the shirt (strokes: the S-curve's hand
+    // replaced by a blob 0.8 px in front of the face, 20 cm behind the hand).
+    auto track = [&](tlPoint *at, tlObject *again) {
+        return tlTrackStdObject(tracker, at, again) == TL_OK && distanceCm(*at, head) >= p.minSeparationCm &&
+               at->id - head.id >= p.handOverFaceMinGapPx / 2.0;
+    };
+    trackAgainInWindow(retry, std::min(before.trackWinExtraCm, p.handOverFaceWinCm), *location, track, object,
+                       location);
 }
 
 // The hand's tracking and its rules; RETURN TL_OK, a miss or a tlError.
@@ -787,16 +801,11 @@ int trackHand(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
         return status;
     if (human && human->head().present() && onFace(p, before.location, human->head().trackerObject().location))
         return status;
-    tlObject retry = before;
-    retry.trackWinExtraCm = p.handRetrackWinCm;
-    tlPoint retryLocation = before.location;
     bool elsewhereAgain = false;
-    if (trackHandRules(tracker, &retryLocation, &retry, state, human, elsewhereAgain) != TL_OK)
-        return status;
-    retry.trackWinExtraCm = before.trackWinExtraCm;
-    *object = retry;
-    *location = retryLocation;
-    return TL_OK;
+    auto track = [&](tlPoint *at, tlObject *again) {
+        return trackHandRules(tracker, at, again, state, human, elsewhereAgain) == TL_OK;
+    };
+    return trackAgainInWindow(before, p.handRetrackWinCm, before.location, track, object, location) ? TL_OK : status;
 }
 
 } // namespace
