@@ -14,6 +14,7 @@ add_library(hmLib
   src/module_head.cpp
   src/module_hand.cpp
   src/hand_end.cpp
+  src/candidate_choice.cpp
   src/config.cpp
 )
 add_library(hmLib::hmLib ALIAS hmLib)

@@ -7,6 +7,8 @@
 // and turns a result that breaks a rule into a miss (occluded, then lost).
 #include "module_internal.h"
 
+#include "candidate_choice.h"
+
 #include <hmlib/hlHuman.h>
 
 #include <tracklib/tlCalib.h>
@@ -142,7 +144,12 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
 // may be a poster on the far wall found in a strip beside a rejected hand
 // before the layer behind the hand, where the head is (jpeg scenes: the
 // head locked 4.5 m away). Otherwise the accepted candidate nearest to
-// *reference (world, cm) wins. With `reuseRepeats` (only when `accept`
+// *reference (world, cm) wins. With `shoulder` (hands), a candidate whose
+// blob overlaps another accepted one's in the image while lying nearer the
+// shoulder is that one's bare forearm and does not win (chooseCandidate:
+// the layer behind a located hand holds its forearm, nearer the first-time
+// reference, where a hand rests beside the body, than the typing hand on
+// the desk in front of it). With `reuseRepeats` (only when `accept`
 // leaves the tracker's disparities alone), a search repeating an earlier
 // one's window, rounded range and exclusions takes that one's result.
 // The first search leaves out `initialExcluded`; the furniture volumes left
@@ -154,12 +161,10 @@ template <typename Accept>
 int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint *location, const tlBox &box, tlObject *object,
                       int maxSearches, bool searchAround, bool excludeFound, bool reuseRepeats,
                       const tlPoint *reference, Accept accept, const std::vector<tlBox> &initialExcluded = {},
-                      std::vector<tlBox> *furnitureFound = nullptr)
+                      std::vector<tlBox> *furnitureFound = nullptr, const tlPoint *shoulder = nullptr)
 {
-    bool haveBest = false;
-    double bestDistance = 0.0;
-    tlPoint best{};
-    tlObject bestObject{};
+    std::vector<AcceptedCandidate> accepted;
+    std::vector<tlObject> acceptedObjects; // what each accepted search wrote
     struct Search {
         double x0, y0, x1, y1;       // image window [px]
         double nearDisp, farDisp;    // disparity range [px]
@@ -240,14 +245,8 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
                                std::max(extentWidthCm, extentHeightCm) > state.params.furnitureMinSideCm;
         const Verdict verdict = accept(found, furniture, search.pastFace);
         if (verdict == Verdict::Accepted) {
-            // Smaller is better: the distance to the reference, or minus the disparity.
-            const double distance = reference ? distanceCm(found, *reference) : -found.id;
-            if (!haveBest || distance < bestDistance) {
-                haveBest = true;
-                bestDistance = distance;
-                best = found;
-                bestObject = *object;
-            }
+            accepted.push_back({found, extent});
+            acceptedObjects.push_back(*object);
         }
         const double halfW = tlScaleWorld2Image(&geometry, object->widthCm, found.id) / 2.0;
         const double halfH = tlScaleWorld2Image(&geometry, object->heightCm, found.id) / 2.0;
@@ -291,9 +290,9 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
         queue.push_back({search.x0, search.y0, search.x1, search.y1,
                          found.id - object->locateDispTolerance - 1.0, search.farDisp, search.excluded});
     }
-    if (haveBest) {
-        *object = bestObject;
-        *location = best;
+    if (const int best = chooseCandidate(accepted, reference, shoulder); best >= 0) {
+        *object = acceptedObjects[static_cast<std::size_t>(best)];
+        *location = accepted[static_cast<std::size_t>(best)].found;
         return TL_OK;
     }
     object->status = TL_LOST;
@@ -406,6 +405,10 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
     // or, the first time, where a hand rests beside the body: a
     // skin-coloured door within arm's reach is farther from either.
     tlPoint reference = tlPointMake(head.wx + side * 15.0, head.wy - 50.0, head.wz - 20.0);
+    // Of the candidates on one arm, the hand is the end farthest from the
+    // shoulder (as findHandEnd places it; hlModuleParams::handLocateArmEnd).
+    const tlPoint shoulder =
+        tlPointMake(head.wx + side * p.shoulderOffsetXCm, head.wy - p.shoulderBelowHeadCm, head.wz);
     if (object->location.id > 0.0 && distanceCm(object->location, head) <= p.armLengthCm)
         reference = object->location;
     // The furniture this hand's recent searches found is left out from the
@@ -445,7 +448,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         if (onSkinFurniture(tracker, state, *object, found, kExcludedDispPx, geometry))
             return Verdict::Furniture;
         return Verdict::Accepted;
-    }, remembered, &furnitureFound);
+    }, remembered, &furnitureFound, p.handLocateArmEnd ? &shoulder : nullptr);
     if (p.furnitureMemoryMs > 0.0)
         for (const tlBox &volume : furnitureFound)
             memory.push_back({volume, now});

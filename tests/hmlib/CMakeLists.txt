@@ -13,3 +13,6 @@ hot_add_test(test_hl_config SOURCES test_config.cpp LIBS hmLib::hmLib)
 # the module's hand-end rule, compiled in: an internal function on scripted masks
 hot_add_test(test_hl_hand_end SOURCES test_hand_end.cpp ${PROJECT_SOURCE_DIR}/hmlib/src/hand_end.cpp LIBS hmLib::hmLib)
 target_include_directories(test_hl_hand_end PRIVATE ${PROJECT_SOURCE_DIR}/hmlib/src)
+# which accepted localisation candidate wins, compiled in: an internal function on scripted points
+hot_add_test(test_hl_candidate_choice SOURCES test_candidate_choice.cpp ${PROJECT_SOURCE_DIR}/hmlib/src/candidate_choice.cpp LIBS hmLib::hmLib)
+target_include_directories(test_hl_candidate_choice PRIVATE ${PROJECT_SOURCE_DIR}/hmlib/src)

@@ -102,6 +102,15 @@ struct hlModuleParams {
     /// measurement instead fixed neither.
     bool handSkinFromFace = false;
     double handSkinMaxShift = 8.0;
+    /// A located hand is the arm's end: of the candidates a hand's
+    /// localisation accepted, one whose blob overlaps another's in the
+    /// image while lying nearer the shoulder is that one's bare forearm
+    /// (the layer searched behind a hand holds it) and does not win, though
+    /// nearer the first-time reference beside the body (typing hard: the
+    /// left hand located on its forearm 20 cm behind it, where findHandEnd
+    /// could not move it: the lit desk joined the arm's end; left hand
+    /// 18.1 -> 3.5 cm).
+    bool handLocateArmEnd = true;
     double shoulderOffsetXCm = 18.0;
     double shoulderBelowHeadCm = 28.0;
 
