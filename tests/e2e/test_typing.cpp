@@ -12,7 +12,9 @@ using hot::e2e::runOnce;
 // them hold today (hot_eval's table, docs/BENCHMARKS.md, has the others):
 // skinFurniture since the head's extent is its own connected skin and a
 // hand tracked onto the cabinet's alias is dropped, lightingChanges since
-// the hand size rule refuses the desk's slice in front of the face.
+// the hand size rule refuses the desk's slice in front of the face, hard
+// since a located hand is its arm's end, not the bare forearm found behind
+// it (handLocateArmEnd: left hand 18.1 -> 3.5 cm median).
 class TypingE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(TypingE2E, AllPromisesHold)
@@ -23,5 +25,5 @@ TEST_P(TypingE2E, AllPromisesHold)
 INSTANTIATE_TEST_SUITE_P(Variants, TypingE2E,
                          testing::Values("clean", "beigeShirt", "jpeg", "noise", "motionBlur", "secondPerson",
                                          "weakTexture", "realLens", "tilt", "bareForearms", "skinFurniture",
-                                         "lightingChanges"),
+                                         "lightingChanges", "hard"),
                          hot::e2e::variantName);
