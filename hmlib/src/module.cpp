@@ -755,6 +755,15 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     tlRectified geometry;
     if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
         return rejectTrack(object, before);
+    // Found again after a miss, in the doubled window the hand's speed does
+    // not bound, a blob may be background skin the 15 px block gave the
+    // hand's depth, as when locating (strokes hard: the second person 4 m
+    // behind, matched about 15 px off its true disparity, inside the hand's
+    // range, taken as the right hand 35 cm off mid-stroke; the stroke was
+    // not segmented). Checked only then: every frame would add a full-range
+    // match of the hand's skin to each tracked frame.
+    if (p.handBehindBlobAfterMiss && before.status != TL_OK && handBehindBlob(tracker, state, *object, *location, geometry))
+        return rejectTrack(object, before);
     if (other.present() && other.trackerObject().status == TL_OK &&
         imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm)
         return rejectTrack(object, before);

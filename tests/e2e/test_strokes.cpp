@@ -78,3 +78,30 @@ INSTANTIATE_TEST_SUITE_P(Variants, StrokesArmE2E,
                          testing::Values("clean", "bareForearms", "beigeShirt", "lightingChanges", "noise", "motionBlur",
                                          "realLens", "tilt", "secondPerson", "weakTexture", "jpeg", "hard"),
                          hot::e2e::variantName);
+
+// The hard room: the four strokes segmented and classified. Mid-way through
+// the first stroke the right hand's window, doubled after a miss, took the
+// second person walking 4 m behind, whose face the 15 px block matches about 15 px
+// off its true disparity, inside the hand's tracked range: measured 35 cm
+// off, then lost, the stroke's movement started late (1067 ms for 500) and
+// was not matched. Matched again with the hand's 7 px block that blob lies
+// far behind itself and is refused, as when locating
+// (hlModuleParams::handBehindBlobAfterMiss): the hand is located again on
+// its way and the stroke is one movement (F1 0.75 -> 1.00).
+TEST(StrokesHardE2E, StrokesSegmentedAndClassified)
+{
+    hot::e2e::expectHolds(runOnce("strokes", "hard"), {"strokes F1 >= 0.9", "strokes linear/non-linear correct"});
+}
+
+TEST(StrokesHardE2E, WithoutTheCheckAfterAMissTheFirstStrokeIsMissed)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "strokes";
+    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
+    hot::eval::EvalOptions options;
+    options.config.module.handBehindBlobAfterMiss = false;
+    const hot::eval::Metrics m = hot::eval::evaluate(scene, options);
+    ASSERT_TRUE(m.error.empty()) << m.error;
+    EXPECT_LT(m.motion.f1, 0.9);
+    EXPECT_LT(m.motion.matched, m.motion.truthSegments);
+}

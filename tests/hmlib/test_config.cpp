@@ -73,7 +73,8 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  headCentreBehindFaceCm: 3\n  furnitureMinAreaCm2: 1200\n"
                                                     "  handPastFaceMinGapPx: -1\n  headRegrowWhole: 0\n"
                                                     "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
-                                                    "  headShapeMinDispPx: 1\n  handBehindBlobMaxPx: 3\n"),
+                                                    "  headShapeMinDispPx: 1\n  handBehindBlobMaxPx: 3\n"
+                                                    "  handBehindBlobAfterMiss: 0\n"),
                              nullptr, &module, &error)) << error;
     EXPECT_TRUE(module.handSkinFromFace);
     EXPECT_EQ(module.handBlockPx, 9);
@@ -85,6 +86,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_DOUBLE_EQ(module.headShapeDepthCm, 0.0); // default 20: the shape plane's far side in cm
     EXPECT_DOUBLE_EQ(module.headShapeMinDispPx, 1.0); // default 0.5
     EXPECT_DOUBLE_EQ(module.handBehindBlobMaxPx, 3.0); // default 4.5
+    EXPECT_FALSE(module.handBehindBlobAfterMiss); // default on
     /* The face's re-measures that made up for the block matcher's pixel
      * locking are gone with it: their keys are unknown. */
     EXPECT_FALSE(hlParamsLoad(writeYaml("hl_gone.yml", "module:\n  headMeanPlanePx: 1\n"), nullptr, &module, &error));

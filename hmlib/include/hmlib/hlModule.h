@@ -49,6 +49,11 @@ struct hlModuleParams {
     /// the shoulder, 5.7-5.9 px behind; a true 3 m hand, smaller than the
     /// block, 3.3 px). 0: off.
     double handBehindBlobMaxPx = 4.5;
+    /// The same rule on a tracked hand found again after a miss (the
+    /// occluded window, twice as large): the second person 4 m behind the
+    /// stroking hand, matched about 15 px off its true disparity, was tracked as
+    /// the right hand 35 cm off (strokes hard). Off: located hands only.
+    bool handBehindBlobAfterMiss = true;
     double handNearPercentile = 0.75;
     /// Bare forearms: skin joined to the hand and reaching more than this
     /// far [cm] (farthest minus nearest from the shoulder) is a forearm, and
