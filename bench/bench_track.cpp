@@ -63,11 +63,12 @@ tlTracker *trackerWithFrame()
     return tracker;
 }
 
-int setFrame(tlTracker *tracker, double tMs)
+int setFrame(tlTracker *tracker, double tMs, bool share = false)
 {
     cv::Mat left = frame().left, right = frame().right; // headers only
     tlImage leftView = tlImageView(left), rightView = tlImageView(right);
-    return tlTrackerSetImages(tracker, &leftView, &rightView, tMs);
+    return share ? tlTrackerShareImages(tracker, &leftView, &rightView, tMs)
+                 : tlTrackerSetImages(tracker, &leftView, &rightView, tMs);
 }
 
 void BM_FilterColor_FullFrame(benchmark::State &state)
@@ -109,6 +110,18 @@ void BM_TrackerSetImages(benchmark::State &state)
     tlTrackerDestroy(tracker);
 }
 BENCHMARK(BM_TrackerSetImages)->Unit(benchmark::kMicrosecond);
+
+// The same with the pair read in place (what hot::demo::Pipeline does):
+// only the cache is emptied.
+void BM_TrackerShareImages(benchmark::State &state)
+{
+    tlTracker *tracker = trackerWithFrame();
+    double tMs = 0.0;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(setFrame(tracker, tMs += 66.0, true));
+    tlTrackerDestroy(tracker);
+}
+BENCHMARK(BM_TrackerShareImages)->Unit(benchmark::kMicrosecond);
 
 // One tracking step of the hand (window ~100x100, +-8 px of disparity),
 // including its windowed stereo: the disparity cache is emptied between

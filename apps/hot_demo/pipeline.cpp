@@ -224,7 +224,10 @@ bool Pipeline::process(long frame, double tMs, const cv::Mat &left, const cv::Ma
                        FrameReport &report)
 {
     const tlImage leftView = tlImageView(left), rightView = tlImageView(right);
-    if (tlTrackerSetImages(tracker_, &leftView, &rightView, tMs) != 0) {
+    // Shared, not copied: every caller keeps the pair until its next frame,
+    // and the copy was 8 % of a 640x480 hard tracking frame's instructions
+    // (docs/BENCHMARKS.md, "What changed" 29).
+    if (tlTrackerShareImages(tracker_, &leftView, &rightView, tMs) != 0) {
         error_ = tlTrackerError(tracker_);
         return false;
     }

@@ -44,12 +44,15 @@ public:
     bool ok() const { return error_.empty(); }
     const std::string &error() const { return error_; }
 
-    // Processes the BGR pair taken at `tMs` and fills `report`.
+    // Processes the BGR pair taken at `tMs` and fills `report`. The pair is
+    // read in place (tlTrackerShareImages, no copy): keep both unchanged
+    // until the next process() and while using rectifiedLeft().
     // RETURN false with error() when trackLib refused the pair.
     bool process(long frame, double tMs, const cv::Mat &left, const cv::Mat &right,
                  FrameReport &report);
 
-    // The rectified left image of the last frame (what the overlay draws on).
+    // The rectified left image of the last frame (what the overlay draws on;
+    // the caller's left buffer itself when the pair needs no rectification).
     cv::Mat rectifiedLeft() const;
 
     const ActivityHistory &history() const { return history_; }

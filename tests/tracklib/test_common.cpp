@@ -1,4 +1,4 @@
-// test_common.cpp - tlTrackerSetImages: the lazily rectified and grey-converted pair equals the full-frame conversion exactly, and frames never leak into each other.
+// test_common.cpp - tlTrackerSetImages / tlTrackerShareImages: the lazily rectified and grey-converted pair equals the full-frame conversion exactly, frames never leak into each other, and a shared pair is read in place, never written.
 #include "distorted_rig.h"
 #include <tracklib/tlOpenCV.h>
 #include <tracklib/trackLib.h>
@@ -215,6 +215,54 @@ TEST(TrackerImages, MaskedDisparityEqualsTheWholeWindowsAtTheMask)
     EXPECT_EQ(tlTrackerMaskedDisparity(tracker.get(), &smallView, &window, 4, 12, &disp), TL_EINVAL);
     EXPECT_EQ(tlTrackerMaskedDisparity(tracker.get(), &maskView, nullptr, 4, 12, &disp), TL_EINVAL);
     EXPECT_EQ(tlTrackerMaskedDisparity(tracker.get(), &maskView, &window, 12, 4, &disp), TL_EINVAL);
+}
+
+/* tlTrackerShareImages: the pair is read in place (the left view of an
+ * already rectified pair is the caller's buffer), gives what the copied
+ * pair gives to the bit, and is never written: neither by rectifying a
+ * distorted pair nor by the copied pair that follows it. */
+TEST(TrackerImages, SharedPairIsReadInPlaceAndNeverWritten)
+{
+    tlCalib rectified;
+    tlCalibRectifiedPair(&rectified, 320, 240, 300.0, 10.0, 120.0, 0.0);
+    const tlCalib distorted = distortedRig(0.5);
+    for (const bool remapped : {false, true}) {
+        const tlCalib &calib = remapped ? distorted : rectified;
+        TrackerPtr tracker(tlTrackerCreate(nullptr));
+        ASSERT_EQ(tlTrackerSetCalib(tracker.get(), &calib), TL_SUCCESS);
+        cv::Mat left = texture(cv::Size(320, 240), 7), right = left.clone();
+        left(cv::Rect(11, 0, 309, 240)).copyTo(right(cv::Rect(0, 0, 309, 240)));
+        const cv::Mat leftBefore = left.clone(), rightBefore = right.clone();
+        cv::Mat leftRect, rightRect;
+        if (remapped) {
+            fullRemap(calib, leftBefore, rightBefore, leftRect, rightRect);
+        } else {
+            leftRect = leftBefore;
+            rightRect = rightBefore;
+        }
+        tlImage l = tlImageView(left), r = tlImageView(right);
+        ASSERT_EQ(tlTrackerShareImages(tracker.get(), &l, &r, 0.0), TL_SUCCESS);
+        EXPECT_EQ(disparityMismatches(tracker.get(), tlWindow{40, 40, 100, 100}, 5, 15, leftRect, rightRect), 0);
+        EXPECT_EQ(disparityMismatches(tracker.get(), tlWindow{180, 100, 100, 100}, 0, 63, leftRect, rightRect), 0);
+        tlImage leftView, rightView;
+        ASSERT_EQ(tlTrackerLeftImage(tracker.get(), &leftView), TL_SUCCESS);
+        ASSERT_EQ(tlTrackerRightImage(tracker.get(), &rightView), TL_SUCCESS);
+        EXPECT_EQ(cv::norm(matOf(leftView), leftRect, cv::NORM_INF), 0.0);
+        EXPECT_EQ(cv::norm(matOf(rightView), rightRect, cv::NORM_INF), 0.0);
+        if (!remapped) {
+            EXPECT_EQ(leftView.data, left.data); // in place, not a copy
+        }
+
+        // The next pair copied: the shared buffers are let go of, not written.
+        cv::Mat left2 = texture(cv::Size(320, 240), 8), right2 = texture(cv::Size(320, 240), 9);
+        l = tlImageView(left2), r = tlImageView(right2);
+        ASSERT_EQ(tlTrackerSetImages(tracker.get(), &l, &r, 66.7), TL_SUCCESS);
+        ASSERT_EQ(tlTrackerLeftImage(tracker.get(), &leftView), TL_SUCCESS);
+        ASSERT_EQ(tlTrackerRightImage(tracker.get(), &rightView), TL_SUCCESS);
+        EXPECT_NE(leftView.data, left.data);
+        EXPECT_EQ(cv::norm(left, leftBefore, cv::NORM_INF), 0.0);
+        EXPECT_EQ(cv::norm(right, rightBefore, cv::NORM_INF), 0.0);
+    }
 }
 
 } // namespace

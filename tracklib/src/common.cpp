@@ -196,7 +196,11 @@ tlImage _tlLeftView(tlTracker *tracker, const tlWindow *window)
     return _tlView(tracker->left);
 }
 
-int tlTrackerSetImages(tlTracker *tracker, const tlImage *left, const tlImage *right, double tMs)
+namespace {
+
+/* tlTrackerSetImages and tlTrackerShareImages: the checks, then the pair
+ * copied (`share` false) or read in place, and the frame's caches reset. */
+int setImages(tlTracker *tracker, const tlImage *left, const tlImage *right, double tMs, bool share)
 {
     if (!tracker)
         return TL_EINVAL;
@@ -213,12 +217,28 @@ int tlTrackerSetImages(tlTracker *tracker, const tlImage *left, const tlImage *r
                        left->width, left->height, tracker->calib.imageWidth,
                        tracker->calib.imageHeight);
     const int width = geom.width, height = geom.height;
-    /* The caller may reuse its buffers at once, so the pair is copied (one
-     * memcpy per view); everything else waits until a region is read. */
+    /* Copied, the caller may reuse its buffers at once (one memcpy per
+     * view); shared, the views are the pair. Everything else waits until a
+     * region is read. A shared pair's headers are let go of first: copying
+     * into them would write the caller's old buffers. */
+    if (tracker->imagesShared) {
+        tracker->rawLeft.release();
+        tracker->rawRight.release();
+        tracker->left.release();
+        tracker->right.release();
+    }
     const cv::Mat leftIn = _tlMat(*left), rightIn = _tlMat(*right);
     const bool remap = tracker->needsRemap;
-    leftIn.copyTo(remap ? tracker->rawLeft : tracker->left);
-    rightIn.copyTo(remap ? tracker->rawRight : tracker->right);
+    cv::Mat &leftAsGiven = remap ? tracker->rawLeft : tracker->left;
+    cv::Mat &rightAsGiven = remap ? tracker->rawRight : tracker->right;
+    if (share) {
+        leftAsGiven = leftIn;
+        rightAsGiven = rightIn;
+    } else {
+        leftIn.copyTo(leftAsGiven);
+        rightIn.copyTo(rightAsGiven);
+    }
+    tracker->imagesShared = share;
     tracker->left.create(height, width, CV_8UC3);
     tracker->right.create(height, width, CV_8UC3);
     tracker->leftGray.create(height, width, CV_8U);
@@ -247,6 +267,18 @@ int tlTrackerSetImages(tlTracker *tracker, const tlImage *left, const tlImage *r
     tracker->timeMs = tMs;
     tracker->hasImages = true;
     return TL_SUCCESS;
+}
+
+} // namespace
+
+int tlTrackerSetImages(tlTracker *tracker, const tlImage *left, const tlImage *right, double tMs)
+{
+    return setImages(tracker, left, right, tMs, false);
+}
+
+int tlTrackerShareImages(tlTracker *tracker, const tlImage *left, const tlImage *right, double tMs)
+{
+    return setImages(tracker, left, right, tMs, true);
 }
 
 int tlTrackerLeftImage(tlTracker *tracker, tlImage *view)

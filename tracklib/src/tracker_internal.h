@@ -58,6 +58,10 @@ struct tlTracker {
     double timeMs = 0.0;
     cv::Mat rawLeft, rawRight;   /* BGR as given, kept only when remapping */
     cv::Mat left, right;         /* BGR, rectified where leftDone/rightDone say */
+    /* The pair as given is the caller's buffers (tlTrackerShareImages):
+     * rawLeft/rawRight, or left/right when no remap is needed, are headers
+     * over them, never written, and let go of before the next pair. */
+    bool imagesShared = false;
     cv::Mat leftGray, rightGray; /* 8-bit grey, what the matcher reads */
     _tlTiles leftDone, rightDone, leftGrayDone, rightGrayDone;
 

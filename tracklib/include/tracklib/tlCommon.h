@@ -87,6 +87,15 @@ const char *tlTrackerError(const tlTracker *tracker);
 int tlTrackerSetImages(tlTracker *tracker, const tlImage *left,
                        const tlImage *right, double tMs);
 
+/* As tlTrackerSetImages, but the views are read in place, not copied (a
+ * 640x480 pair is 1.8 MB a frame): the caller keeps both buffers valid and
+ * unchanged until the next tlTrackerSetImages / tlTrackerShareImages or
+ * tlTrackerDestroy; the tracker never writes them. When the calibration
+ * needs no rectification, tlTrackerLeftImage's view is the caller's left
+ * buffer. RETURN as tlTrackerSetImages. */
+int tlTrackerShareImages(tlTracker *tracker, const tlImage *left,
+                         const tlImage *right, double tMs);
+
 /* Views of the current rectified left/right images (BGR) owned by the
  * tracker, valid until the next tlTrackerSetImages. RETURN 0 or TL_ENOIMAGES. */
 int tlTrackerLeftImage(tlTracker *tracker, tlImage *view);
