@@ -78,6 +78,12 @@ constexpr int kGuardGoodMatchFactor = 4;
  * identical to cv::Sobel(CV_16S) then clipping; written out because the
  * four OpenCV calls and their temporaries cost more than the filter itself
  * on a tracking window. */
+/* Compiled for SSE2 and AVX2 (target_clones picks at load time): the
+ * interior's auto-vectorised loop takes 32 pixels a step on AVX2 instead
+ * of 16, integer arithmetic either way, so the same bytes. */
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+__attribute__((target_clones("avx2", "default")))
+#endif
 void prefilter(const cv::Mat &gray, const cv::Rect &roi, uint8_t *out, size_t outStride)
 {
     const int cols = gray.cols, rows = gray.rows;
