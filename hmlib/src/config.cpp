@@ -88,7 +88,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headMinHeightCm", &m.headMinHeightCm},
           {"locateHeadDispPx", &m.locateHeadDispPx}, {"locateHeadFillPct", &m.locateHeadFillPct},
           {"locateTorsoDispPx", &m.locateTorsoDispPx}, {"locateTorsoFillPct", &m.locateTorsoFillPct},
-          {"locateHandDispPx", &m.locateHandDispPx}, {"locateHandFillPct", &m.locateHandFillPct},
+          {"locateHandDispPx", &m.locateHandDispPx}, {"handLocateMinSidePx", &m.handLocateMinSidePx}, {"locateHandFillPct", &m.locateHandFillPct},
           {"headMinRatio", &m.headMinRatio}, {"headMaxRatio", &m.headMaxRatio}, {"headShapeDepthCm", &m.headShapeDepthCm},
           {"headShapeMinDispPx", &m.headShapeMinDispPx}, {"extentGapPx", &m.extentGapPx},
           {"trackHeadDispPx", &m.trackHeadDispPx}, {"trackHeadFillPct", &m.trackHeadFillPct},

@@ -848,6 +848,7 @@ void hlModuleObjectDefaults(const hlModuleParams *params, tlObjectType type, tlO
         object->trackThreshold = p.trackHandFillPct;
         object->trackDispRange = p.trackHandDispPx;
         object->trackWinExtraCm = p.handTrackWinXCm;
+        object->locateMinSidePx = p.handLocateMinSidePx;
     }
 }
 

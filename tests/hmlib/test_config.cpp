@@ -1,5 +1,6 @@
 // test_config.cpp - hlParamsLoad: overrides by section and name, rejects unknown keys and leaves params untouched on error.
 #include <hmlib/hlConfig.h>
+#include <hmlib/hlModule.h>
 
 #include <gtest/gtest.h>
 
@@ -74,7 +75,8 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  handPastFaceMinGapPx: -1\n  headRegrowWhole: 0\n"
                                                     "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
                                                     "  headShapeMinDispPx: 1\n  handBehindBlobMaxPx: 3\n"
-                                                    "  handBehindBlobAfterMiss: 0\n"),
+                                                    "  handBehindBlobAfterMiss: 0\n"
+                                                    "  handLocateMinSidePx: 6\n"),
                              nullptr, &module, &error)) << error;
     EXPECT_TRUE(module.handSkinFromFace);
     EXPECT_EQ(module.handBlockPx, 9);
@@ -87,6 +89,13 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_DOUBLE_EQ(module.headShapeMinDispPx, 1.0); // default 0.5
     EXPECT_DOUBLE_EQ(module.handBehindBlobMaxPx, 3.0); // default 4.5
     EXPECT_FALSE(module.handBehindBlobAfterMiss); // default on
+    EXPECT_EQ(module.handLocateMinSidePx, 6); // default 8
+    // It reaches the hands' tracker objects, not the head's (trackLib's own 8 px).
+    tlObject hand{}, head{};
+    hlModuleObjectDefaults(&module, TL_HL_R_HAND, &hand);
+    hlModuleObjectDefaults(&module, TL_HL_HEAD, &head);
+    EXPECT_EQ(hand.locateMinSidePx, 6);
+    EXPECT_EQ(head.locateMinSidePx, 0);
     /* The face's re-measures that made up for the block matcher's pixel
      * locking are gone with it: their keys are unknown. */
     EXPECT_FALSE(hlParamsLoad(writeYaml("hl_gone.yml", "module:\n  headMeanPlanePx: 1\n"), nullptr, &module, &error));

@@ -280,3 +280,28 @@ TEST(LocateStdObject, NoSurfaceInTheBoxRangeIsLost)
     ASSERT_EQ(tlLocateStdObject(tracker.get(), &location, &box, object.get()), TL_OK);
     EXPECT_NEAR(location.id, 36.0, 0.5);
 }
+
+// A far small object (5 cm at d = 12 px: a 6 px blob, on a 12 px patch) is
+// under trackLib's 8 px smallest blob and not searched; an object asking
+// for a smaller minimum side (tlObject::locateMinSidePx) is found there.
+TEST(LocateStdObject, SmallestBlobSideIsTheObjects)
+{
+    LayeredScene scene = roomScene();
+    scene.layers.push_back(rectangle(150.0, 110.0, 6.0, 6.0, 12.0,
+                                     colourFromChromaticity(kSkinNr, kSkinNg, 420.0), 61));
+    scene.noiseSigma = 2.0;
+    TrackerPtr tracker(hot_test::makeTracker(scene));
+    ASSERT_TRUE(tracker);
+    ASSERT_EQ(hot_test::setScene(tracker.get(), scene, 0.0), TL_SUCCESS);
+    ObjectPtr object(tlObjectCreate(tracker.get(), TL_STD));
+    object->widthCm = object->heightCm = 5.0;
+    ASSERT_EQ(object->locateMinSidePx, 0); // trackLib's default
+    tlPoint location{};
+    EXPECT_EQ(tlLocateStdObject(tracker.get(), &location, nullptr, object.get()), TL_LOST);
+    object->locateMinSidePx = 5;
+    ASSERT_EQ(tlLocateStdObject(tracker.get(), &location, nullptr, object.get()), TL_OK);
+    EXPECT_NEAR(location.ix, 150.0, 2.0);
+    EXPECT_NEAR(location.iy, 110.0, 2.0);
+    EXPECT_NEAR(location.id, 12.0, 0.5);
+    EXPECT_EQ(object->sizePx[0], 6.0); // the object's own blob, not the minimum
+}

@@ -12,7 +12,8 @@
  * (4 px) so that two surfaces a few pixels apart make separate peaks. */
 static const double kLocateBinPx = 1.0;
 
-/* Smallest blob side worth searching [px]. Noise on dark pixels lets
+/* Smallest blob side worth searching [px] unless the object asks for
+ * another (tlObject::locateMinSidePx). Noise on dark pixels lets
  * scattered pixels of a grey wall pass the skin filter; a 2x2 clump that
  * survives the erosion comes out of the 4 px dilation as a 5x5 square, so a
  * blob of a few pixels cannot be told from speckle (a 10 cm object at 5 m
@@ -194,7 +195,8 @@ int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBo
                                               tlScaleWorld2Image(&geometry, object->widthCm, peak.disparity))));
         const int blobHeight = std::max(1, static_cast<int>(std::lround(
                                                tlScaleWorld2Image(&geometry, object->heightCm, peak.disparity))));
-        if (std::min(blobWidth, blobHeight) < kMinBlobSidePx)
+        const int minSide = object->locateMinSidePx > 0 ? object->locateMinSidePx : kMinBlobSidePx;
+        if (std::min(blobWidth, blobHeight) < minSide)
             continue;
         const int searchedWidth = std::min(blobWidth, window.width);
         const int searchedHeight = std::min(blobHeight, window.height);

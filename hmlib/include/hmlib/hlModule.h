@@ -24,6 +24,13 @@ struct hlModuleParams {
     /// smallest searchable blob).
     double handWidthCm = 5.0;
     double handHeightCm = 5.0;
+    /// A hand blob (handWidthCm x handHeightCm at the candidate's
+    /// disparity) smaller than this [px] is not located
+    /// (tlObject::locateMinSidePx; 8 is trackLib's bound for any object).
+    /// 6 and 7 locate the walking person's far hands (2.1-3.1 m) but their
+    /// depth scatter breaks the arm angles (docs/BENCHMARKS.md, "What
+    /// changed" 29).
+    int handLocateMinSidePx = 8;
     /// The skin blob of a head is the face: below the head's centroid (hair
     /// covers the top) and in front of it (a surface, not a centre). The
     /// centroid is this far above the face's centre [cm] and this far

@@ -117,6 +117,8 @@ typedef struct tlObject {
     double trackThreshold;  /* minimum blob fill to keep tracking [%]       */
     double trackDispRange;  /* +- disparity [px] around the prediction      */
     double trackWinExtraCm; /* margin around the object in the window [cm]  */
+    int locateMinSidePx;    /* smallest blob side located [px]; 0: trackLib's
+                             * default (8 px, the speckle bound)           */
 
     /* result of the last locate/track */
     tlPoint location;     /* where it is now                                 */
