@@ -7,6 +7,7 @@ add_library(trackLib
   src/calib.cpp
   src/utility.cpp
   src/stereo.cpp
+  src/region_match.cpp
   src/filter.cpp
   src/fusion.cpp
   src/locate.cpp

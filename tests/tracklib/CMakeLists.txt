@@ -1,6 +1,7 @@
 # tests/tracklib: one test program per trackLib module.
 set(TL_LIBS trackLib::trackLib ${OpenCV_LIBS})
 hot_add_test(test_stereo SOURCES test_stereo.cpp LIBS ${TL_LIBS})
+hot_add_test(test_region_match SOURCES test_region_match.cpp LIBS ${TL_LIBS})
 hot_add_test(test_common SOURCES test_common.cpp LIBS ${TL_LIBS})
 hot_add_test(test_calib SOURCES test_calib.cpp LIBS ${TL_LIBS} hotCalibrate)
 hot_add_test(test_utility SOURCES test_utility.cpp LIBS ${TL_LIBS})

@@ -52,6 +52,22 @@ int tlTrackerMaskedDisparity(tlTracker *tracker, const tlImage *mask, const tlWi
 int tlTrackerMatchWindow(tlTracker *tracker, const tlWindow *window, int minDisp,
                          int maxDisp, const tlStereoParams *params, tlDispImage *out);
 
+/* One disparity for the set pixels of `mask` (1 channel, the frame's size)
+ * inside `window` (NULL: the frame), matched as one region: the d in
+ * [minDisp, maxDisp] that minimises the mean over the region's pixels and
+ * the three colour channels of min(|left - right(u - d)|, costCap) (the
+ * right view interpolated linearly between columns), searched at whole
+ * pixels, then at eighths of a pixel within one pixel of the best, then
+ * refined by the parabola through the best eighth and its neighbours. For
+ * a small surface that is the nearest thing around it (a hand in front of
+ * the body): blocks narrower than it have too little texture, and blocks
+ * wider take the disparity of what lies beside it. Pixels whose match
+ * leaves the image are not counted. Writes *disparity [px] and, when `cost`
+ * is not NULL, *cost (grey levels). RETURN 0, TL_ENOTFOUND (no set pixel),
+ * TL_ENOIMAGES or TL_EINVAL. */
+int tlTrackerMatchRegion(tlTracker *tracker, const tlImage *mask, const tlWindow *window, int minDisp,
+                         int maxDisp, int costCap, double *disparity, double *cost);
+
 #ifdef __cplusplus
 }
 #endif
