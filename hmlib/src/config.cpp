@@ -99,6 +99,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"torsoSearchDispPx", &m.torsoSearchDispPx}, {"torsoMinValidPct", &m.torsoMinValidPct},
           {"handBlockPx", &m.handBlockPx}, {"handBehindBlobMaxPx", &m.handBehindBlobMaxPx},
           {"handBehindBlobAfterMiss", &m.handBehindBlobAfterMiss}, {"handNearPercentile", &m.handNearPercentile},
+          {"handRegionCostCap", &m.handRegionCostCap}, {"handRegionMaxGapPx", &m.handRegionMaxGapPx},
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handFaceGapPx", &m.handFaceGapPx},

@@ -6,12 +6,12 @@
 
 namespace hlmodule {
 
-bool handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std::vector<double> &order, double &u,
-               double &v)
+HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std::vector<double> &order,
+                  double &u, double &v)
 {
     const std::size_t count = arm.shoulderCm.size();
     if (count < 6 || arm.u.size() != count || arm.v.size() != count || !(pixelCm > 0.0))
-        return false;
+        return HandEnd::Unjudged;
     // The 98th and 2nd percentiles (so a stray match does not decide),
     // selected rather than sorted.
     order.assign(arm.shoulderCm.begin(), arm.shoulderCm.end());
@@ -26,7 +26,7 @@ bool handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std:
         // A forearm bent towards the camera spans little distance from the
         // shoulder but still twice a hand's skin or more.
         if (!(p.forearmMinAreaCm2 > 0.0) || count * pixelArea < p.forearmMinAreaCm2)
-            return false;
+            return HandEnd::Alone;
         band = p.handEndShortBandCm;
     }
     double sumU = 0.0, sumV = 0.0;
@@ -41,10 +41,10 @@ bool handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std:
     // skin-coloured furniture joined to the arm at its depth, whose far
     // edge is no hand (typing in the hard room: 2 -> 19 cm without this).
     if (inBand == 0 || inBand * pixelArea > p.handEndMaxWidthCm * band)
-        return false;
+        return HandEnd::Wide;
     u = sumU / inBand;
     v = sumV / inBand;
-    return true;
+    return HandEnd::Found;
 }
 
 } // namespace hlmodule

@@ -15,17 +15,25 @@ struct ArmSkin {
     std::vector<double> shoulderCm;
 };
 
-/// The hand's image point on `arm`, or false when the skin is a hand alone
-/// or its end is too wide for a hand (`pixelCm`: a pixel's side at the
-/// arm's depth [cm]; `order`: scratch). The skin is a forearm with its hand
-/// when it reaches forearmMinExtentCm from the shoulder (farthest minus
-/// nearest, 98th and 2nd percentiles) or, foreshortened (an arm bent
-/// towards the camera spans little distance from the shoulder), when it
-/// covers forearmMinAreaCm2; the hand is the mean of the pixels within
-/// handEndBandCm (handEndShortBandCm when only the area said so) of the
-/// farthest, unless they are on average wider than handEndMaxWidthCm.
-bool handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &params, std::vector<double> &order,
-               double &u, double &v);
+/// What handEndOf found the arm's skin to be.
+enum class HandEnd {
+    Unjudged, ///< fewer than 6 pixels, or no pixel size
+    Alone,    ///< a hand alone: neither long nor large enough for a forearm
+    Wide,     ///< a forearm whose far end is too wide for a hand (furniture)
+    Found,    ///< a forearm with its hand at (u, v)
+};
+
+/// The hand's image point on `arm` (set only when Found; `pixelCm`: a
+/// pixel's side at the arm's depth [cm]; `order`: scratch). The skin is a
+/// forearm with its hand when it reaches forearmMinExtentCm from the
+/// shoulder (farthest minus nearest, 98th and 2nd percentiles) or,
+/// foreshortened (an arm bent towards the camera spans little distance from
+/// the shoulder), when it covers forearmMinAreaCm2; the hand is the mean of
+/// the pixels within handEndBandCm (handEndShortBandCm when only the area
+/// said so) of the farthest, unless they are on average wider than
+/// handEndMaxWidthCm.
+HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &params, std::vector<double> &order,
+                  double &u, double &v);
 
 } // namespace hlmodule
 

@@ -91,6 +91,7 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
         // The measurement moves (image point to the hand's end, depth to
         // its skin); the tracker's image members stay where trackLib put them.
         tlPoint measured = *location;
+        HandEnd end = HandEnd::Unjudged;
         if (head) {
             // A hand's end is never on the face: skin joining a hand before
             // the chin to the face reads as a forearm whose far end is the
@@ -100,12 +101,12 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             // arm (handFaceGapPx), and the end found before it is the hand.
             // A blob already before the face is the hand itself.
             const bool excludeFace = p.handFaceGapPx > 0.0 && !onFace(p, *location, *head);
-            findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured);
+            end = findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured);
             tlImage2WorldGeom(&geometry, &measured, &measured);
             if (!excludeFace && onFace(p, measured, *head))
                 measured = *location;
         }
-        refineHandDepth(tracker, state, *object, measured, geometry);
+        refineHandDepth(tracker, state, *object, measured, geometry, end == HandEnd::Alone);
         location->wx = measured.wx;
         location->wy = measured.wy;
         location->wz = measured.wz;

@@ -3,6 +3,7 @@
 
 #include "hand_end.h"
 
+#include <tracklib/tlStereo.h>
 #include <tracklib/tlUtility.h>
 
 #include <opencv2/imgproc.hpp>
@@ -61,7 +62,7 @@ bool handSkin(tlTracker *tracker, hlModule::State &state, const tlObject &object
 } // namespace
 
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
-                     const tlRectified &geometry)
+                     const tlRectified &geometry, bool handAlone)
 {
     const hlModuleParams &p = state.params;
     if (p.handBlockPx <= 0 || location.id <= 0.0)
@@ -77,6 +78,20 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     double nearDisp = 0.0;
     if (!skinDisparityAt(disp, colour, box, p.handNearPercentile, state.handDepths, nearDisp))
         return;
+    // A hand alone (no arm joined to it) is matched again as one region
+    // (tlTrackerMatchRegion): a block on its edge takes the disparity of the
+    // textured shirt beside it, the region needs no texture inside the hand.
+    // It is taken only nearer than the blocks' percentile (what the blocks
+    // miss is the hand in front of the shirt) and by at most
+    // handRegionMaxGapPx (a farther or far nearer match is another surface).
+    if (handAlone && p.handRegionCostCap > 0) {
+        double regionDisp = 0.0;
+        if (tlTrackerMatchRegion(tracker, &colour, &box, std::max(0, static_cast<int>(std::floor(location.id - 2.0))),
+                                 static_cast<int>(std::ceil(location.id + 6.0)), p.handRegionCostCap, &regionDisp,
+                                 nullptr) == TL_SUCCESS &&
+            regionDisp > nearDisp && regionDisp - nearDisp <= p.handRegionMaxGapPx)
+            nearDisp = regionDisp;
+    }
     if (nearDisp <= location.id)
         return;
     moveToDisparity(geometry, nearDisp, location);
@@ -104,22 +119,22 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
     return median < found.id - p.handBehindBlobMaxPx;
 }
 
-void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
+HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                  const tlRectified &geometry, bool excludeFace, tlPoint &measured)
 {
     const hlModuleParams &p = state.params;
     if (p.forearmMinExtentCm <= 0.0 || measured.id <= 0.0)
-        return;
+        return HandEnd::Unjudged;
     const double side = object.type == TL_HL_R_HAND ? -1.0 : 1.0;
     const double shoulderX = head.wx + side * p.shoulderOffsetXCm, shoulderY = head.wy - p.shoulderBelowHeadCm,
                  shoulderZ = head.wz;
     const double sidePx = tlScaleWorld2Image(&geometry, 2.0 * p.forearmMinExtentCm + 10.0, measured.id);
     const tlWindow window = centredWindow(measured.ix, measured.iy, sidePx, sidePx, geometry.width, geometry.height);
     if (window.width < 4 || window.height < 4)
-        return;
+        return HandEnd::Unjudged;
     tlImage colour;
     if (!skinInWindow(tracker, state, window, object.color, geometry, colour))
-        return;
+        return HandEnd::Unjudged;
     // Only skin pixels count, so the disparity is matched over the bounding
     // box of the skin joined in the image to the blob's centre pixel (often
     // the hand and its arm alone, not the furniture beside it): the skin
@@ -174,7 +189,7 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
         const cv::Rect joined = fillFrom(skin, cv::Point(centreX - window.x, centreY - window.y), marks);
         box = tlWindow{window.x + joined.x, window.y + joined.y, joined.width, joined.height};
         if (tlTrackerMaskedDisparity(tracker, &colour, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
-            return;
+            return HandEnd::Unjudged;
         // Everything reachable from the centre through skin at its depth is
         // in the skin joined to it, so inside `box`.
         if (atDepth(centreX, centreY)) {
@@ -194,7 +209,7 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     if (!filled) {
         box = skinBox(colour, window);
         if (box.width == 0 || tlTrackerMaskedDisparity(tracker, &colour, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
-            return;
+            return HandEnd::Unjudged;
         cv::Mat mask(box.height, box.width, CV_8U, cv::Scalar(0));
         for (int y = 0; y < box.height; ++y) {
             unsigned char *out = mask.ptr<unsigned char>(y);
@@ -203,7 +218,7 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
                     out[x] = 255;
         }
         if (cv::connectedComponents(mask, labels, 8, CV_32S) < 2)
-            return;
+            return HandEnd::Unjudged;
         // The component nearest the blob's centre (the first in row order
         // among equally near ones).
         const int cx = centreX - box.x, cy = centreY - box.y;
@@ -261,10 +276,12 @@ void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     hlModuleParams endParams = p;
     if (facePixels > 0)
         endParams.handEndMaxWidthCm = std::max(p.handEndMaxWidthCm, p.handEndBeforeFaceMaxWidthCm);
-    if (!handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), endParams, state.handEndOrder, u, v))
-        return;
-    measured.ix = u;
-    measured.iy = v;
+    const HandEnd end = handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), endParams, state.handEndOrder, u, v);
+    if (end == HandEnd::Found) {
+        measured.ix = u;
+        measured.iy = v;
+    }
+    return end;
 }
 
 bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,

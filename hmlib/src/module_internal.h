@@ -153,9 +153,12 @@ bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject 
 // saw), and the handNearPercentile of its skin pixels' disparities is the
 // hand's. Only the world members move (trackLib tracks on the image ones),
 // and only nearer: fewer than 6 skin pixels matched, or a percentile behind
-// the blob's disparity, keep the blob's.
+// the blob's disparity, keep the blob's. A hand alone (`handAlone`:
+// findHandEnd found no forearm joined to it) takes its skin's region
+// disparity instead when that is nearer than the percentile by at most
+// handRegionMaxGapPx (handRegionCostCap).
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
-                     const tlRectified &geometry);
+                     const tlRectified &geometry, bool handAlone);
 // A hand candidate whose own skin, matched again with a handBlockPx block
 // over the full range up to the blob's disparity + 6 px, lies in the median
 // more than handBehindBlobMaxPx behind the blob: background skin (a cabinet
@@ -172,9 +175,10 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
 // the shoulder or cover more than forearmMinAreaCm2 (handEndOf), the image
 // point moves to the mean of those near the farthest (98th percentile, so a
 // stray match does not decide), unless that end is too wide to be a hand.
-// Only `measured`'s image members change.
-void findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
-                 const tlRectified &geometry, bool excludeFace, tlPoint &measured);
+// Only `measured`'s image members change, and only when Found is returned
+// (Alone: the skin is a hand alone; Unjudged: no skin or match to judge).
+HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
+                    const tlRectified &geometry, bool excludeFace, tlPoint &measured);
 
 } // namespace hlmodule
 

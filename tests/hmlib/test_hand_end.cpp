@@ -89,8 +89,8 @@ TEST(HandEnd, HandAloneStays)
     const hlModuleParams params;
     std::vector<double> order;
     double u = -1.0, v = -1.0;
-    EXPECT_FALSE(hlmodule::handEndOf(handAlone().arm(kPixelCm), kPixelCm, params, order, u, v));
-    EXPECT_FALSE(hlmodule::handEndOf(handAlone().arm(0.55), kPixelCm, params, order, u, v));
+    EXPECT_EQ(hlmodule::handEndOf(handAlone().arm(kPixelCm), kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
+    EXPECT_EQ(hlmodule::handEndOf(handAlone().arm(0.55), kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
     EXPECT_EQ(u, -1.0);
 }
 
@@ -103,7 +103,7 @@ TEST(HandEnd, LongArmEndsInTheHand)
     const hlmodule::ArmSkin arm = handWithForearm().arm(kPixelCm);
     std::vector<double> order;
     double u = 0.0, v = 0.0;
-    ASSERT_TRUE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
     EXPECT_NEAR(u, kHandU, 3.0);
     EXPECT_NEAR(v, kHandV, 1.0);
     EXPECT_GT(u - meanU(arm), 8.0);
@@ -123,12 +123,12 @@ TEST(HandEnd, ForeshortenedArmEndsInTheHand)
     const hlmodule::ArmSkin arm = handWithShortForearm().arm(0.55);
     std::vector<double> order;
     double u = 0.0, v = 0.0;
-    ASSERT_TRUE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
     EXPECT_GE(u, kHandU);
     EXPECT_LE(u, kHandU + 6.0);
     EXPECT_NEAR(v, kHandV, 1.0);
     params.forearmMinAreaCm2 = 0.0;
-    EXPECT_FALSE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
 }
 
 // A far end wider on average than handEndMaxWidthCm (skin-coloured
@@ -140,10 +140,10 @@ TEST(HandEnd, WideEndIsNoHand)
     double u = 0.0, v = 0.0;
     Mask mask = handWithForearm();
     mask.rect(38, 0, 64, 40);
-    EXPECT_FALSE(hlmodule::handEndOf(mask.arm(kPixelCm), kPixelCm, params, order, u, v));
+    EXPECT_EQ(hlmodule::handEndOf(mask.arm(kPixelCm), kPixelCm, params, order, u, v), hlmodule::HandEnd::Wide);
     Mask shortArm = handWithShortForearm();
     shortArm.rect(38, 0, 64, 40);
-    EXPECT_FALSE(hlmodule::handEndOf(shortArm.arm(0.55), kPixelCm, params, order, u, v));
+    EXPECT_EQ(hlmodule::handEndOf(shortArm.arm(0.55), kPixelCm, params, order, u, v), hlmodule::HandEnd::Wide);
 }
 
 // A palm raised before the face, seen flat, its forearm side on (crossing
@@ -159,9 +159,9 @@ TEST(HandEnd, RaisedPalmNeedsTheBeforeFaceBound)
     Mask raised;
     raised.rect(0, 10, 64, 28); // 38 x 10.8 cm of forearm and palm
     const hlmodule::ArmSkin arm = raised.arm(kPixelCm);
-    EXPECT_FALSE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Wide);
     params.handEndMaxWidthCm = params.handEndBeforeFaceMaxWidthCm;
-    ASSERT_TRUE(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v));
+    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
     EXPECT_NEAR(u, 56.0, 1.5); // the band's columns 49-63
     EXPECT_NEAR(v, 18.5, 0.5);
 }

@@ -62,6 +62,19 @@ struct hlModuleParams {
     /// the right hand 35 cm off (strokes hard). Off: located hands only.
     bool handBehindBlobAfterMiss = true;
     double handNearPercentile = 0.75;
+    /// A hand alone (findHandEnd found no forearm joined to it) also has
+    /// its skin matched as one region (tlTrackerMatchRegion, colour
+    /// differences capped at handRegionCostCap grey levels so that a few
+    /// pixels of something else do not decide; 0: off), and that disparity
+    /// replaces the blocks' percentile when nearer than it by at most
+    /// handRegionMaxGapPx [px]. The still scene's resting right hand read
+    /// 0.6 px behind its skin with the 7 px blocks (the striped shirt is the
+    /// textured side of every block on the hand's edge): still tilt's right
+    /// arm hor 5.1 -> 1 deg (hot_eval --scenarios still --variants tilt). A
+    /// region farther than the blocks took strokes jpeg's moving hand 3.8 cm
+    /// too deep (arm hor 3 -> 5 deg), so only nearer.
+    int handRegionCostCap = 40;
+    double handRegionMaxGapPx = 1.5;
     /// Bare forearms: skin joined to the hand and reaching more than this
     /// far [cm] (farthest minus nearest from the shoulder) is a forearm, and
     /// the hand is its last handEndBandCm [cm] away from the shoulder, which
