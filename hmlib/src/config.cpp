@@ -100,6 +100,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handBlockPx", &m.handBlockPx}, {"handBehindBlobMaxPx", &m.handBehindBlobMaxPx},
           {"handBehindBlobAfterMiss", &m.handBehindBlobAfterMiss}, {"handNearPercentile", &m.handNearPercentile},
           {"handRegionCostCap", &m.handRegionCostCap}, {"handRegionMaxGapPx", &m.handRegionMaxGapPx},
+          {"handEndTilePx", &m.handEndTilePx}, {"handEndTileMinPx", &m.handEndTileMinPx},
+          {"handEndTileMaxGapPx", &m.handEndTileMaxGapPx},
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handFaceGapPx", &m.handFaceGapPx},

@@ -106,7 +106,9 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             if (!excludeFace && onFace(p, measured, *head))
                 measured = *location;
         }
-        refineHandDepth(tracker, state, *object, measured, geometry, end == HandEnd::Alone);
+        // The skin's region match needs skin judged a hand (alone or at an
+        // arm's end): not furniture joined to it (Wide), not unmatched.
+        refineHandDepth(tracker, state, *object, measured, geometry, end == HandEnd::Alone || end == HandEnd::Found);
         location->wx = measured.wx;
         location->wy = measured.wy;
         location->wz = measured.wz;

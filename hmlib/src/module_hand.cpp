@@ -59,10 +59,63 @@ bool handSkin(tlTracker *tracker, hlModule::State &state, const tlObject &object
     return box.width > 0;
 }
 
+// Replaces the block disparities `disps` of the arm's pixels (us, vs) by
+// one disparity per square tile of handEndTilePx over `box`, the tile's arm
+// pixels matched as one region in [minDisp, maxDisp] (tlTrackerMatchRegion),
+// when it is nearer than the mean of the tile's block disparities: the
+// tracker's 15 px block on a hand 8-10 px wide reads the shirt beside it.
+// Tiles with fewer than handEndTileMinPx arm pixels, whose match fails or
+// reads farther keep their blocks' values.
+void tileDisparities(tlTracker *tracker, hlModule::State &state, const tlWindow &box, int minDisp, int maxDisp,
+                     const tlRectified &geometry, const std::vector<float> &us, const std::vector<float> &vs,
+                     std::vector<float> &disps)
+{
+    const hlModuleParams &p = state.params;
+    const int side = p.handEndTilePx;
+    const int columns = (box.width + side - 1) / side, rows = (box.height + side - 1) / side;
+    std::vector<int> &count = state.handEndTileCount;
+    std::vector<float> &tileDisp = state.handEndTileDisp;
+    std::vector<double> &blockSum = state.handEndTileBlockSum;
+    count.assign(static_cast<std::size_t>(columns) * rows, 0);
+    tileDisp.assign(count.size(), 0.0f);
+    blockSum.assign(count.size(), 0.0);
+    auto tileOf = [&](std::size_t i) {
+        return static_cast<std::size_t>((static_cast<int>(vs[i]) - box.y) / side) * columns +
+               (static_cast<int>(us[i]) - box.x) / side;
+    };
+    for (std::size_t i = 0; i < us.size(); ++i) {
+        ++count[tileOf(i)];
+        blockSum[tileOf(i)] += disps[i];
+    }
+    // All zero between calls: the mask holds the arm's pixels only while
+    // the tiles are matched.
+    tlImage mask = maskView(state.handEndTileMask, geometry.width, geometry.height);
+    for (std::size_t i = 0; i < us.size(); ++i)
+        mask.data[static_cast<std::size_t>(vs[i]) * mask.stride + static_cast<std::size_t>(us[i])] = 255;
+    for (int row = 0; row < rows; ++row)
+        for (int column = 0; column < columns; ++column) {
+            const std::size_t t = static_cast<std::size_t>(row) * columns + column;
+            if (count[t] < p.handEndTileMinPx)
+                continue;
+            const tlWindow tileBox{box.x + column * side, box.y + row * side, std::min(side, box.width - column * side),
+                                   std::min(side, box.height - row * side)};
+            double d = 0.0;
+            if (tlTrackerMatchRegion(tracker, &mask, &tileBox, minDisp, maxDisp, p.handRegionCostCap, &d, nullptr) ==
+                    TL_SUCCESS &&
+                d > blockSum[t] / count[t] && d - blockSum[t] / count[t] <= p.handEndTileMaxGapPx)
+                tileDisp[t] = static_cast<float>(d);
+        }
+    for (std::size_t i = 0; i < us.size(); ++i) {
+        mask.data[static_cast<std::size_t>(vs[i]) * mask.stride + static_cast<std::size_t>(us[i])] = 0;
+        if (const float d = tileDisp[tileOf(i)]; d > 0.0f)
+            disps[i] = d;
+    }
+}
+
 } // namespace
 
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
-                     const tlRectified &geometry, bool handAlone)
+                     const tlRectified &geometry, bool asRegion)
 {
     const hlModuleParams &p = state.params;
     if (p.handBlockPx <= 0 || location.id <= 0.0)
@@ -78,13 +131,14 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     double nearDisp = 0.0;
     if (!skinDisparityAt(disp, colour, box, p.handNearPercentile, state.handDepths, nearDisp))
         return;
-    // A hand alone (no arm joined to it) is matched again as one region
-    // (tlTrackerMatchRegion): a block on its edge takes the disparity of the
-    // textured shirt beside it, the region needs no texture inside the hand.
-    // It is taken only nearer than the blocks' percentile (what the blocks
-    // miss is the hand in front of the shirt) and by at most
-    // handRegionMaxGapPx (a farther or far nearer match is another surface).
-    if (handAlone && p.handRegionCostCap > 0) {
+    // A hand that findHandEnd judged (alone, or at its forearm's end) is
+    // matched again as one region (tlTrackerMatchRegion): a block on its
+    // edge takes the disparity of the textured shirt beside it, the region
+    // needs no texture inside the hand. It is taken only nearer than the
+    // blocks' percentile (what the blocks miss is the hand in front of the
+    // shirt) and by at most handRegionMaxGapPx (a farther or far nearer
+    // match is another surface).
+    if (asRegion && p.handRegionCostCap > 0) {
         double regionDisp = 0.0;
         if (tlTrackerMatchRegion(tracker, &colour, &box, std::max(0, static_cast<int>(std::floor(location.id - 2.0))),
                                  static_cast<int>(std::ceil(location.id + 6.0)), p.handRegionCostCap, &regionDisp,
@@ -237,16 +291,13 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
         markX = box.x;
         markY = box.y;
     }
-    // Each pixel's distance from the shoulder, as tlImage2WorldGeom places
-    // it (the same arithmetic, with the tilt's cosine and sine once, not
-    // once a pixel).
-    constexpr double kPi = 3.14159265358979323846;
-    const double tilt = geometry.cameraTiltDeg * kPi / 180.0;
-    const double c = std::cos(tilt), s = std::sin(tilt);
+    // The arm's pixels and their disparities.
     ArmSkin &arm = state.handEndArm;
+    std::vector<float> &armDisp = state.handEndDisp;
     arm.u.clear();
     arm.v.clear();
     arm.shoulderCm.clear();
+    armDisp.clear();
     for (int y = box.y; y < box.y + box.height; ++y) {
         const unsigned char *marked = filled ? marks.ptr<unsigned char>(y - markY + 1) + 1 - markX : nullptr;
         const int *labelled = filled ? nullptr : labels.ptr<int>(y - markY) - markX;
@@ -256,17 +307,29 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
             const float d = dispAt(x, y);
             if (!(d > 0.0f))
                 continue;
-            const double u = x, v = y;
-            const double z = geometry.focalPx * geometry.baselineCm / d;
-            const double camX = (u - geometry.cx) * z / geometry.focalPx;
-            const double camY = (v - geometry.cy) * z / geometry.focalPx;
-            const double dx = camX - shoulderX;
-            const double dy = geometry.cameraHeightCm - (camY * c + z * s) - shoulderY;
-            const double dz = z * c - camY * s - shoulderZ;
-            arm.shoulderCm.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
-            arm.u.push_back(static_cast<float>(u));
-            arm.v.push_back(static_cast<float>(v));
+            arm.u.push_back(static_cast<float>(x));
+            arm.v.push_back(static_cast<float>(y));
+            armDisp.push_back(d);
         }
+    }
+    if (p.handEndTilePx > 0 && p.handRegionCostCap > 0)
+        tileDisparities(tracker, state, box, farDisp, nearDisp, geometry, arm.u, arm.v, armDisp);
+    // Each pixel's distance from the shoulder, as tlImage2WorldGeom places
+    // it (the same arithmetic, with the tilt's cosine and sine once, not
+    // once a pixel).
+    constexpr double kPi = 3.14159265358979323846;
+    const double tilt = geometry.cameraTiltDeg * kPi / 180.0;
+    const double c = std::cos(tilt), s = std::sin(tilt);
+    arm.shoulderCm.reserve(arm.u.size());
+    for (std::size_t i = 0; i < arm.u.size(); ++i) {
+        const double u = arm.u[i], v = arm.v[i];
+        const double z = geometry.focalPx * geometry.baselineCm / armDisp[i];
+        const double camX = (u - geometry.cx) * z / geometry.focalPx;
+        const double camY = (v - geometry.cy) * z / geometry.focalPx;
+        const double dx = camX - shoulderX;
+        const double dy = geometry.cameraHeightCm - (camY * c + z * s) - shoulderY;
+        const double dz = z * c - camY * s - shoulderZ;
+        arm.shoulderCm.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
     }
     double u = 0.0, v = 0.0;
     // An arm that reached the face is a hand raised before it, often seen

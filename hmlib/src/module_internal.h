@@ -27,6 +27,10 @@ struct hlModule::State {
     hlmodule::ArmSkin handEndArm;
     std::vector<double> handEndOrder;
     cv::Mat handEndMarks, handEndMask; // its flood fill's marks and the skin at the hand's depth
+    std::vector<float> handEndDisp, handEndTileDisp; // the arm's pixels' disparities [px], its tiles'
+    std::vector<int> handEndTileCount;                // arm pixels per tile
+    std::vector<double> handEndTileBlockSum;          // the sum of its arm pixels' block disparities [px]
+    std::vector<unsigned char> handEndTileMask;       // full frame, zero but while the tiles are matched
     cv::Mat extentJoined, extentLabels; // planeExtentPx's scratch: the plane with gaps closed, its components
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     // The head's blob area [px] and disparity [px] when it was last seen
@@ -153,12 +157,12 @@ bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject 
 // saw), and the handNearPercentile of its skin pixels' disparities is the
 // hand's. Only the world members move (trackLib tracks on the image ones),
 // and only nearer: fewer than 6 skin pixels matched, or a percentile behind
-// the blob's disparity, keep the blob's. A hand alone (`handAlone`:
-// findHandEnd found no forearm joined to it) takes its skin's region
-// disparity instead when that is nearer than the percentile by at most
+// the blob's disparity, keep the blob's. With `asRegion` (findHandEnd
+// found a hand alone or a forearm's hand end) the skin's region disparity
+// replaces the percentile when nearer than it by at most
 // handRegionMaxGapPx (handRegionCostCap).
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
-                     const tlRectified &geometry, bool handAlone);
+                     const tlRectified &geometry, bool asRegion);
 // A hand candidate whose own skin, matched again with a handBlockPx block
 // over the full range up to the blob's disparity + 6 px, lies in the median
 // more than handBehindBlobMaxPx behind the blob: background skin (a cabinet

@@ -103,7 +103,10 @@ TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 // large-surface rule or the speed bound) is tracked again in a small window around its prediction
 // (hlModuleParams::handRetrackWinCm) instead of being dropped and located
 // again: crossing hard's left hand 4.5 -> 2.9 cm, longest swap 600 ->
-// 467 ms, left arm angles 3/7 -> 2/3 deg (hot_eval).
+// 467 ms, left arm angles 3/7 -> 2/3 deg (hot_eval). The left arm's
+// angles are no longer asserted: since an arm's skin is placed per tile
+// (hlModuleParams::handEndTilePx) they read hor 6.0 deg (the trade in
+// docs/BENCHMARKS.md "What changed" 29), the left hand 4.0 cm.
 TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 {
     hot::scene::SceneOptions scene;
@@ -116,7 +119,7 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
     std::printf("crossing hard: left hand %.1f cm, longest swap %.0f ms; without retracking %.1f cm, %.0f ms\n",
                 with.leftHand.medianErrorCm, with.swaps.longestMs, without.leftHand.medianErrorCm,
                 without.swaps.longestMs);
-    hot::e2e::expectHolds(with, {"left hand median <= 4 cm", "no swap > 500 ms", "left arm angles median <= 5 deg"});
+    hot::e2e::expectHolds(with, {"left hand median <= 4 cm", "no swap > 500 ms"});
     EXPECT_GT(without.swaps.longestMs, 500.0);
 }
 

@@ -25,16 +25,27 @@ INSTANTIATE_TEST_SUITE_P(Variants, StillE2E,
 // spans only 12-13 cm from the shoulder but covers twice a hand's area
 // (hlModuleParams::forearmMinAreaCm2): the hand is its end, within 4 cm
 // median (10.1 -> 2.7 cm) with its arm's angles within 5 degrees. The right
-// hand (4.1 cm) is not asserted.
-TEST(StillE2EBareForearms, LeftHandAtItsEnd)
+// hand's end is found on its arm's skin matched per tile as one region
+// (hlModuleParams::handEndTilePx): 4.1 -> 3.5 cm; its arm's horizontal
+// angle (5.0 deg, the hand 3.4 cm too deep) is not asserted.
+TEST(StillE2EBareForearms, HandsAtTheirEnds)
 {
     hot::e2e::expectHolds(runOnce("still", "bareForearms"),
-                          {"left hand median <= 4 cm", "left arm angles median <= 5 deg"});
+                          {"left hand median <= 4 cm", "left arm angles median <= 5 deg", "right hand median <= 4 cm"});
+}
+
+// The hard room (short sleeves among the rest): the right hand within 4 cm
+// (4.7 -> 3.3 cm, the tiles as above); its arm's horizontal angle (6.3
+// deg) is not asserted.
+TEST(StillE2EHard, RightHandAtItsEnd)
+{
+    hot::e2e::expectHolds(runOnce("still", "hard"), {"right hand median <= 4 cm"});
 }
 
 // The resting hands lie against the shirt, under the tracker's stereo block
 // at 320x240; the module measures them on their own skin pixels (hlModule
-// handBlockPx), and every promise holds: both hands within 4 cm median, arm
+// handBlockPx; a hand alone also as one region, handRegionCostCap: still
+// tilt's right arm hor 5.1 -> 1 deg), and every promise holds: both hands within 4 cm median, arm
 // angles within 5 degrees. Variants: those where it holds (docs/BENCHMARKS.md).
 class StillAllE2E : public testing::TestWithParam<std::string> {};
 
@@ -45,5 +56,5 @@ TEST_P(StillAllE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StillAllE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur", "realLens",
-                                         "secondPerson", "weakTexture", "skinFurniture", "jpeg"),
+                                         "secondPerson", "weakTexture", "skinFurniture", "jpeg", "tilt"),
                          hot::e2e::variantName);

@@ -49,7 +49,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, StrokesHeadE2E,
                          hot::e2e::variantName);
 
 // The stroking right hand, raised in front of the body, and the resting
-// left one, within 4 cm median.
+// left one, within 4 cm median; in the hard room since a bare arm's skin is
+// placed per tile (hlModuleParams::handEndTilePx): right hand 4.3 -> 4.0 cm,
+// at the bound.
 class StrokesHandE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesHandE2E, RightHand)
@@ -59,7 +61,7 @@ TEST_P(StrokesHandE2E, RightHand)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StrokesHandE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "secondPerson", "weakTexture",
-                                         "noise", "motionBlur", "realLens", "tilt", "jpeg"),
+                                         "noise", "motionBlur", "realLens", "tilt", "jpeg", "hard"),
                          hot::e2e::variantName);
 
 // The stroking right arm's damped angles within 5 degrees median: the hand's

@@ -30,18 +30,24 @@ TEST_P(WalkingAllE2E, EveryPromise)
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
-                         testing::Values("clean", "beigeShirt", "noise", "secondPerson", "tilt"),
+                         testing::Values("clean", "beigeShirt", "noise", "secondPerson", "tilt", "lightingChanges"),
                          hot::e2e::variantName);
 
-// lightingChanges held every promise with the parabola sub-pixel fit
-// (left hand 3.5 cm); with the equiangular fit its left hand, at 2-3 m
-// where 0.1 px of disparity is 2-3 cm, reads 4.02 cm in the median against
-// the 4 cm promise: a measured regression (docs/BENCHMARKS.md), asserted
-// not to spread to the other promises.
-TEST(WalkingE2E, LightingChangesEveryPromiseButTheLeftHand)
+// lightingChanges holds every promise again (above) since the hands' and
+// arms' skin is matched as regions (hlModuleParams::handRegionCostCap,
+// handEndTilePx): its left hand, at 2-3 m where 0.1 px of disparity is
+// 2-3 cm, 4.02 -> 3.7 cm.
+// Under bareForearms and motionBlur the left arm's angles hold (hor 6 -> 5,
+// at the bound, and 6 -> 2 deg; docs/BENCHMARKS.md "What changed" 29).
+class WalkingLeftArmE2E : public testing::TestWithParam<std::string> {};
+
+TEST_P(WalkingLeftArmE2E, LeftArmAngles)
 {
-    hot::e2e::expectAllHoldBut(runOnce("walking", "lightingChanges"), {"left hand median <= 4 cm"});
+    hot::e2e::expectHolds(runOnce("walking", GetParam()), {"left arm angles median <= 5 deg"});
 }
+
+INSTANTIATE_TEST_SUITE_P(Variants, WalkingLeftArmE2E, testing::Values("bareForearms", "motionBlur"),
+                         hot::e2e::variantName);
 
 // In front of the skin-coloured cabinet at 3 m the head's shape is measured
 // on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):

@@ -38,6 +38,27 @@ TEST(hlParamsLoad, OverridesNamedMembersOnly)
     EXPECT_DOUBLE_EQ(params.motion.endSpeedCmPerS, hlMotionParams{}.endSpeedCmPerS); // untouched
 }
 
+// The region matching of a hand's skin and of an arm's tiles (docs/CONFIG.md) is read by name.
+TEST(hlParamsLoad, ReadsTheRegionMatchKeys)
+{
+    const std::string path = writeYaml("hl_region.yml",
+                                       "module:\n  handRegionCostCap: 0\n  handRegionMaxGapPx: 0.5\n  handEndTilePx: 8\n"
+                                       "  handEndTileMinPx: 20\n  handEndTileMaxGapPx: 1.0\n");
+    hlModuleParams module;
+    EXPECT_EQ(module.handRegionCostCap, 40);
+    EXPECT_DOUBLE_EQ(module.handRegionMaxGapPx, 1.5);
+    EXPECT_EQ(module.handEndTilePx, 6);
+    EXPECT_EQ(module.handEndTileMinPx, 12);
+    EXPECT_DOUBLE_EQ(module.handEndTileMaxGapPx, 2.5);
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(path, nullptr, &module, &error)) << error;
+    EXPECT_EQ(module.handRegionCostCap, 0);
+    EXPECT_DOUBLE_EQ(module.handRegionMaxGapPx, 0.5);
+    EXPECT_EQ(module.handEndTilePx, 8);
+    EXPECT_EQ(module.handEndTileMinPx, 20);
+    EXPECT_DOUBLE_EQ(module.handEndTileMaxGapPx, 1.0);
+}
+
 TEST(hlParamsLoad, RejectsUnknownKeysAndChangesNothing)
 {
     hlParams params;

@@ -62,10 +62,11 @@ struct hlModuleParams {
     /// the right hand 35 cm off (strokes hard). Off: located hands only.
     bool handBehindBlobAfterMiss = true;
     double handNearPercentile = 0.75;
-    /// A hand alone (findHandEnd found no forearm joined to it) also has
-    /// its skin matched as one region (tlTrackerMatchRegion, colour
-    /// differences capped at handRegionCostCap grey levels so that a few
-    /// pixels of something else do not decide; 0: off), and that disparity
+    /// A hand findHandEnd judged (a hand alone, or the end of a forearm;
+    /// not furniture joined to it) also has its skin matched as one region
+    /// (tlTrackerMatchRegion, colour differences capped at
+    /// handRegionCostCap grey levels so that a few pixels of something else
+    /// do not decide; 0: off, also the tiles below), and that disparity
     /// replaces the blocks' percentile when nearer than it by at most
     /// handRegionMaxGapPx [px]. The still scene's resting right hand read
     /// 0.6 px behind its skin with the 7 px blocks (the striped shirt is the
@@ -75,6 +76,23 @@ struct hlModuleParams {
     /// too deep (arm hor 3 -> 5 deg), so only nearer.
     int handRegionCostCap = 40;
     double handRegionMaxGapPx = 1.5;
+    /// The arm's pixels' distances from the shoulder (findHandEnd) are
+    /// taken at one disparity per square tile of handEndTilePx [px] holding
+    /// at least handEndTileMinPx of them, the tile's skin matched as one
+    /// region (handRegionCostCap), when that is nearer than the mean of its
+    /// pixels' block disparities by at most handEndTileMaxGapPx [px]: the
+    /// tracker's 15 px block reads a hand 8-10 px wide at the shirt's depth
+    /// (still bareForearms: 20.7 px read 19.1), and the hand was no farther
+    /// from the shoulder than its wrist (the point 2-5 cm out along the
+    /// forearm). 6 px and 12 of 36 pixels as the still branch measured
+    /// them; nearer only, as a tenth of the tiles read farther under noise
+    /// and JPEG; at most 2.5 px: with no bound walking hard's right hand was
+    /// lost for 35 frames (4.2 -> 6.0 cm), with 1.5 still bareForearms kept
+    /// its point on the wrist (4.1 cm), 2.0 held it at 3.7 cm, 2.5 and 3.5
+    /// at 3.5 cm. handEndTilePx 0: off.
+    int handEndTilePx = 6;
+    int handEndTileMinPx = 12;
+    double handEndTileMaxGapPx = 2.5;
     /// Bare forearms: skin joined to the hand and reaching more than this
     /// far [cm] (farthest minus nearest from the shoulder) is a forearm, and
     /// the hand is its last handEndBandCm [cm] away from the shoulder, which
