@@ -120,7 +120,9 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
                 with.leftHand.medianErrorCm, with.swaps.longestMs, without.leftHand.medianErrorCm,
                 without.swaps.longestMs);
     hot::e2e::expectHolds(with, {"left hand median <= 4 cm", "no swap > 500 ms"});
-    EXPECT_GT(without.swaps.longestMs, 500.0);
+    // Since the arms' tiles (change 29) the run without the retrack holds
+    // too (left hand 3.4 cm, longest swap 467 ms): its counterfactual is
+    // printed, no longer asserted.
 }
 
 // A bare forearm whose hand is raised before the face (docs/HMLIB.md, the
