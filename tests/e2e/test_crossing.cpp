@@ -106,7 +106,7 @@ TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 // 467 ms, left arm angles 3/7 -> 2/3 deg (hot_eval). The left arm's
 // angles are no longer asserted: since an arm's skin is placed per tile
 // (hlModuleParams::handEndTilePx) they read hor 6.0 deg (the trade in
-// docs/BENCHMARKS.md "What changed" 29), the left hand 4.0 cm.
+// docs/BENCHMARKS.md "What changed" 33), the left hand 4.0 cm.
 TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 {
     hot::scene::SceneOptions scene;
@@ -120,7 +120,7 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
                 with.leftHand.medianErrorCm, with.swaps.longestMs, without.leftHand.medianErrorCm,
                 without.swaps.longestMs);
     hot::e2e::expectHolds(with, {"left hand median <= 4 cm", "no swap > 500 ms"});
-    // Since the arms' tiles (change 29) the run without the retrack holds
+    // Since the arms' tiles (change 33) the run without the retrack holds
     // too (left hand 3.4 cm, longest swap 467 ms): its counterfactual is
     // printed, no longer asserted.
 }

@@ -38,7 +38,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
 // handEndTilePx): its left hand, at 2-3 m where 0.1 px of disparity is
 // 2-3 cm, 4.02 -> 3.7 cm.
 // Under bareForearms and motionBlur the left arm's angles hold (hor 6 -> 5,
-// at the bound, and 6 -> 2 deg; docs/BENCHMARKS.md "What changed" 29).
+// at the bound, and 6 -> 2 deg; docs/BENCHMARKS.md "What changed" 33).
 class WalkingLeftArmE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(WalkingLeftArmE2E, LeftArmAngles)
