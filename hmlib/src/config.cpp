@@ -117,7 +117,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
           {"handMaxExtentCm", &m.handMaxExtentCm}, {"handExtentDispPx", &m.handExtentDispPx},
           {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"trackCoveredHeadFillPct", &m.trackCoveredHeadFillPct},
-          {"headCoveredWinCm", &m.headCoveredWinCm},
+          {"headCoveredWinCm", &m.headCoveredWinCm}, {"headCoveredMaxJumpCm", &m.headCoveredMaxJumpCm}, {"headCoverBelowCm", &m.headCoverBelowCm},
           {"handOverFaceWinCm", &m.handOverFaceWinCm},
           {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };

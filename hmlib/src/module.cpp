@@ -519,8 +519,10 @@ int rejectTrack(tlObject *object, const tlObject &before)
 }
 
 // True when a tracked hand lies in front of the head's blob (in the image,
-// within the head's box grown by half a hand, and nearer the camera): the
-// face is then hidden, not gone.
+// within the head's box grown by half a hand, and headCoverBelowCm more
+// below it, and nearer the camera): the face is then hidden, not gone. A
+// hand rising before the face on a bare forearm in the hard room is
+// measured down its forearm, 1 cm below the grown box (crossing hard).
 bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlHuman *human, const tlObject &head)
 {
     tlRectified geometry;
@@ -535,8 +537,10 @@ bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlH
         tlPoint at = hand->trackerObject().location;
         if (!hand->present() || tlWorld2ImageGeom(&geometry, &at, &at) != TL_SUCCESS)
             continue;
-        if (at.id > head.location.id && std::abs(at.ix - head.location.ix) < halfW &&
-            std::abs(at.iy - head.location.iy) < halfH)
+        const double belowPx = tlScaleWorld2Image(&geometry, std::max(0.0, p.headCoverBelowCm), head.location.id);
+        const double dv = at.iy - head.location.iy; // image rows grow downwards
+        if (at.id > head.location.id && std::abs(at.ix - head.location.ix) < halfW && dv > -halfH &&
+            dv < halfH + belowPx)
             return true;
     }
     return false;
@@ -628,7 +632,13 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             // leaves the track (crossing: the forearm below the hidden
             // face): a hidden head, as a miss of the tracker's is.
             hidden = jumped;
-            if (jumped && !headShapeOk(tracker, state, *object, *location, geometry))
+            // A covered head does not move farther than that in a frame
+            // either: a blob that far away is the covering arm, however
+            // head-like its shape (crossing hard: 66 px onto the forearm).
+            const double movedPx = std::hypot(location->ix - before.location.ix, location->iy - before.location.iy);
+            const bool tooFar = covered && state.params.headCoveredMaxJumpCm > 0.0 &&
+                                movedPx > tlScaleWorld2Image(&geometry, state.params.headCoveredMaxJumpCm, location->id);
+            if (jumped && (tooFar || !headShapeOk(tracker, state, *object, *location, geometry)))
                 return rejectTrack(object, before);
         }
     }

@@ -146,3 +146,26 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
     EXPECT_GE(with.head.detectionRate, 0.98);
     EXPECT_LT(without.head.detectionRate, 0.98);
 }
+
+// In the hard room the hands rising before the face are measured 10-20 cm
+// down their bare forearms, and a covered head, tracked from its first miss
+// in the occluded window, jumped 66 px onto the resting forearm (a head's
+// shape there at 40 % fill) and was lost. A covered head's track may not
+// move more than headCoveredMaxJumpCm (20 cm) in a frame, and a hand just
+// below the head's box still covers it (headCoverBelowCm): head 89 -> 90
+// of 92 visible frames (still under the promise's 98 %: docs/BENCHMARKS.md).
+TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "crossing";
+    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
+    const hot::eval::Metrics &with = runOnce("crossing", "hard");
+    hot::eval::EvalOptions options;
+    options.config.module.headCoveredMaxJumpCm = 0.0;
+    const hot::eval::Metrics mayJump = hot::eval::evaluate(scene, options);
+    std::printf("crossing hard: head %d/%d, %d with covered jumps allowed\n", with.head.detectedFrames,
+                with.head.visibleFrames, mayJump.head.detectedFrames);
+    hot::e2e::expectHolds(with, {"head median <= 2 cm", "left hand median <= 4 cm"});
+    EXPECT_GE(with.head.detectedFrames, 90);
+    EXPECT_LT(mayJump.head.detectedFrames, with.head.detectedFrames);
+}

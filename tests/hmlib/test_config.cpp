@@ -97,7 +97,9 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
                                                     "  headShapeMinDispPx: 1\n  handBehindBlobMaxPx: 3\n"
                                                     "  handBehindBlobAfterMiss: 0\n"
-                                                    "  handLocateMinSidePx: 6\n"),
+                                                    "  handLocateMinSidePx: 6\n"
+                                                    "  headCoveredMaxJumpCm: 25\n"
+                                                    "  headCoverBelowCm: 0\n"),
                              nullptr, &module, &error)) << error;
     EXPECT_TRUE(module.handSkinFromFace);
     EXPECT_EQ(module.handBlockPx, 9);
@@ -117,6 +119,8 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     hlModuleObjectDefaults(&module, TL_HL_HEAD, &head);
     EXPECT_EQ(hand.locateMinSidePx, 6);
     EXPECT_EQ(head.locateMinSidePx, 0);
+    EXPECT_DOUBLE_EQ(module.headCoveredMaxJumpCm, 25.0); // default 20
+    EXPECT_DOUBLE_EQ(module.headCoverBelowCm, 0.0); // default 3
     /* The face's re-measures that made up for the block matcher's pixel
      * locking are gone with it: their keys are unknown. */
     EXPECT_FALSE(hlParamsLoad(writeYaml("hl_gone.yml", "module:\n  headMeanPlanePx: 1\n"), nullptr, &module, &error));

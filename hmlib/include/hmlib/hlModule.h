@@ -288,6 +288,13 @@ struct hlModuleParams {
     /// arm) is tracked again with this window margin [cm] around its last
     /// place instead of headTrackWinXCm (negative: off).
     double headCoveredWinCm = 0.0;
+    /// A covered head's track that moved farther than this [cm, at the
+    /// head's depth] in the image in one frame is a miss (held covered),
+    /// whatever its shape: the covering arm (0: off).
+    double headCoveredMaxJumpCm = 20.0;
+    /// A hand measured up to this much [cm] below the head's box grown by
+    /// half a hand still covers the head (0: the box alone).
+    double headCoverBelowCm = 3.0;
     /// A hand tracked onto the face it passes in front of is tracked again
     /// with a window margin of handOverFaceWinCm [cm] (instead of
     /// handTrackWinXCm) around its prediction when its last disparity is at
