@@ -10,6 +10,27 @@
 
 namespace hlmodule {
 
+namespace {
+
+// The share of `window`'s pixels in trackLib's skin box (0 when the
+// window cannot be filtered).
+double skinShare(tlTracker *tracker, hlModule::State &state, const tlWindow &window, const tlRectified &geometry)
+{
+    tlImage colour;
+    if (window.width <= 0 || window.height <= 0 ||
+        !skinInWindow(tracker, state, window, tlTrackerParams(tracker)->skin, geometry, colour))
+        return 0.0;
+    int skin = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *row = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = window.x; x < window.x + window.width; ++x)
+            skin += row[x] != 0;
+    }
+    return static_cast<double>(skin) / (static_cast<double>(window.width) * window.height);
+}
+
+} // namespace
+
 bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
                 const tlRectified &geometry)
 {
@@ -26,6 +47,12 @@ bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
     const double expected = widthPx * heightPx;
     if (window.width * window.height < 0.3 * expected)
         return true;
+    // A chest is clothed: a candidate on skin-coloured furniture has more
+    // of it below (walking hard and skinFurniture: the cabinet 0.9-1.1 px
+    // behind the far face, 42-92 % of its chest window skin, passed as a
+    // head 28-40 cm in size with a torso of cabinet, tracked 50-160 cm off).
+    if (p.torsoMaxSkinPct > 0.0 && 100.0 * skinShare(tracker, state, window, geometry) > p.torsoMaxSkinPct)
+        return false;
     const tlDispImage disp =
         narrowDisparity(tracker, state, window, static_cast<int>(std::floor(head.id - p.torsoSearchDispPx)),
                         static_cast<int>(std::ceil(head.id + p.torsoSearchDispPx)));

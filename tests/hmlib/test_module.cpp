@@ -410,6 +410,30 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     EXPECT_GE(std::count_if(anyHand.rightHand.begin(), anyHand.rightHand.end(), [](double e) { return e > 30.0; }), 5);
 }
 
+// The same walk: where the track slides off the face onto the cabinet
+// (0.9-1.1 px behind it at 3 m) and the head is located again, a piece of
+// the cabinet below its top edge passes the head's shape (28 x 40 cm on its
+// own skin) and its torso rule (the cabinet below it is a plane at its
+// depth): taken as the head, 44-62 cm off. Its chest window is 42-92 %
+// skin-coloured, a clothed chest's 0-41 % (hlModuleParams::torsoMaxSkinPct,
+// 50): refused, the head is never that far off.
+TEST(hlModule, SkinColouredCabinetIsNoTorso)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "walking";
+    options.skinFurniture = true;
+    options.seconds = 1.6;
+    const RunErrors clothed = runScene(options);
+    report("walking, skin furniture, 1.6 s", clothed);
+    hlModuleParams anyChest;
+    anyChest.torsoMaxSkinPct = 0.0;
+    const RunErrors any = runScene(options, anyChest);
+    report("walking, skin furniture, 1.6 s, any chest", any);
+    for (double error : clothed.head) // never on the cabinet
+        EXPECT_LT(error, 30.0);
+    EXPECT_GE(std::count_if(any.head.begin(), any.head.end(), [](double e) { return e > 40.0; }), 2);
+}
+
 // The shape plane's far side is headShapeDepthCm converted at the
 // candidate's disparity (d^2 x cm / (f B)), between headShapeMinDispPx and
 // locateHeadDispPx: with f B = 3600 px cm (the rendered rig at 320x240),

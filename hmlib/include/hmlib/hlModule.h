@@ -188,6 +188,10 @@ struct hlModuleParams {
     double torsoSearchDispPx = 8.0;
     /// A chest with fewer valid-disparity pixels than this share [%] is not judged a torso.
     double torsoMinValidPct = 25.0;
+    /// A chest more than this share [%] skin-coloured is no torso (0: off):
+    /// a clothed chest is 0-41 % skin (bare forearms crossed before it), the
+    /// skin-coloured cabinet below a candidate on it 42-92 %.
+    double torsoMaxSkinPct = 50.0;
     double locateHandDispPx = 4.0, locateHandFillPct = 60.0;
     /// Head size ratio bounds: blob height / width in the image.
     double headMinRatio = 0.8, headMaxRatio = 2.0;
