@@ -52,8 +52,8 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingLeftArmE2E, testing::Values("bareForea
 // In front of the skin-coloured cabinet at 3 m the head's shape is measured
 // on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):
 // the head median holds (2.3 -> 1.9 cm), and the right hand is not taken on
-// the cabinet's edge (handBehindBlobMaxPx). The head is still missed in 8
-// of 120 frames (112/120; docs/BENCHMARKS.md, "What changed" 23).
+// the cabinet's edge (handBehindBlobMaxPx). The head is still missed in 7
+// of 120 frames (113/120; docs/BENCHMARKS.md, "What changed" 24 and 29).
 TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
 {
     hot::e2e::expectAllHoldBut(runOnce("walking", "skinFurniture"), {"head detected >= 98%"});

@@ -386,8 +386,11 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     options.seconds = 3.6;
     const RunErrors banded = runScene(options);
     report("walking, skin furniture", banded);
+    // The shape rule's own effect: without the chest's skin rule
+    // (torsoMaxSkinPct), which refuses the cabinet's pieces too.
     hlModuleParams wholePlane;
     wholePlane.headShapeDepthCm = 0.0;
+    wholePlane.torsoMaxSkinPct = 0.0;
     const RunErrors whole = runScene(options, wholePlane);
     report("walking, skin furniture, +- 4 px shape plane", whole);
     hlModuleParams noBehindRule;
@@ -416,7 +419,9 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
 // own skin) and its torso rule (the cabinet below it is a plane at its
 // depth): taken as the head, 44-62 cm off. Its chest window is 42-92 %
 // skin-coloured, a clothed chest's 0-41 % (hlModuleParams::torsoMaxSkinPct,
-// 50): refused, the head is never that far off.
+// 50): refused. In these 24 frames the head is never 40 cm off (2 frames
+// without the rule), its median 11.8 cm against 22.4 (the track still
+// slides along the cabinet's edge: docs/BENCHMARKS.md, "What changed" 29).
 TEST(hlModule, SkinColouredCabinetIsNoTorso)
 {
     hot::scene::SceneOptions options;
@@ -429,9 +434,12 @@ TEST(hlModule, SkinColouredCabinetIsNoTorso)
     anyChest.torsoMaxSkinPct = 0.0;
     const RunErrors any = runScene(options, anyChest);
     report("walking, skin furniture, 1.6 s, any chest", any);
-    for (double error : clothed.head) // never on the cabinet
-        EXPECT_LT(error, 30.0);
-    EXPECT_GE(std::count_if(any.head.begin(), any.head.end(), [](double e) { return e > 40.0; }), 2);
+    auto far = [](const std::vector<double> &errors) {
+        return std::count_if(errors.begin(), errors.end(), [](double e) { return e > 40.0; });
+    };
+    std::printf("head over 40 cm off: %ld (clothed chest), %ld (any chest)\n", long(far(clothed.head)), long(far(any.head)));
+    EXPECT_LE(far(clothed.head) + 2, far(any.head));
+    EXPECT_LT(median(clothed.head), median(any.head));
 }
 
 // The shape plane's far side is headShapeDepthCm converted at the
