@@ -53,7 +53,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingLeftArmE2E, testing::Values("bareForea
 // on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):
 // the head median holds (2.3 -> 1.9 cm), and the right hand is not taken on
 // the cabinet's edge (handBehindBlobMaxPx). The head is still missed in 7
-// of 120 frames (113/120; docs/BENCHMARKS.md, "What changed" 24 and 29).
+// of 120 frames (113/120; docs/BENCHMARKS.md, "What changed" 24 and 35).
 TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
 {
     hot::e2e::expectAllHoldBut(runOnce("walking", "skinFurniture"), {"head detected >= 98%"});

@@ -421,7 +421,7 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
 // skin-coloured, a clothed chest's 0-41 % (hlModuleParams::torsoMaxSkinPct,
 // 50): refused. In these 24 frames the head is never 40 cm off (2 frames
 // without the rule), its median 11.8 cm against 22.4 (the track still
-// slides along the cabinet's edge: docs/BENCHMARKS.md, "What changed" 29).
+// slides along the cabinet's edge: docs/BENCHMARKS.md, "What changed" 35).
 TEST(hlModule, SkinColouredCabinetIsNoTorso)
 {
     hot::scene::SceneOptions options;
