@@ -1,6 +1,7 @@
 /// @file module_hand.cpp - hmLib module: a hand's depth from its own skin, its end along a bare forearm, and the hand size rule.
 #include "module_internal.h"
 
+#include "grown_fill.h"
 #include "hand_end.h"
 
 #include <tracklib/tlStereo.h>
@@ -26,21 +27,6 @@ tlWindow skinBox(const tlImage &mask, const tlWindow &window)
                       static_cast<std::size_t>(mask.stride));
     const cv::Rect box = cv::boundingRect(roi);
     return tlWindow{window.x + box.x, window.y + box.y, box.width, box.height};
-}
-
-// The pixels 8-connected to `seed` through non-zero pixels of `image`
-// (OpenCV's scanline fill: it costs what the component holds, where
-// labelling every component costs the whole image), marked 1 in `marks`
-// (resized to image + 1 px all round). RETURN their bounding box.
-cv::Rect fillFrom(const cv::Mat &image, cv::Point seed, cv::Mat &marks)
-{
-    marks.create(image.rows + 2, image.cols + 2, CV_8U);
-    marks.setTo(0);
-    cv::Rect box;
-    cv::Mat unchanged = image; // FLOODFILL_MASK_ONLY: only `marks` is written
-    cv::floodFill(unchanged, marks, seed, cv::Scalar(255), &box, cv::Scalar(254), cv::Scalar(0),
-                  8 | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE | (1 << 8));
-    return box;
 }
 
 // The hand's skin around `point` (a hand's size, or the blob's, plus 2 px
@@ -242,19 +228,47 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
                            static_cast<std::size_t>(colour.stride));
         const cv::Rect joined = fillFrom(skin, cv::Point(centreX - window.x, centreY - window.y), marks);
         box = tlWindow{window.x + joined.x, window.y + joined.y, joined.width, joined.height};
-        if (tlTrackerMaskedDisparity(tracker, &colour, &box, farDisp, nearDisp, &disp) != TL_SUCCESS)
-            return HandEnd::Unjudged;
         // Everything reachable from the centre through skin at its depth is
-        // in the skin joined to it, so inside `box`.
+        // in the skin joined to it, so inside `box`, but it is usually a
+        // small part of it: the bench's hard 640x480 tracking frames fill a
+        // box of 735 px on average, in a joined box of 8000 (6070 skin
+        // pixels, most of them the cabinet the hand's skin touches at
+        // another depth). So only the skin of a region around the centre,
+        // a hand wide each side, is matched first, and grownFill matches
+        // more only where the fill reaches the region's edge; a pixel's
+        // disparity does not depend on the window it is matched in, so the
+        // fill is the one matching all of `box` gave.
+        const cv::Rect boxRect(box.x, box.y, box.width, box.height);
+        auto match = [&](const cv::Rect &part) {
+            const tlWindow partWindow{part.x, part.y, part.width, part.height};
+            return part.empty() ||
+                   tlTrackerMaskedDisparity(tracker, &colour, &partWindow, farDisp, nearDisp, &disp) == TL_SUCCESS;
+        };
+        const int startHalf = std::max(8, static_cast<int>(std::ceil(tlScaleWorld2Image(
+                                              &geometry, std::max(p.handWidthCm, p.handHeightCm), measured.id))));
+        const cv::Rect region =
+            cv::Rect(centreX - startHalf, centreY - startHalf, 2 * startHalf + 1, 2 * startHalf + 1) & boxRect;
+        if (!match(region))
+            return HandEnd::Unjudged;
         if (atDepth(centreX, centreY)) {
-            cv::Mat &mask = state.handEndMask;
-            mask.create(box.height, box.width, CV_8U);
-            for (int y = 0; y < box.height; ++y) {
-                unsigned char *out = mask.ptr<unsigned char>(y);
-                for (int x = 0; x < box.width; ++x)
-                    out[x] = atDepth(box.x + x, box.y + y) ? 255 : 0;
+            if (!grownFill(boxRect, cv::Point(centreX, centreY), region, atDepth, match, state.handEndMask, marks))
+                return HandEnd::Unjudged;
+            // The face's skin is counted over all of `box` (below, the end
+            // may then be wider): its pixels near the head's box are matched
+            // too (one pixel more each side than onFace's bounds).
+            facePixels = 0;
+            if (faceKnown) {
+                const int x0 = static_cast<int>(std::floor(head.ix - faceHalfW)) - 1;
+                const int y0 = static_cast<int>(std::floor(head.iy - faceHalfH)) - 1;
+                const int x1 = static_cast<int>(std::ceil(head.ix + faceHalfW)) + 2;
+                const int y1 = static_cast<int>(std::ceil(head.iy + faceHalfH)) + 2;
+                const cv::Rect face = cv::Rect(x0, y0, x1 - x0, y1 - y0) & boxRect;
+                if (!match(face))
+                    return HandEnd::Unjudged;
+                for (int y = face.y; y < face.y + face.height; ++y)
+                    for (int x = face.x; x < face.x + face.width; ++x)
+                        atDepth(x, y);
             }
-            fillFrom(mask, cv::Point(centreX - box.x, centreY - box.y), marks);
             markX = box.x;
             markY = box.y;
             filled = true;

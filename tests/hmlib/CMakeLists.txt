@@ -16,3 +16,6 @@ target_include_directories(test_hl_hand_end PRIVATE ${PROJECT_SOURCE_DIR}/hmlib/
 # which accepted localisation candidate wins, compiled in: an internal function on scripted points
 hot_add_test(test_hl_candidate_choice SOURCES test_candidate_choice.cpp ${PROJECT_SOURCE_DIR}/hmlib/src/candidate_choice.cpp LIBS hmLib::hmLib)
 target_include_directories(test_hl_candidate_choice PRIVATE ${PROJECT_SOURCE_DIR}/hmlib/src)
+# the hand end's fill through lazily matched skin (a header template), on random masks
+hot_add_test(test_hl_grown_fill SOURCES test_grown_fill.cpp LIBS ${OpenCV_LIBS})
+target_include_directories(test_hl_grown_fill PRIVATE ${PROJECT_SOURCE_DIR}/hmlib/src)
