@@ -17,7 +17,10 @@ using hot::e2e::runOnce;
 // (hlModuleParams::forearmMinAreaCm2) and the left hand is its end (13.9 ->
 // 2.5 cm). secondPerson: the first stroke's hand, lost for two frames as
 // it set off, starts its movement at the last frame it was seen
-// (hlMotionParams::startLeadMs).
+// (hlMotionParams::startLeadMs). hard: every promise since its strokes are
+// judged after a miss as located hands are (hlModuleParams::
+// handBehindBlobAfterMiss) and its right hand's skin is matched as a region
+// (docs/BENCHMARKS.md "What changed" 30 and 33).
 class StrokesE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesE2E, AllPromisesHold)
@@ -27,7 +30,7 @@ TEST_P(StrokesE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E,
                          testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "motionBlur", "noise",
-                                         "realLens", "weakTexture", "tilt", "bareForearms", "secondPerson"),
+                                         "realLens", "weakTexture", "tilt", "bareForearms", "secondPerson", "hard"),
                          hot::e2e::variantName);
 
 // The head, found in >= 98 % of the visible frames within 2 cm median,
