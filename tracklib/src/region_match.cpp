@@ -26,35 +26,42 @@ struct Sample {
     int x, y;
 };
 
-/* Mean over the samples and channels of min(|left - right(x - d)|, cap),
- * the right view linearly interpolated between columns; samples whose
- * interpolation leaves the image are skipped. RETURN -1 when none is left. */
-double regionCost(const cv::Mat &left, const cv::Mat &right, const std::vector<Sample> &samples, double d,
-                  int cap)
+/* Mean over the samples and channels of min(|left - right(x - d)|, cap) at
+ * d = whole + eighths / 8 (0 <= eighths < 8), the right view linearly
+ * interpolated between columns; samples whose interpolation leaves the
+ * image are skipped. RETURN -1 when none is left. In integers scaled by 8:
+ * every disparity the search asks for is a multiple of an eighth, so the
+ * interpolated colour, its difference and their sum are exact eighths and
+ * the mean is the one double arithmetic gives (the hot_eval table is
+ * identical), 8 % fewer instructions than in doubles (callgrind,
+ * profile_pipeline 640 1 90: the region match is still a fifth of the hard
+ * 640x480 tracking frame, 36 calls a frame, mostly the arms' tiles). */
+double regionCost(const cv::Mat &left, const cv::Mat &right, const std::vector<Sample> &samples, int whole,
+                  int eighths, int cap)
 {
     const int width = right.cols;
-    const double shift = std::floor(d);
-    const double frac = d - shift;
-    const int whole = static_cast<int>(shift);
-    double sum = 0.0;
+    /* right(x - d) = (f R(x1 - 1) + (8 - f) R(x1)) / 8, x1 = x - whole,
+     * f = eighths; whole disparities read R(x1) and need x1 + 1 in view. */
+    const int step = eighths > 0 ? 1 : 0;
+    const int atWeight = 8 - eighths;
+    const long long cap8 = 8LL * cap;
+    long long sum = 0;
     int counted = 0;
     for (const Sample &s : samples) {
-        /* right(x - d) = (1 - t) right(x0) + t right(x0 + 1), x0 = floor(x - d). */
-        const int x1 = s.x - whole;                    /* x - floor(d) */
-        const int x0 = frac > 0.0 ? x1 - 1 : x1;       /* floor(x - d) */
-        const double t = frac > 0.0 ? 1.0 - frac : 0.0;
+        const int x1 = s.x - whole;
+        const int x0 = x1 - step;
         if (x0 < 0 || x0 + 1 >= width)
             continue;
         const unsigned char *l = left.ptr<unsigned char>(s.y) + 3 * s.x;
-        const unsigned char *r0 = right.ptr<unsigned char>(s.y) + 3 * x0;
-        const unsigned char *r1 = r0 + 3;
+        const unsigned char *rAt = right.ptr<unsigned char>(s.y) + 3 * x1;
         for (int c = 0; c < 3; ++c) {
-            const double r = (1.0 - t) * r0[c] + t * r1[c];
-            sum += std::min(std::abs(l[c] - r), static_cast<double>(cap));
+            const int far = eighths > 0 ? eighths * rAt[c - 3] : 0;
+            const long long diff = std::llabs(8LL * l[c] - far - atWeight * rAt[c]);
+            sum += std::min(diff, cap8);
         }
         ++counted;
     }
-    return counted > 0 ? sum / (3.0 * counted) : -1.0;
+    return counted > 0 ? (static_cast<double>(sum) / 8.0) / (3.0 * counted) : -1.0;
 }
 
 } // namespace
@@ -95,7 +102,7 @@ extern "C" int tlTrackerMatchRegion(tlTracker *tracker, const tlImage *mask, con
      * then the parabola through the best eighth and its two neighbours. */
     double bestD = -1.0, bestCost = 0.0;
     for (int d = minDisp; d <= maxDisp; ++d) {
-        const double c = regionCost(left, right, samples, d, costCap);
+        const double c = regionCost(left, right, samples, d, 0, costCap);
         if (c >= 0.0 && (bestD < 0.0 || c < bestCost)) {
             bestD = d;
             bestCost = c;
@@ -108,7 +115,11 @@ extern "C" int tlTrackerMatchRegion(tlTracker *tracker, const tlImage *mask, con
     double costs[2 * kSteps + 1];
     for (int k = -kSteps; k <= kSteps; ++k) {
         const double d = centre + static_cast<double>(k) / kSteps;
-        costs[k + kSteps] = d < minDisp || d > maxDisp ? -1.0 : regionCost(left, right, samples, d, costCap);
+        const int inEighths = static_cast<int>(centre) * kSteps + k;
+        const int whole = inEighths >= 0 ? inEighths / kSteps : -((-inEighths + kSteps - 1) / kSteps);
+        costs[k + kSteps] = d < minDisp || d > maxDisp
+                                ? -1.0
+                                : regionCost(left, right, samples, whole, inEighths - whole * kSteps, costCap);
     }
     int bestStep = kSteps; /* the whole disparity's cost, >= 0 */
     for (int i = 0; i <= 2 * kSteps; ++i)
