@@ -1,18 +1,14 @@
 /// @file candidate_choice.cpp - hmLib module: which of the candidates a localisation accepted wins.
 #include "candidate_choice.h"
 
+#include "world_distance.h"
+
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 
 namespace hlmodule {
 
 namespace {
-
-double worldDistanceCm(const tlPoint &a, const tlPoint &b)
-{
-    return std::sqrt((a.wx - b.wx) * (a.wx - b.wx) + (a.wy - b.wy) * (a.wy - b.wy) + (a.wz - b.wz) * (a.wz - b.wz));
-}
 
 bool overlap(const tlWindow &a, const tlWindow &b)
 {
@@ -30,11 +26,11 @@ int chooseCandidate(const std::vector<AcceptedCandidate> &accepted, const tlPoin
         const AcceptedCandidate &c = accepted[i];
         if (shoulder && std::any_of(accepted.begin(), accepted.end(), [&](const AcceptedCandidate &o) {
                 return &o != &c && overlap(o.extent, c.extent) &&
-                       worldDistanceCm(o.found, *shoulder) > worldDistanceCm(c.found, *shoulder);
+                       distanceCm(o.found, *shoulder) > distanceCm(c.found, *shoulder);
             }))
             continue;
         // Smaller is better: the distance to the reference, or minus the disparity.
-        const double distance = reference ? worldDistanceCm(c.found, *reference) : -c.found.id;
+        const double distance = reference ? distanceCm(c.found, *reference) : -c.found.id;
         if (best < 0 || distance < bestDistance) {
             best = static_cast<int>(i);
             bestDistance = distance;

@@ -410,8 +410,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
     tlPoint reference = tlPointMake(head.wx + side * 15.0, head.wy - 50.0, head.wz - 20.0);
     // Of the candidates on one arm, the hand is the end farthest from the
     // shoulder (as findHandEnd places it; hlModuleParams::handLocateArmEnd).
-    const tlPoint shoulder =
-        tlPointMake(head.wx + side * p.shoulderOffsetXCm, head.wy - p.shoulderBelowHeadCm, head.wz);
+    const tlPoint shoulder = shoulderOf(p, head, object->type);
     if (object->location.id > 0.0 && distanceCm(object->location, head) <= p.armLengthCm)
         reference = object->location;
     // The furniture this hand's recent searches found is left out from the

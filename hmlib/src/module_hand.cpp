@@ -165,9 +165,7 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     const hlModuleParams &p = state.params;
     if (p.forearmMinExtentCm <= 0.0 || measured.id <= 0.0)
         return HandEnd::Unjudged;
-    const double side = object.type == TL_HL_R_HAND ? -1.0 : 1.0;
-    const double shoulderX = head.wx + side * p.shoulderOffsetXCm, shoulderY = head.wy - p.shoulderBelowHeadCm,
-                 shoulderZ = head.wz;
+    const tlPoint shoulder = shoulderOf(p, head, object.type);
     const double sidePx = tlScaleWorld2Image(&geometry, 2.0 * p.forearmMinExtentCm + 10.0, measured.id);
     const tlWindow window = centredWindow(measured.ix, measured.iy, sidePx, sidePx, geometry.width, geometry.height);
     if (window.width < 4 || window.height < 4)
@@ -340,9 +338,9 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
         const double z = geometry.focalPx * geometry.baselineCm / armDisp[i];
         const double camX = (u - geometry.cx) * z / geometry.focalPx;
         const double camY = (v - geometry.cy) * z / geometry.focalPx;
-        const double dx = camX - shoulderX;
-        const double dy = geometry.cameraHeightCm - (camY * c + z * s) - shoulderY;
-        const double dz = z * c - camY * s - shoulderZ;
+        const double dx = camX - shoulder.wx;
+        const double dy = geometry.cameraHeightCm - (camY * c + z * s) - shoulder.wy;
+        const double dz = z * c - camY * s - shoulder.wz;
         arm.shoulderCm.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
     }
     double u = 0.0, v = 0.0;

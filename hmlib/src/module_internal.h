@@ -5,6 +5,7 @@
 #include <hmlib/hlModule.h>
 
 #include "hand_end.h"
+#include "world_distance.h"
 
 #include <tracklib/tlCalib.h>
 #include <tracklib/tlCommon.h>
@@ -65,8 +66,14 @@ bool skinAndDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow
 /// `disparity` [px]; the image members stay (trackLib tracks on them).
 /// RETURN false, `point` unchanged, when the geometry cannot place it.
 bool moveToDisparity(const tlRectified &geometry, double disparity, tlPoint &point);
-/// Euclidean distance of two world points [cm].
-double distanceCm(const tlPoint &a, const tlPoint &b);
+/// Where the arm of `type`'s hand joins the body, estimated from the head
+/// (world, cm): shoulderOffsetXCm to the hand's side, shoulderBelowHeadCm
+/// below, at the head's depth.
+inline tlPoint shoulderOf(const hlModuleParams &p, const tlPoint &head, tlObjectType type)
+{
+    const double side = type == TL_HL_R_HAND ? -1.0 : 1.0;
+    return tlPointMake(head.wx + side * p.shoulderOffsetXCm, head.wy - p.shoulderBelowHeadCm, head.wz);
+}
 /// The tracker's full disparity search range [px].
 void fullRange(const tlTracker *tracker, int &minDisp, int &maxDisp);
 // Disparity of the current pair inside `window` searched only over

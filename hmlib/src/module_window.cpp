@@ -65,12 +65,6 @@ bool moveToDisparity(const tlRectified &geometry, double disparity, tlPoint &poi
     return true;
 }
 
-double distanceCm(const tlPoint &a, const tlPoint &b)
-{
-    return std::sqrt((a.wx - b.wx) * (a.wx - b.wx) + (a.wy - b.wy) * (a.wy - b.wy) +
-                     (a.wz - b.wz) * (a.wz - b.wz));
-}
-
 void fullRange(const tlTracker *tracker, int &minDisp, int &maxDisp)
 {
     const tlParams *params = tlTrackerParams(const_cast<tlTracker *>(tracker));
