@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace hlmodule {
 
@@ -348,10 +349,14 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     // flat, its forearm along the line of sight: its end is wider than a
     // hand's edge, and no furniture joins it there (what lies behind the
     // face at its depth was left out with it).
-    hlModuleParams endParams = p;
-    if (facePixels > 0)
-        endParams.handEndMaxWidthCm = std::max(p.handEndMaxWidthCm, p.handEndBeforeFaceMaxWidthCm);
-    const HandEnd end = handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), endParams, state.handEndOrder, u, v);
+    // (The parameters are copied only then, not on every frame's call.)
+    std::optional<hlModuleParams> beforeFace;
+    if (facePixels > 0) {
+        beforeFace = p;
+        beforeFace->handEndMaxWidthCm = std::max(p.handEndMaxWidthCm, p.handEndBeforeFaceMaxWidthCm);
+    }
+    const HandEnd end = handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), beforeFace ? *beforeFace : p,
+                                  state.handEndOrder, u, v);
     if (end == HandEnd::Found) {
         measured.ix = u;
         measured.iy = v;
