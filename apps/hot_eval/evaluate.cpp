@@ -121,6 +121,9 @@ const std::vector<std::string> &variantNames()
 
 bool applyVariant(const std::string &name, hot::scene::SceneOptions &scene)
 {
+    // "a+b": each part in turn, to tell which hard case of a mix breaks a promise.
+    if (const auto plus = name.find('+'); plus != std::string::npos)
+        return applyVariant(name.substr(0, plus), scene) && applyVariant(name.substr(plus + 1), scene);
     if (name == "clean") return true;
     if (name == "hard") scene.setHard();
     else if (name == "bareForearms") scene.bareForearms = true;

@@ -123,7 +123,8 @@ Metrics evaluate(const hot::scene::SceneOptions &scene, const EvalOptions &optio
 // tilt (5 degrees down: the standing head stays in a 320x240 image),
 // secondPerson, weakTexture.
 const std::vector<std::string> &variantNames();
-// Applies variant `name` to `scene`. RETURN false for an unknown name.
+// Applies variant `name` to `scene`; "a+b" applies a and then b (e.g.
+// "bareForearms+jpeg", a part of the hard mix). RETURN false when a name is unknown.
 bool applyVariant(const std::string &name, hot::scene::SceneOptions &scene);
 
 // One promise of the hot_demo and hmLib work items, checked on one run.

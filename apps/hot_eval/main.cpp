@@ -58,7 +58,7 @@ int main(int argc, char **argv)
 
     CLI::App app{"hot_eval - end-to-end accuracy of the tracking pipeline on rendered scenes with exact truth"};
     app.add_option("--scenarios", scenarios, "scenarios: " + joined(hot::scene::scenarioNames()))->delimiter(',');
-    app.add_option("--variants", variants, "scene variants: " + joined(hot::eval::variantNames()))->delimiter(',');
+    app.add_option("--variants", variants, "scene variants (a+b: both, e.g. bareForearms+jpeg): " + joined(hot::eval::variantNames()))->delimiter(',');
     app.add_option("--width", base.width, "image width [px]");
     app.add_option("--height", base.height, "image height [px]");
     app.add_option("--seconds", base.seconds, "length [s] (default: each scenario's own length)");

@@ -49,6 +49,30 @@ TEST(hotEval, Percentiles)
     EXPECT_DOUBLE_EQ(hot::eval::median({}), 0.0);
 }
 
+// A variant joined with '+' applies each part: a part of the hard mix is
+// the mix's options without the rest; an unknown part is refused.
+TEST(hotEval, VariantsJoinedWithPlus)
+{
+    hot::scene::SceneOptions joined, hard;
+    ASSERT_TRUE(hot::eval::applyVariant("bareForearms+jpeg+noise", joined));
+    EXPECT_TRUE(joined.bareForearms);
+    EXPECT_EQ(joined.jpegQuality, 85);
+    EXPECT_DOUBLE_EQ(joined.noiseSigma, 2.0);
+    EXPECT_FALSE(joined.skinFurniture);
+    EXPECT_FALSE(joined.motionBlur);
+    ASSERT_TRUE(hot::eval::applyVariant("bareForearms+skinFurniture+lightingChanges+jpeg+motionBlur+noise+"
+                                        "secondPerson",
+                                        joined));
+    ASSERT_TRUE(hot::eval::applyVariant("hard", hard));
+    EXPECT_EQ(joined.skinFurniture, hard.skinFurniture);
+    EXPECT_EQ(joined.lightingChanges, hard.lightingChanges);
+    EXPECT_EQ(joined.motionBlur, hard.motionBlur);
+    EXPECT_EQ(joined.secondPerson, hard.secondPerson);
+    hot::scene::SceneOptions refused;
+    EXPECT_FALSE(hot::eval::applyVariant("jpeg+sepia", refused));
+    EXPECT_FALSE(hot::eval::applyVariant("jpeg+", refused));
+}
+
 // The calibration handed to the pipeline is the calib.yml the renderer
 // writes, read back by trackLib: every entry equal (to the YAML's printing
 // precision, 1e-9 relative), for the distorted, rotated real-lens rig.
