@@ -118,7 +118,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
           {"handMaxExtentCm", &m.handMaxExtentCm}, {"handExtentDispPx", &m.handExtentDispPx},
           {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"trackCoveredHeadFillPct", &m.trackCoveredHeadFillPct},
-          {"headCoveredWinCm", &m.headCoveredWinCm}, {"headCoveredMaxJumpCm", &m.headCoveredMaxJumpCm}, {"headCoverBelowCm", &m.headCoverBelowCm},
+          {"headCoveredWinCm", &m.headCoveredWinCm}, {"headCoveredMaxJumpCm", &m.headCoveredMaxJumpCm},
+          {"headMissedMaxJumpCm", &m.headMissedMaxJumpCm}, {"headCoverBelowCm", &m.headCoverBelowCm},
           {"handOverFaceWinCm", &m.handOverFaceWinCm},
           {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };

@@ -635,8 +635,15 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             // either: a blob that far away is the covering arm, however
             // head-like its shape (crossing hard: 66 px onto the forearm).
             const double movedPx = std::hypot(location->ix - before.location.ix, location->iy - before.location.iy);
-            const bool tooFar = covered && state.params.headCoveredMaxJumpCm > 0.0 &&
-                                movedPx > tlScaleWorld2Image(&geometry, state.params.headCoveredMaxJumpCm, location->id);
+            const auto movedFarther = [&](double boundCm) {
+                return boundCm > 0.0 && movedPx > tlScaleWorld2Image(&geometry, boundCm, location->id);
+            };
+            // Nor does a head missed last frame, covered or not: its
+            // doubled window reaches the resting forearm below the face
+            // (crossing hard: the hand rising before the face, measured
+            // 15 cm below it, did not cover it; the track jumped 42 cm).
+            const bool tooFar = (covered && movedFarther(state.params.headCoveredMaxJumpCm)) ||
+                                (before.status == TL_OCCLUDED && movedFarther(state.params.headMissedMaxJumpCm));
             if (jumped && (tooFar || !headShapeOk(tracker, state, *object, *location, geometry)))
                 return rejectTrack(object, before);
         }

@@ -162,14 +162,28 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 // shape there at 40 % fill) and was lost. A covered head's track may not
 // move more than headCoveredMaxJumpCm (20 cm) in a frame, and a hand just
 // below the head's box still covers it (headCoverBelowCm): head 89 -> 90
-// of 92 visible frames on its branch. Since the arms' skin is placed per
-// tile ("What changed" 33) the head is found in 88 of 92 frames with or
-// without the jump bound (docs/BENCHMARKS.md "What changed" 34): what is
-// asserted is the promises the row keeps and the frames it finds now.
+// of 92 visible frames on its branch. A head missed last frame is held to
+// the same bound, covered or not (headMissedMaxJumpCm): the hand measured
+// 15 cm below the face did not cover it, and the missed head's track
+// jumped 42 cm onto the left forearm and stayed there 8 frames (head p95
+// 22.9 cm, 88 of 92 frames; now 5.4 cm, 89 of 92, the left hand 4.0 ->
+// 2.9 cm and the left arm within 5 deg; docs/BENCHMARKS.md "What changed"
+// 34 and 38).
 TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 {
+    hot::scene::SceneOptions scene;
+    scene.scenario = "crossing";
+    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
     const hot::eval::Metrics &with = runOnce("crossing", "hard");
-    std::printf("crossing hard: head %d/%d\n", with.head.detectedFrames, with.head.visibleFrames);
-    hot::e2e::expectHolds(with, {"head median <= 2 cm", "left hand median <= 4 cm"});
-    EXPECT_GE(with.head.detectedFrames, 88);
+    hot::eval::EvalOptions options;
+    options.config.module.headMissedMaxJumpCm = 0.0;
+    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    std::printf("crossing hard: head %d/%d, p95 %.1f cm; %d/%d, p95 %.1f cm when a missed head may jump\n",
+                with.head.detectedFrames, with.head.visibleFrames, with.head.p95ErrorCm,
+                without.head.detectedFrames, without.head.visibleFrames, without.head.p95ErrorCm);
+    hot::e2e::expectHolds(with, {"head median <= 2 cm", "left hand median <= 4 cm", "left arm angles median <= 5 deg",
+                                 "no swap > 500 ms"});
+    EXPECT_GE(with.head.detectedFrames, 89);
+    EXPECT_LE(with.head.p95ErrorCm, 10.0);  // on the face, not the forearm (42 cm off)
+    EXPECT_GT(without.head.p95ErrorCm, 20.0);
 }

@@ -99,6 +99,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  handBehindBlobAfterMiss: 0\n"
                                                     "  handLocateMinSidePx: 6\n"
                                                     "  headCoveredMaxJumpCm: 25\n"
+                                                    "  headMissedMaxJumpCm: 30\n"
                                                     "  headCoverBelowCm: 0\n"),
                              nullptr, &module, &error)) << error;
     EXPECT_TRUE(module.handSkinFromFace);
@@ -120,6 +121,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_EQ(hand.locateMinSidePx, 6);
     EXPECT_EQ(head.locateMinSidePx, 0);
     EXPECT_DOUBLE_EQ(module.headCoveredMaxJumpCm, 25.0); // default 20
+    EXPECT_DOUBLE_EQ(module.headMissedMaxJumpCm, 30.0); // default 20
     EXPECT_DOUBLE_EQ(module.headCoverBelowCm, 0.0); // default 3
     /* The face's re-measures that made up for the block matcher's pixel
      * locking are gone with it: their keys are unknown. */

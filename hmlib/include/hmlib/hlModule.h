@@ -296,6 +296,10 @@ struct hlModuleParams {
     /// head's depth] in the image in one frame is a miss (held covered),
     /// whatever its shape: the covering arm (0: off).
     double headCoveredMaxJumpCm = 20.0;
+    /// The same bound [cm] for a head missed in the last frame (occluded),
+    /// covered or not: its track searches the doubled window, which reaches
+    /// the resting forearms below the face (0: off).
+    double headMissedMaxJumpCm = 20.0;
     /// A hand measured up to this much [cm] below the head's box grown by
     /// half a hand still covers the head (0: the box alone).
     double headCoverBelowCm = 3.0;
