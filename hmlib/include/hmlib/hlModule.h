@@ -265,7 +265,7 @@ struct hlModuleParams {
     /// the first stroke had begun). Its blob reads 0.75 px nearer than the
     /// face; what the search found at the face's depth was skin beside the
     /// face (walking: the neck, the door).
-    double handPastFaceMinGapPx = 0.5;
+    double handPastFaceMinGapPx = 1.0;
 
     // tracking (TL_HL_TRACK_*)
     double trackHeadDispPx = 2.0, trackHeadFillPct = 50.0;
