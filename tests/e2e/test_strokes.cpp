@@ -20,7 +20,9 @@ using hot::e2e::runOnce;
 // (hlMotionParams::startLeadMs). hard: every promise since its strokes are
 // judged after a miss as located hands are (hlModuleParams::
 // handBehindBlobAfterMiss) and its right hand's skin is matched as a region
-// (docs/BENCHMARKS.md "What changed" 30 and 33).
+// (docs/BENCHMARKS.md "What changed" 30 and 33). jpeg: every promise since
+// a blob found in front of the rejected face must be 1 px nearer than it
+// (hlModuleParams::handPastFaceMinGapPx; "What changed" 38).
 class StrokesE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesE2E, AllPromisesHold)
@@ -30,7 +32,7 @@ TEST_P(StrokesE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StrokesE2E,
                          testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "motionBlur", "noise",
-                                         "realLens", "weakTexture", "tilt", "bareForearms", "secondPerson", "hard"),
+                                         "realLens", "weakTexture", "tilt", "bareForearms", "secondPerson", "hard", "jpeg"),
                          hot::e2e::variantName);
 
 // The head, found in >= 98 % of the visible frames within 2 cm median,
@@ -105,6 +107,27 @@ TEST(StrokesHardE2E, WithoutTheCheckAfterAMissTheFirstStrokeIsMissed)
     ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
     hot::eval::EvalOptions options;
     options.config.module.handBehindBlobAfterMiss = false;
+    const hot::eval::Metrics m = hot::eval::evaluate(scene, options);
+    ASSERT_TRUE(m.error.empty()) << m.error;
+    EXPECT_LT(m.motion.f1, 0.9);
+    EXPECT_LT(m.motion.matched, m.motion.truthSegments);
+}
+
+// JPEG: the right hand, 0.8 px in front of the face at 0.73 s, was located
+// on the shirt's plane its 15 px block straddles (the striped sleeve's 19.2
+// px, the hand at 21.8), tracked there, missed on pair correlation at 1.0 s,
+// then tracked onto the back wall's alias and lost: the first stroke's
+// movement covered 733-1067 ms of the script's 500-1300 and was not
+// matched. With the 1 px gate (default) that blob is refused and the hand
+// is located at 0.87 s at 21.4 px; with the former 0.5 px, the stroke is
+// missed again.
+TEST(StrokesJpegE2E, WithTheFormerHalfPixelGateTheFirstStrokeIsMissed)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "strokes";
+    ASSERT_TRUE(hot::eval::applyVariant("jpeg", scene));
+    hot::eval::EvalOptions options;
+    options.config.module.handPastFaceMinGapPx = 0.5;
     const hot::eval::Metrics m = hot::eval::evaluate(scene, options);
     ASSERT_TRUE(m.error.empty()) << m.error;
     EXPECT_LT(m.motion.f1, 0.9);

@@ -262,9 +262,12 @@ struct hlModuleParams {
     /// own disparity to be a blob; within locateHandDispPx of the face its
     /// plane takes the face, the fuller blob, and the hand is never found
     /// (strokes: the right hand, 32 cm in front of the face, found only once
-    /// the first stroke had begun). Its blob reads 0.75 px nearer than the
-    /// face; what the search found at the face's depth was skin beside the
-    /// face (walking: the neck, the door).
+    /// the first stroke had begun). What the search found at the face's
+    /// depth was skin beside the face (walking: the neck, the door); within
+    /// 1 px of it, the shirt's plane the hand's blob straddles (strokes
+    /// jpeg: the hand located 0.8 px in front of the face at the striped
+    /// sleeve's disparity, 19.2 px for 21.8, tracked there and lost
+    /// mid-stroke; refused, it is located two frames later at 21.4 px).
     double handPastFaceMinGapPx = 1.0;
 
     // tracking (TL_HL_TRACK_*)
