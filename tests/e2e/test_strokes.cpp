@@ -22,7 +22,7 @@ using hot::e2e::runOnce;
 // handBehindBlobAfterMiss) and its right hand's skin is matched as a region
 // (docs/BENCHMARKS.md "What changed" 30 and 33). jpeg: every promise since
 // a blob found in front of the rejected face must be 1 px nearer than it
-// (hlModuleParams::handPastFaceMinGapPx; "What changed" 38).
+// (hlModuleParams::handPastFaceMinGapPx; "What changed" 39).
 class StrokesE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(StrokesE2E, AllPromisesHold)
