@@ -81,6 +81,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headCentreAboveFaceCm", &m.headCentreAboveFaceCm},
           {"headCentreBehindFaceCm", &m.headCentreBehindFaceCm},
           {"handCentreBehindSurfaceCm", &m.handCentreBehindSurfaceCm},
+          {"headFarBeyondCm", &m.headFarBeyondCm}, {"headFarBlockPx", &m.headFarBlockPx},
+          {"headFarMinShiftPx", &m.headFarMinShiftPx}, {"headFarMaxShiftPx", &m.headFarMaxShiftPx},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
           {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},
           {"headErodeCoeff", &m.headErodeCoeff}, {"headDilateCoeff", &m.headDilateCoeff},

@@ -85,8 +85,10 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
     if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
         return;
     const bool isHead = object->type == TL_HL_HEAD;
-    if (isHead)
+    if (isHead) {
         measureFaceColour(tracker, state, *object, *location);
+        refineFarFaceDepth(tracker, state, *object, geometry, *location);
+    }
     if (!isHead) {
         // The measurement moves (image point to the hand's end, depth to
         // its skin); the tracker's image members stay where trackLib put them.

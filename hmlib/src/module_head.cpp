@@ -104,6 +104,27 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     return ratio >= p.headMinRatio && ratio <= p.headMaxRatio;
 }
 
+bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                        tlPoint &face)
+{
+    const hlModuleParams &p = state.params;
+    if (p.headFarBeyondCm <= 0.0 || p.headFarBlockPx <= 0 || face.id <= 0.0 ||
+        geometry.focalPx * geometry.baselineCm / face.id <= p.headFarBeyondCm)
+        return false;
+    const tlWindow box = centredWindow(face.ix, face.iy, head.sizePx[0], head.sizePx[1], geometry.width, geometry.height);
+    tlImage colour;
+    if (box.width <= 0 || box.height <= 0 || !skinInWindow(tracker, state, box, head.color, geometry, colour))
+        return false;
+    const double reachPx = p.headFarMaxShiftPx + 0.5;
+    const tlDispImage disp = narrowDisparity(tracker, state, box, static_cast<int>(std::floor(face.id - reachPx)),
+                                             static_cast<int>(std::ceil(face.id + reachPx)), p.headFarBlockPx);
+    double faceDisp = 0.0;
+    if (!disp.data || !skinDisparityAt(disp, colour, box, 0.5, state.handDepths, faceDisp))
+        return false;
+    const double shift = std::abs(faceDisp - face.id);
+    return shift >= p.headFarMinShiftPx && shift < p.headFarMaxShiftPx && moveToDisparity(geometry, faceDisp, face);
+}
+
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)
 {
     const hlModuleParams &p = state.params;

@@ -115,6 +115,14 @@ bool skinDisparityAt(const tlDispImage &disp, const tlImage &colour, const tlWin
 void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindCm, tlPoint &point);
 
 // Head rules (module_head.cpp).
+// A far face's depth re-measured with the module's small block
+// (hlModuleParams::headFarBeyondCm and the three below it): `face`'s
+// world members move to the median disparity of the skin in `head`'s
+// blob box when that differs from the tracker's by at least
+// headFarMinShiftPx and by less than headFarMaxShiftPx; the image members
+// stay. RETURN true when it moved.
+bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                        tlPoint &face);
 // A torso below the head: in the chest (the upper half of the torso's
 // window: the lower half holds a desk or the lap when seated, and more of
 // the floor when the camera looks down), the share of the pixels with a

@@ -30,7 +30,8 @@ TEST_P(WalkingAllE2E, EveryPromise)
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
-                         testing::Values("clean", "beigeShirt", "noise", "secondPerson", "tilt", "lightingChanges"),
+                         testing::Values("clean", "beigeShirt", "noise", "secondPerson", "tilt", "lightingChanges",
+                                         "realLens"),
                          hot::e2e::variantName);
 
 // lightingChanges holds every promise again (above) since the hands' and
@@ -61,19 +62,15 @@ TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
 
 // The head walking to 3 m (Z 210-310 cm, a 15x20 px face at the far end):
 // tracked through the far end (trackLib's core correlation) and measured
-// there by the median of the face's disparities. These variants hold both
-// head promises (>= 98 % detected, median <= 2 cm), realLens the detection
-// only (median 2.4 cm).
+// there by the median of the face's disparities, beyond 2.5 m with 7 px
+// blocks on its skin (hlModuleParams::headFarBeyondCm; realLens 2.4 -> 2.0
+// cm, docs/BENCHMARKS.md "What changed" 38). These variants hold both head
+// promises (>= 98 % detected, median <= 2 cm).
 class WalkingHeadE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(WalkingHeadE2E, HeadPromises)
 {
-    const hot::eval::Metrics &m = runOnce("walking", GetParam());
-    const std::string variant = GetParam();
-    if (variant == "realLens")
-        hot::e2e::expectHolds(m, {"head detected >= 98%"});
-    else
-        hot::e2e::expectHolds(m, {"head detected >= 98%", "head median <= 2 cm"});
+    hot::e2e::expectHolds(runOnce("walking", GetParam()), {"head detected >= 98%", "head median <= 2 cm"});
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, WalkingHeadE2E,

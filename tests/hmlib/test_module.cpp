@@ -442,6 +442,34 @@ TEST(hlModule, SkinColouredCabinetIsNoTorso)
     EXPECT_LT(median(clothed.head), median(any.head));
 }
 
+// The walk's far end (its first 2 s: Z 260-310 cm, a 15x20 px face, as
+// wide as the tracker's 15 px block): the face's depth re-measured on its
+// skin with a 7 px block (hlModuleParams::headFarBeyondCm and the three
+// below it) brings the head's median error down, and its worst frames most
+// (JPEG at quality 85: median 3.25 -> 2.93 cm, 90th percentile 8.08 -> 5.56
+// cm; the same 28 of 30 frames tracked).
+TEST(hlModule, FarFaceDepthFromSmallBlocks)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "walking";
+    options.jpegQuality = 85;
+    options.seconds = 2.0;
+    const RunErrors refined = runScene(options);
+    report("walking far end, jpeg 85", refined);
+    hlModuleParams off;
+    off.headFarBeyondCm = 0.0;
+    const RunErrors tracker = runScene(options, off);
+    report("walking far end, jpeg 85, tracker's depth", tracker);
+    auto p90 = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 1e9 : v[v.size() * 9 / 10];
+    };
+    std::printf("head p90 %.2f (refined) %.2f (tracker's) cm\n", p90(refined.head), p90(tracker.head));
+    EXPECT_EQ(refined.headOk, tracker.headOk); // the tracker's image point and disparity stay
+    EXPECT_LT(median(refined.head), median(tracker.head) - 0.2);
+    EXPECT_LT(p90(refined.head), p90(tracker.head) - 1.5);
+}
+
 // The shape plane's far side is headShapeDepthCm converted at the
 // candidate's disparity (d^2 x cm / (f B)), between headShapeMinDispPx and
 // locateHeadDispPx: with f B = 3600 px cm (the rendered rig at 320x240),

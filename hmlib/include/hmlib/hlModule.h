@@ -41,6 +41,23 @@ struct hlModuleParams {
     /// pixels).
     double headCentreAboveFaceCm = 3.0;
     double headCentreBehindFaceCm = 3.5;
+    /// A far face's depth is re-measured on its own skin pixels (the
+    /// tracked blob's box) with a block of headFarBlockPx [px] over its
+    /// disparity +- (headFarMaxShiftPx + 0.5) px, the median taken, when
+    /// the face lies beyond headFarBeyondCm from the rig: at 2.6-3.1 m the
+    /// face is 15 px wide, as wide as the tracker's 15 px block, so every
+    /// block on it holds the background at its edge, and the face read
+    /// 0.3-0.8 px (8-20 cm) off for 5-15 frames at a time (walking
+    /// realLens, jpeg). The re-measure is taken only when it differs from
+    /// the tracker's by at least headFarMinShiftPx [px] (a smaller change
+    /// is the blocks' noise, and the hands keep the tracker's depth, so
+    /// that the arm's angle shares its error) and by less than
+    /// headFarMaxShiftPx (more is another surface). 0 (beyond): off.
+    /// docs/BENCHMARKS.md "What changed" 38 has the sweep.
+    double headFarBeyondCm = 250.0;
+    int headFarBlockPx = 7;
+    double headFarMinShiftPx = 0.15;
+    double headFarMaxShiftPx = 1.0;
     /// Likewise a hand's centroid lies behind its visible surface (about
     /// half a hand's 4 cm thickness; measured -2.1 cm in depth).
     double handCentreBehindSurfaceCm = 2.0;
