@@ -64,7 +64,7 @@ TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
 // tracked through the far end (trackLib's core correlation) and measured
 // there by the median of the face's disparities, beyond 2.5 m with 7 px
 // blocks on its skin (hlModuleParams::headFarBeyondCm; realLens 2.4 -> 2.0
-// cm, docs/BENCHMARKS.md "What changed" 38). These variants hold both head
+// cm, docs/BENCHMARKS.md "What changed" 40). These variants hold both head
 // promises (>= 98 % detected, median <= 2 cm).
 class WalkingHeadE2E : public testing::TestWithParam<std::string> {};
 

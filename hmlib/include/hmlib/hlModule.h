@@ -53,7 +53,7 @@ struct hlModuleParams {
     /// is the blocks' noise, and the hands keep the tracker's depth, so
     /// that the arm's angle shares its error) and by less than
     /// headFarMaxShiftPx (more is another surface). 0 (beyond): off.
-    /// docs/BENCHMARKS.md "What changed" 38 has the sweep.
+    /// docs/BENCHMARKS.md "What changed" 40 has the sweep.
     double headFarBeyondCm = 250.0;
     int headFarBlockPx = 7;
     double headFarMinShiftPx = 0.15;
