@@ -130,3 +130,137 @@ TEST(RegionMatch, RejectsBadArguments)
     const tlWindow negative{0, 0, -1, 5};
     EXPECT_EQ(tlTrackerMatchRegion(tracker.get(), &maskView, &negative, 0, 10, 40, &disparity, nullptr), TL_EINVAL);
 }
+
+namespace {
+
+// The cost as tlTrackerMatchRegion computed it before its sums were taken
+// over row runs (one sample at a time, at each eighth on its own): the
+// mean over the samples and channels of min(|8 left - f R(x1 - 1) - (8 - f)
+// R(x1)|, 8 cap) / 8, x1 = x - whole; samples whose match leaves the image
+// skipped. RETURN -1 when none is left.
+double referenceCost(const cv::Mat &left, const cv::Mat &right, const std::vector<cv::Point> &samples, int whole,
+                     int eighths, int cap)
+{
+    const int step = eighths > 0 ? 1 : 0;
+    long long sum = 0;
+    int counted = 0;
+    for (const cv::Point &s : samples) {
+        const int x1 = s.x - whole, x0 = x1 - step;
+        if (x0 < 0 || x0 + 1 >= right.cols)
+            continue;
+        const cv::Vec3b l = left.at<cv::Vec3b>(s.y, s.x), at = right.at<cv::Vec3b>(s.y, x1);
+        const cv::Vec3b before = eighths > 0 ? right.at<cv::Vec3b>(s.y, x1 - 1) : cv::Vec3b();
+        for (int c = 0; c < 3; ++c)
+            sum += std::min<long long>(std::llabs(8LL * l[c] - eighths * before[c] - (8 - eighths) * at[c]), 8LL * cap);
+        ++counted;
+    }
+    return counted > 0 ? (static_cast<double>(sum) / 8.0) / (3.0 * counted) : -1.0;
+}
+
+// The search as it was: every whole disparity, the 17 eighths around the
+// best one, the parabola through the best eighth and its neighbours.
+bool referenceMatch(const cv::Mat &left, const cv::Mat &right, const std::vector<cv::Point> &samples, int minDisp,
+                    int maxDisp, int cap, double &disparity, double &cost)
+{
+    double bestD = -1.0, bestCost = 0.0;
+    for (int d = minDisp; d <= maxDisp; ++d) {
+        const double c = referenceCost(left, right, samples, d, 0, cap);
+        if (c >= 0.0 && (bestD < 0.0 || c < bestCost)) {
+            bestD = d;
+            bestCost = c;
+        }
+    }
+    if (bestD < 0.0)
+        return false;
+    double costs[17];
+    for (int k = -8; k <= 8; ++k) {
+        const double d = bestD + k / 8.0;
+        const int inEighths = static_cast<int>(bestD) * 8 + k;
+        const int whole = inEighths >= 0 ? inEighths / 8 : -((-inEighths + 7) / 8);
+        costs[k + 8] = d < minDisp || d > maxDisp ? -1.0
+                                                  : referenceCost(left, right, samples, whole, inEighths - whole * 8, cap);
+    }
+    int bestStep = 8;
+    for (int i = 0; i <= 16; ++i)
+        if (costs[i] >= 0.0 && costs[i] < costs[bestStep])
+            bestStep = i;
+    double offset = 0.0;
+    if (bestStep > 0 && bestStep < 16 && costs[bestStep - 1] >= 0.0 && costs[bestStep + 1] >= 0.0) {
+        const double curvature = costs[bestStep - 1] + costs[bestStep + 1] - 2.0 * costs[bestStep];
+        if (curvature > 0.0)
+            offset = 0.5 * (costs[bestStep - 1] - costs[bestStep + 1]) / curvature;
+    }
+    disparity = bestD + (bestStep - 8 + offset) / 8.0;
+    cost = costs[bestStep];
+    return true;
+}
+
+} // namespace
+
+// The sums over row runs (vectorised, the eighths sharing their terms) are
+// the per-sample sums: on random textures, masks, windows (some at the
+// image's edges, where samples leave the image), ranges and caps (some
+// above 255), the same disparity and cost to the bit.
+TEST(RegionMatch, SameBitsAsThePerSampleCost)
+{
+    constexpr int kWidth = 64, kHeight = 24;
+    tlTracker *raw = tlTrackerCreate(nullptr);
+    ASSERT_TRUE(raw);
+    TrackerPtr tracker(raw);
+    tlCalib calib;
+    tlCalibRectifiedPair(&calib, kWidth, kHeight, 300.0, 12.0, 150.0, 0.0);
+    ASSERT_EQ(tlTrackerSetCalib(tracker.get(), &calib), TL_SUCCESS);
+    cv::RNG rng(20261214);
+    int compared = 0, clipped = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        // A left view, and a right one shifting it by a whole disparity
+        // with smooth texture (so the match has a clear minimum), noise.
+        cv::Mat left(kHeight, kWidth, CV_8UC3), right(kHeight, kWidth, CV_8UC3);
+        cv::Mat coarse(kHeight / 4 + 1, kWidth / 4 + 1, CV_8UC3);
+        rng.fill(coarse, cv::RNG::UNIFORM, 0, 256);
+        cv::resize(coarse, left, left.size(), 0, 0, cv::INTER_LINEAR);
+        // Half of the windows reach the right edge, a third of the ranges
+        // start at 0 (where the last column's match leaves the image); the
+        // shift lies in the range (the edges matter where the best is).
+        const int minDisp = trial % 3 == 0 ? 0 : rng.uniform(0, 8), maxDisp = minDisp + rng.uniform(0, 14);
+        const int shift = rng.uniform(minDisp, maxDisp + 1);
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x)
+                right.at<cv::Vec3b>(y, x) = left.at<cv::Vec3b>(y, std::min(kWidth - 1, x + shift));
+        cv::Mat noise(kHeight, kWidth, CV_8UC3);
+        rng.fill(noise, cv::RNG::UNIFORM, 0, 7);
+        right += noise;
+        tlImage leftView = tlImageView(left), rightView = tlImageView(right);
+        ASSERT_EQ(tlTrackerSetImages(tracker.get(), &leftView, &rightView, 0.0), TL_SUCCESS);
+        std::vector<unsigned char> mask(static_cast<size_t>(kWidth) * kHeight, 0);
+        const double density = rng.uniform(0.2, 1.0);
+        for (unsigned char &m : mask)
+            m = rng.uniform(0.0, 1.0) < density ? 255 : 0;
+        const tlImage maskView{kWidth, kHeight, kWidth, 1, mask.data()};
+        const int wx = rng.uniform(0, kWidth - 1), wy = rng.uniform(0, kHeight - 1);
+        const int ww = trial % 2 == 1 ? kWidth - wx : rng.uniform(1, kWidth - wx + 1);
+        const tlWindow window{wx, wy, ww, rng.uniform(1, kHeight - wy + 1)};
+        const int cap = trial % 5 == 0 ? 300 : rng.uniform(1, 80);
+        std::vector<cv::Point> samples;
+        for (int y = window.y; y < window.y + window.height; ++y)
+            for (int x = window.x; x < window.x + window.width; ++x)
+                if (mask[static_cast<size_t>(y) * kWidth + x])
+                    samples.emplace_back(x, y);
+        double expected = 0.0, expectedCost = 0.0, disparity = -1.0, cost = -1.0;
+        const bool found = !samples.empty() &&
+                           referenceMatch(left, right, samples, minDisp, maxDisp, cap, expected, expectedCost);
+        const int status = tlTrackerMatchRegion(tracker.get(), &maskView, &window, minDisp, maxDisp, cap, &disparity, &cost);
+        if (!found) {
+            EXPECT_EQ(status, TL_ENOTFOUND) << "trial " << trial;
+            continue;
+        }
+        ASSERT_EQ(status, TL_SUCCESS) << "trial " << trial;
+        EXPECT_EQ(disparity, expected) << "trial " << trial;
+        EXPECT_EQ(cost, expectedCost) << "trial " << trial;
+        ++compared;
+        clipped += window.x <= maxDisp || (minDisp == 0 && window.x + window.width == kWidth);
+    }
+    // Most trials find a region, and some have samples leaving the image.
+    EXPECT_GT(compared, 150);
+    EXPECT_GT(clipped, 40);
+}

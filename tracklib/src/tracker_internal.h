@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,19 @@ struct _tlTiles {
         rows = (height + kHeight - 1) / kHeight;
         done.assign(static_cast<size_t>(cols) * rows, produced ? 1 : 0);
     }
+};
+
+/* tlTrackerMatchRegion's buffers, kept between calls (a frame makes some
+ * 36 small calls): the region's row runs (x1 exclusive) and the rows its
+ * costs are summed over (region_match.cpp). */
+struct _tlRegionScratch {
+    struct Run {
+        int y, x0, x1;
+    };
+    std::vector<Run> runs, clippedRuns;
+    std::vector<uint8_t> left, clippedLeft, right;
+    std::vector<int16_t> a, b;
+    std::vector<double> wholeCosts;
 };
 
 struct _tlModuleEntry {
@@ -87,6 +101,8 @@ struct tlTracker {
     tlWindow locateMaskWindow{};
     tlColorBounds locateMaskColor{};
     int locateMaskErode = 0, locateMaskDilate = 0;
+
+    _tlRegionScratch regionScratch;
 };
 
 /* Makes the current rectified images valid over `rect` (clipped to the
