@@ -116,15 +116,50 @@ cv::Mat prefilter(const cv::Mat &gray, const cv::Rect &roi)
     return clipped;
 }
 
+/* GCC vector types, for both matchers: one source, compiled for SSE2 and
+ * AVX2 where the caller has target_clones. Every vector function here has
+ * internal linkage: no ABI to keep. */
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef int16_t I16x16 __attribute__((vector_size(32)));
+typedef uint8_t U8x16 __attribute__((vector_size(16)));
+typedef uint8_t U8x32 __attribute__((vector_size(32)));
+typedef int32_t I32x16 __attribute__((vector_size(64)));
+typedef uint32_t U32x16 __attribute__((vector_size(64)));
+typedef float F32x16 __attribute__((vector_size(64)));
+template <typename V> inline __attribute__((always_inline)) V loadVec(const void *from)
+{
+    V v;
+    std::memcpy(&v, from, sizeof v);
+    return v;
+}
+template <typename V> inline __attribute__((always_inline)) void storeVec(void *to, const V &v) { std::memcpy(to, &v, sizeof v); }
+
+inline __attribute__((always_inline)) I16x16 absDiffWide(U8x16 a, U8x16 b)
+{
+    /* max - min: x86 has no unsigned byte compare, so `a > b ? a - b : b - a`
+     * took 4 more instructions (sign flips, a compare and a blend) */
+    const U8x16 diff = (a > b ? a : b) - (a < b ? a : b);
+    /* widened as bytes interleaved with zeros: one vpmovzxbw on AVX2, where
+     * GCC 12 makes __builtin_convertvector four instructions (little-endian,
+     * as the x86 targets of target_clones are) */
+    const U8x32 wide = __builtin_shufflevector(diff, U8x16{}, 0, 16, 1, 16, 2, 16, 3, 16, 4, 16, 5, 16, 6, 16, 7, 16,
+                                               8, 16, 9, 16, 10, 16, 11, 16, 12, 16, 13, 16, 14, 16, 15, 16);
+    I16x16 words;
+    std::memcpy(&words, &wide, sizeof words);
+    return words;
+}
+
 /* Slides the column costs down one row: adds the absolute differences of
  * the row entering the block and removes those of the row leaving it (or,
  * with `leaveLeft` NULL, only adds). `*Left` hold the left prefiltered values
  * of columns xa .. xa+columns-1; `*Right` the right row reversed so that lane
  * k of column c is right[(columns-1 - c) + k]. 16-bit wrap-around in the
  * intermediate is harmless: the true sums fit. */
-void slideColumns(int16_t *__restrict columnCost, const uint8_t *__restrict enterLeft,
-                  const uint8_t *__restrict enterRight, const uint8_t *__restrict leaveLeft,
-                  const uint8_t *__restrict leaveRight, int columns, int lanes)
+inline __attribute__((always_inline)) void slideColumns(int16_t *__restrict columnCost,
+                                                        const uint8_t *__restrict enterLeft,
+                                                        const uint8_t *__restrict enterRight,
+                                                        const uint8_t *__restrict leaveLeft,
+                                                        const uint8_t *__restrict leaveRight, int columns, int lanes)
 {
     for (int c = 0; c < columns; ++c) {
         int16_t *__restrict cost = columnCost + static_cast<size_t>(c) * lanes;
@@ -132,22 +167,19 @@ void slideColumns(int16_t *__restrict columnCost, const uint8_t *__restrict ente
 #if defined(__SSE2__)
         const __m128i zero = _mm_setzero_si128();
         const __m128i lIn = _mm_set1_epi8(static_cast<char>(enterLeft[c]));
-        /* |a - b| of uint8 is sat(a - b) | sat(b - a); 16 lanes a step. */
+        /* |a - b| of uint8 is sat(a - b) | sat(b - a). */
         auto absDiff16 = [](__m128i a, __m128i b) { return _mm_or_si128(_mm_subs_epu8(a, b), _mm_subs_epu8(b, a)); };
+        /* 16 lanes a step in vector types (one AVX2 register, two SSE2
+         * ones), the last 8 with SSE2: the same integer sums either way. */
+        const U8x16 lInWide = U8x16{} + enterLeft[c];
         if (leaveLeft) {
             const uint8_t *out = leaveRight + (columns - 1 - c);
             const __m128i lOut = _mm_set1_epi8(static_cast<char>(leaveLeft[c]));
+            const U8x16 lOutWide = U8x16{} + leaveLeft[c];
             int k = 0;
-            for (; k + 16 <= lanes; k += 16) {
-                const __m128i adIn = absDiff16(lIn, _mm_loadu_si128(reinterpret_cast<const __m128i *>(in + k)));
-                const __m128i adOut = absDiff16(lOut, _mm_loadu_si128(reinterpret_cast<const __m128i *>(out + k)));
-                __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k));
-                __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k + 8));
-                lo = _mm_sub_epi16(_mm_add_epi16(lo, _mm_unpacklo_epi8(adIn, zero)), _mm_unpacklo_epi8(adOut, zero));
-                hi = _mm_sub_epi16(_mm_add_epi16(hi, _mm_unpackhi_epi8(adIn, zero)), _mm_unpackhi_epi8(adOut, zero));
-                _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k), lo);
-                _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k + 8), hi);
-            }
+            for (; k + 16 <= lanes; k += 16)
+                storeVec(cost + k, loadVec<I16x16>(cost + k) + absDiffWide(lInWide, loadVec<U8x16>(in + k)) -
+                                       absDiffWide(lOutWide, loadVec<U8x16>(out + k)));
             for (; k < lanes; k += kLanes) {
                 const __m128i adIn = absDiff16(lIn, _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k)));
                 const __m128i adOut = absDiff16(lOut, _mm_loadl_epi64(reinterpret_cast<const __m128i *>(out + k)));
@@ -156,7 +188,10 @@ void slideColumns(int16_t *__restrict columnCost, const uint8_t *__restrict ente
                 _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k), v);
             }
         } else {
-            for (int k = 0; k < lanes; k += kLanes) {
+            int k = 0;
+            for (; k + 16 <= lanes; k += 16)
+                storeVec(cost + k, loadVec<I16x16>(cost + k) + absDiffWide(lInWide, loadVec<U8x16>(in + k)));
+            for (; k < lanes; k += kLanes) {
                 const __m128i adIn = absDiff16(lIn, _mm_loadl_epi64(reinterpret_cast<const __m128i *>(in + k)));
                 __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(cost + k));
                 _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k),
@@ -197,8 +232,27 @@ inline __attribute__((always_inline)) Winner slideAndSearch(int16_t *__restrict 
                       int lanes, int uniquenessRatio, bool search)
 {
 #if defined(__SSE2__)
-    __m128i minCost = _mm_set1_epi16(kCostExcluded);
-    for (int k = 0; k < lanes; k += kLanes) {
+    /* 16 lanes a step in vector types (one AVX2 register), the last 8 with
+     * SSE2; the minima of both folded together (the same minimum). */
+    I16x16 minWide = I16x16{} + kCostExcluded;
+    int k0 = 0;
+    for (; k0 + 16 <= lanes; k0 += 16) {
+        I16x16 v = loadVec<I16x16>(block + k0);
+        if (enter) {
+            v = v + loadVec<I16x16>(enter + k0) - loadVec<I16x16>(leave + k0);
+            storeVec(block + k0, v);
+        }
+        if (Masked) {
+            const I16x16 e = loadVec<I16x16>(exclude + k0);
+            v = v > e ? v : e;
+        }
+        minWide = v < minWide ? v : minWide;
+    }
+    __m128i minCost, minHigh;
+    std::memcpy(&minCost, &minWide, sizeof minCost);
+    std::memcpy(&minHigh, reinterpret_cast<const char *>(&minWide) + sizeof minCost, sizeof minHigh);
+    minCost = _mm_min_epi16(minCost, minHigh);
+    for (int k = k0; k < lanes; k += kLanes) {
         __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(block + k));
         if (enter) {
             v = _mm_add_epi16(v, _mm_loadu_si128(reinterpret_cast<const __m128i *>(enter + k)));
@@ -387,14 +441,6 @@ constexpr int kGuardedNarrowMax = 72;
  * random windows, ranges, block sizes and thresholds of the books pair when
  * it was written). GCC vector extensions: one source, compiled for SSE2 and
  * AVX2 (target_clones picks at load time). */
-/* Every vector function here has internal linkage: no ABI to keep. */
-#pragma GCC diagnostic ignored "-Wpsabi"
-typedef int16_t I16x16 __attribute__((vector_size(32)));
-typedef uint8_t U8x16 __attribute__((vector_size(16)));
-typedef uint8_t U8x32 __attribute__((vector_size(32)));
-typedef int32_t I32x16 __attribute__((vector_size(64)));
-typedef uint32_t U32x16 __attribute__((vector_size(64)));
-typedef float F32x16 __attribute__((vector_size(64)));
 constexpr int kNarrowWidth = 16; /* pixels per vector */
 /* Ranges up to this many disparities take the narrow matcher: a 120x115
  * window costs 123 us at 4 disparities, 139 at 6, 215 at 16 against the lane
@@ -407,14 +453,6 @@ constexpr int kNarrowWidth = 16; /* pixels per vector */
  * of the Aloe pair when this was raised from 16). */
 constexpr int kNarrowMaxDisparities = 40;
 
-template <typename V> inline __attribute__((always_inline)) V loadVec(const void *from)
-{
-    V v;
-    std::memcpy(&v, from, sizeof v);
-    return v;
-}
-template <typename V> inline __attribute__((always_inline)) void storeVec(void *to, const V &v) { std::memcpy(to, &v, sizeof v); }
-
 inline __attribute__((always_inline)) bool isZero(I16x16 v)
 {
     uint64_t words[sizeof v / sizeof(uint64_t)];
@@ -423,21 +461,6 @@ inline __attribute__((always_inline)) bool isZero(I16x16 v)
     for (uint64_t w : words)
         any |= w;
     return any == 0;
-}
-
-inline __attribute__((always_inline)) I16x16 absDiffWide(U8x16 a, U8x16 b)
-{
-    /* max - min: x86 has no unsigned byte compare, so `a > b ? a - b : b - a`
-     * took 4 more instructions (sign flips, a compare and a blend) */
-    const U8x16 diff = (a > b ? a : b) - (a < b ? a : b);
-    /* widened as bytes interleaved with zeros: one vpmovzxbw on AVX2, where
-     * GCC 12 makes __builtin_convertvector four instructions (little-endian,
-     * as the x86 targets of target_clones are) */
-    const U8x32 wide = __builtin_shufflevector(diff, U8x16{}, 0, 16, 1, 16, 2, 16, 3, 16, 4, 16, 5, 16, 6, 16, 7, 16,
-                                               8, 16, 9, 16, 10, 16, 11, 16, 12, 16, 13, 16, 14, 16, 15, 16);
-    I16x16 words;
-    std::memcpy(&words, &wide, sizeof words);
-    return words;
 }
 
 /* Sums of `length` consecutive values: out[j] = sum in[j .. j+length-1] for
@@ -748,6 +771,12 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
 /* The matcher on cv::Mat over exactly [minDisp, maxDisp]: left/right CV_8U
  * of one size, out CV_32F of the same size; writes exactly the pixels of
  * `window` (already clipped). */
+/* Compiled for SSE2 and AVX2 (target_clones picks at load time): the lane
+ * matcher's column and block sums take 16 lanes a step on AVX2, 8 on
+ * SSE2, integer arithmetic either way, so the same output. */
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+__attribute__((target_clones("avx2", "default")))
+#endif
 void computeDisparityInRange(const cv::Mat &left, const cv::Mat &right, const tlWindow &window,
                              int minDisp, int maxDisp, const tlStereoParams &params, cv::Mat &out,
                              cv::Mat *bestCost = nullptr, const NarrowGuard *narrowGuard = nullptr)
