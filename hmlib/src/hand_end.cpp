@@ -6,6 +6,21 @@
 
 namespace hlmodule {
 
+namespace {
+
+// The index of the 98th percentile of `count` distances (so a stray match
+// does not decide), and that distance selected into `order` (not sorted).
+std::size_t farthestOf(const ArmSkin &arm, std::vector<double> &order)
+{
+    const std::size_t count = arm.shoulderCm.size();
+    order.assign(arm.shoulderCm.begin(), arm.shoulderCm.end());
+    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
+    return high;
+}
+
+} // namespace
+
 HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std::vector<double> &order,
                   double &u, double &v)
 {
@@ -14,9 +29,7 @@ HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, s
         return HandEnd::Unjudged;
     // The 98th and 2nd percentiles (so a stray match does not decide),
     // selected rather than sorted.
-    order.assign(arm.shoulderCm.begin(), arm.shoulderCm.end());
-    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1)), low = static_cast<std::size_t>(0.02 * (count - 1));
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
+    const std::size_t high = farthestOf(arm, order), low = static_cast<std::size_t>(0.02 * (count - 1));
     const double farthest = order[high];
     std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
     const double nearest = low < high ? order[low] : farthest;
@@ -45,6 +58,23 @@ HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, s
     u = sumU / inBand;
     v = sumV / inBand;
     return HandEnd::Found;
+}
+
+void handPixelsOf(const ArmSkin &arm, double withinCm, std::vector<double> &order, std::vector<float> &u,
+                  std::vector<float> &v)
+{
+    u.clear();
+    v.clear();
+    const std::size_t count = arm.shoulderCm.size();
+    if (count == 0 || arm.u.size() != count || arm.v.size() != count || !(withinCm > 0.0))
+        return;
+    const std::size_t high = farthestOf(arm, order);
+    const double farthest = order[high];
+    for (std::size_t i = 0; i < count; ++i)
+        if (arm.shoulderCm[i] >= farthest - withinCm && arm.shoulderCm[i] <= farthest + 2.0) {
+            u.push_back(arm.u[i]);
+            v.push_back(arm.v[i]);
+        }
 }
 
 } // namespace hlmodule

@@ -35,6 +35,14 @@ enum class HandEnd {
 HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &params, std::vector<double> &order,
                   double &u, double &v);
 
+/// The image points [px] of the arm's pixels within `withinCm` [cm] of its
+/// farthest from the shoulder (the 98th percentile, as handEndOf; up to
+/// 2 cm beyond it, as its band): the hand itself, without the wrist and
+/// forearm skin beside it. Empty when the arm has no pixels or withinCm is
+/// not positive (`order`: scratch).
+void handPixelsOf(const ArmSkin &arm, double withinCm, std::vector<double> &order, std::vector<float> &u,
+                  std::vector<float> &v);
+
 } // namespace hlmodule
 
 #endif // HMLIB_HAND_END_H

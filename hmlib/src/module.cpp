@@ -94,6 +94,7 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
         // its skin); the tracker's image members stay where trackLib put them.
         tlPoint measured = *location;
         HandEnd end = HandEnd::Unjudged;
+        bool atArmEnd = false; // the point is the end findHandEnd found
         if (head) {
             // A hand's end is never on the face: skin joining a hand before
             // the chin to the face reads as a forearm whose far end is the
@@ -105,12 +106,16 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             const bool excludeFace = p.handFaceGapPx > 0.0 && !onFace(p, *location, *head);
             end = findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured);
             tlImage2WorldGeom(&geometry, &measured, &measured);
-            if (!excludeFace && onFace(p, measured, *head))
+            atArmEnd = end == HandEnd::Found;
+            if (!excludeFace && onFace(p, measured, *head)) {
                 measured = *location;
+                atArmEnd = false;
+            }
         }
         // The skin's region match needs skin judged a hand (alone or at an
         // arm's end): not furniture joined to it (Wide), not unmatched.
-        refineHandDepth(tracker, state, *object, measured, geometry, end == HandEnd::Alone || end == HandEnd::Found);
+        refineHandDepth(tracker, state, *object, measured, geometry, end == HandEnd::Alone || end == HandEnd::Found,
+                        atArmEnd);
         location->wx = measured.wx;
         location->wy = measured.wy;
         location->wz = measured.wz;

@@ -99,25 +99,22 @@ void tileDisparities(tlTracker *tracker, hlModule::State &state, const tlWindow 
     }
 }
 
-} // namespace
-
-void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
-                     const tlRectified &geometry, bool asRegion)
+// The hand's depth [px] on the skin of `colour` in `box` (refineHandDepth):
+// the handNearPercentile of its handBlockPx block disparities over the
+// blob's disparity -handDepthBehindPx..+handDepthFrontPx, replaced by the
+// region's with `asRegion`.
+std::optional<double> handDisparity(tlTracker *tracker, hlModule::State &state, const tlImage &colour,
+                                    const tlWindow &box, double blobDisp, bool asRegion)
 {
     const hlModuleParams &p = state.params;
-    if (p.handBlockPx <= 0 || location.id <= 0.0)
-        return;
-    tlImage colour;
-    tlWindow box;
-    if (!handSkin(tracker, state, object, location, geometry, colour, box))
-        return;
-    const tlDispImage disp = narrowDisparity(tracker, state, box, static_cast<int>(std::floor(location.id - 2.0)),
-                                             static_cast<int>(std::ceil(location.id + 6.0)), p.handBlockPx);
+    const int minDisp = std::max(0, static_cast<int>(std::floor(blobDisp - p.handDepthBehindPx)));
+    const int maxDisp = static_cast<int>(std::ceil(blobDisp + p.handDepthFrontPx));
+    const tlDispImage disp = narrowDisparity(tracker, state, box, minDisp, maxDisp, p.handBlockPx);
     if (!disp.data)
-        return;
+        return std::nullopt;
     double nearDisp = 0.0;
     if (!skinDisparityAt(disp, colour, box, p.handNearPercentile, state.handDepths, nearDisp))
-        return;
+        return std::nullopt;
     // A hand that findHandEnd judged (alone, or at its forearm's end) is
     // matched again as one region (tlTrackerMatchRegion): a block on its
     // edge takes the disparity of the textured shirt beside it, the region
@@ -127,12 +124,69 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     // match is another surface).
     if (asRegion && p.handRegionCostCap > 0) {
         double regionDisp = 0.0;
-        if (tlTrackerMatchRegion(tracker, &colour, &box, std::max(0, static_cast<int>(std::floor(location.id - 2.0))),
-                                 static_cast<int>(std::ceil(location.id + 6.0)), p.handRegionCostCap, &regionDisp,
+        if (tlTrackerMatchRegion(tracker, &colour, &box, minDisp, maxDisp, p.handRegionCostCap, &regionDisp,
                                  nullptr) == TL_SUCCESS &&
             regionDisp > nearDisp && regionDisp - nearDisp <= p.handRegionMaxGapPx)
             nearDisp = regionDisp;
     }
+    return nearDisp;
+}
+
+} // namespace
+
+void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
+                     const tlRectified &geometry, bool asRegion, bool atArmEnd)
+{
+    const hlModuleParams &p = state.params;
+    if (p.handBlockPx <= 0 || location.id <= 0.0)
+        return;
+    tlImage colour;
+    tlWindow box;
+    if (!handSkin(tracker, state, object, location, geometry, colour, box))
+        return;
+    std::optional<double> measured;
+    const std::vector<float> &us = state.handPixelU, &vs = state.handPixelV;
+    auto inBox = [&](std::size_t i) {
+        return us[i] >= box.x && us[i] < box.x + box.width && vs[i] >= box.y && vs[i] < box.y + box.height;
+    };
+    int inside = 0;
+    if (atArmEnd && p.handDepthBandCm > 0.0)
+        for (std::size_t i = 0; i < us.size(); ++i)
+            inside += inBox(i);
+    if (inside >= std::max(1, p.handEndTileMinPx)) {
+        // The hand's own pixels inside its window as the mask (all zero
+        // between calls, as the tiles'), over their bounding box.
+        tlImage mask = maskView(state.handEndTileMask, geometry.width, geometry.height);
+        int x0 = box.x + box.width, y0 = box.y + box.height, x1 = box.x, y1 = box.y;
+        auto at = [&](std::size_t i) -> unsigned char & {
+            return mask.data[static_cast<std::size_t>(vs[i]) * mask.stride + static_cast<std::size_t>(us[i])];
+        };
+        for (std::size_t i = 0; i < us.size(); ++i)
+            if (inBox(i)) {
+                at(i) = 255;
+                x0 = std::min(x0, static_cast<int>(us[i]));
+                y0 = std::min(y0, static_cast<int>(vs[i]));
+                x1 = std::max(x1, static_cast<int>(us[i]) + 1);
+                y1 = std::max(y1, static_cast<int>(vs[i]) + 1);
+            }
+        // A band narrower than a block and 2 px each side (as handSkin's
+        // window) is read by blocks straddling its edges everywhere.
+        if (std::min(x1 - x0, y1 - y0) >= p.handDepthBandMinSidePx)
+            measured = handDisparity(tracker, state, mask, tlWindow{x0, y0, x1 - x0, y1 - y0}, location.id, asRegion);
+        for (std::size_t i = 0; i < us.size(); ++i)
+            at(i) = 0;
+    }
+    // The hand's own pixels are taken only nearer than the window's skin
+    // (the wrist and forearm they leave out lie behind the hand; typing
+    // hard, taking them either way, lost its hands: 2.1 -> 19.0 cm), and
+    // by at most handDepthBandMaxGapPx (crossing hard: bands 1.0-2.7 px
+    // nearer, the other hand passing in front, made a 733 ms swap).
+    if (const std::optional<double> window = handDisparity(tracker, state, colour, box, location.id, asRegion);
+        window && (!measured || *window > *measured || *measured - *window > p.handDepthBandMaxGapPx))
+        measured = window;
+    if (!measured)
+        return;
+    const double nearDisp = *measured;
     if (nearDisp <= location.id)
         return;
     moveToDisparity(geometry, nearDisp, location);
@@ -164,6 +218,8 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
                  const tlRectified &geometry, bool excludeFace, tlPoint &measured)
 {
     const hlModuleParams &p = state.params;
+    state.handPixelU.clear();
+    state.handPixelV.clear();
     if (p.forearmMinExtentCm <= 0.0 || measured.id <= 0.0)
         return HandEnd::Unjudged;
     const tlPoint shoulder = shoulderOf(p, head, object.type);
@@ -360,6 +416,7 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     if (end == HandEnd::Found) {
         measured.ix = u;
         measured.iy = v;
+        handPixelsOf(arm, p.handDepthBandCm, state.handEndOrder, state.handPixelU, state.handPixelV);
     }
     return end;
 }

@@ -32,6 +32,10 @@ struct hlModule::State {
     std::vector<int> handEndTileCount;                // arm pixels per tile
     std::vector<double> handEndTileBlockSum;          // the sum of its arm pixels' block disparities [px]
     std::vector<unsigned char> handEndTileMask;       // full frame, zero but while the tiles are matched
+    // The image points [px] of the hand findHandEnd last found at its arm's
+    // end (handPixelsOf, handDepthBandCm; empty when it found none), which
+    // refineHandDepth matches instead of all skin around the point.
+    std::vector<float> handPixelU, handPixelV;
     cv::Mat extentJoined, extentLabels; // planeExtentPx's scratch: the plane with gaps closed, its components
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     // The head's blob area [px] and disparity [px] when it was last seen
@@ -168,16 +172,21 @@ bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject 
 // 8-10 px, under the tracker's 15 px block, whose match is the shirt's
 // behind it (measured 19.1 px against the hand's 20.1: 10-13 cm too deep).
 // The hand's window is matched again with a handBlockPx block over the
-// blob's disparity -2..+6 px (the hand is in front of what the big block
-// saw), and the handNearPercentile of its skin pixels' disparities is the
-// hand's. Only the world members move (trackLib tracks on the image ones),
-// and only nearer: fewer than 6 skin pixels matched, or a percentile behind
-// the blob's disparity, keep the blob's. With `asRegion` (findHandEnd
-// found a hand alone or a forearm's hand end) the skin's region disparity
-// replaces the percentile when nearer than it by at most
-// handRegionMaxGapPx (handRegionCostCap).
+// blob's disparity -handDepthBehindPx..+handDepthFrontPx (the hand is in
+// front of what the big block saw), and the handNearPercentile of its skin
+// pixels' disparities is the hand's. Only the world members move (trackLib
+// tracks on the image ones), and only nearer: fewer than 6 skin pixels
+// matched, or a percentile behind the blob's disparity, keep the blob's.
+// With `asRegion` (findHandEnd found a hand alone or a forearm's hand end)
+// the skin's region disparity replaces the percentile when nearer than it
+// by at most handRegionMaxGapPx (handRegionCostCap). With `atArmEnd`
+// (findHandEnd found this hand at its forearm's end, and the point is that
+// end's) the same is measured on the hand's own pixels in the window
+// (State::handPixelU/V, handDepthBand*), and taken when nearer than the
+// window's by at most handDepthBandMaxGapPx: the window also holds the
+// wrist's and forearm's skin, farther from the camera.
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
-                     const tlRectified &geometry, bool asRegion);
+                     const tlRectified &geometry, bool asRegion, bool atArmEnd);
 // A hand candidate whose own skin, matched again with a handBlockPx block
 // over the full range up to the blob's disparity + 6 px, lies in the median
 // more than handBehindBlobMaxPx behind the blob: background skin (a cabinet

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -164,4 +165,26 @@ TEST(HandEnd, RaisedPalmNeedsTheBeforeFaceBound)
     ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
     EXPECT_NEAR(u, 56.0, 1.5); // the band's columns 49-63
     EXPECT_NEAR(v, 18.5, 0.5);
+}
+
+// The hand's own pixels (handPixelsOf) of the side-on arm: those within
+// 7 cm (11.7 px) of its farthest pixel (the 98th percentile; up to 2 cm
+// beyond it), all on the hand (x >= 38: none of the forearm's rect, whose
+// skin is more than the hand's) and reaching the hand's tip (x 54); with
+// the band as wide as the arm (40 cm) every pixel; with it 0, none.
+TEST(HandEnd, HandPixelsAreTheArmsLastCentimetres)
+{
+    const hlmodule::ArmSkin arm = handWithForearm().arm(kPixelCm);
+    std::vector<double> order;
+    std::vector<float> u, v;
+    hlmodule::handPixelsOf(arm, 7.0, order, u, v);
+    ASSERT_GE(u.size(), 60u);
+    ASSERT_EQ(u.size(), v.size());
+    EXPECT_GE(*std::min_element(u.begin(), u.end()), 38.0f);
+    EXPECT_EQ(*std::max_element(u.begin(), u.end()), 54.0f);
+    EXPECT_LT(u.size(), arm.u.size() / 2);
+    hlmodule::handPixelsOf(arm, 40.0, order, u, v);
+    EXPECT_EQ(u.size(), arm.u.size());
+    hlmodule::handPixelsOf(arm, 0.0, order, u, v);
+    EXPECT_TRUE(u.empty() && v.empty());
 }

@@ -66,6 +66,14 @@ struct hlModuleParams {
     /// hand the disparity of the shirt behind it), taking this percentile
     /// (0-1) of their disparities: the hand is the nearest skin there.
     int handBlockPx = 7;
+    /// That matching (and the region's below) spans the blob's disparity
+    /// minus handDepthBehindPx to plus handDepthFrontPx [px]: the hand lies
+    /// in front of the shirt the big block saw (still bareForearms: the
+    /// blob 18.8 px, the hand's skin 20.0-20.8), a little behind in case
+    /// the block read the hand itself. The literals the module had, made
+    /// settings unchanged (not re-tuned).
+    double handDepthBehindPx = 2.0;
+    double handDepthFrontPx = 6.0;
     /// A located hand is refused when its skin, matched again with
     /// handBlockPx over the full range, lies more than this [px] behind the
     /// blob in the median: background skin the 15 px block gave a nearer
@@ -110,6 +118,25 @@ struct hlModuleParams {
     int handEndTilePx = 6;
     int handEndTileMinPx = 12;
     double handEndTileMaxGapPx = 2.5;
+    /// A hand found at its forearm's end has its depth (refineHandDepth:
+    /// the blocks' percentile and the region) measured also on the arm's
+    /// pixels within handDepthBandCm [cm] of the farthest from the
+    /// shoulder that lie in its window (at least handEndTileMinPx, their
+    /// box at least handDepthBandMinSidePx [px] each side: a block and 2 px
+    /// each side), and that is taken when nearer than the window's skin by
+    /// at most handDepthBandMaxGapPx [px]: the window also holds the wrist
+    /// and forearm behind the hand (still bareForearms: the window 20.0 px,
+    /// the hand's pixels 20.8, its centroid 20.2 at the surface's 20.5).
+    /// 7 cm: 6, 7 and 8 held still hard and bareForearms' arms with the
+    /// gap at 1.0 (5 and 9 broke one); 11 px: 10 moved walking bareForearms' right hand
+    /// 4.0 -> 4.1 cm, 12 lost still hard's arm (hor 5.3 deg); 0.65 px:
+    /// with 1.0 crossing hard's left hand read 0.67 px nearer on its band
+    /// in one frame (6.2 cm too near) and its median went 4.0 -> 4.4 cm,
+    /// with 0.5 both still rows broke again (still bareForearms' arm at
+    /// 0.65: hor 5.0 deg, at the bound). handDepthBandCm 0: off.
+    double handDepthBandCm = 7.0;
+    int handDepthBandMinSidePx = 11;
+    double handDepthBandMaxGapPx = 0.65;
     /// Bare forearms: skin joined to the hand and reaching more than this
     /// far [cm] (farthest minus nearest from the shoulder) is a forearm, and
     /// the hand is its last handEndBandCm [cm] away from the shoulder, which
