@@ -26,20 +26,23 @@ INSTANTIATE_TEST_SUITE_P(Variants, StillE2E,
 // (hlModuleParams::forearmMinAreaCm2): the hand is its end, within 4 cm
 // median (10.1 -> 2.7 cm) with its arm's angles within 5 degrees. The right
 // hand's end is found on its arm's skin matched per tile as one region
-// (hlModuleParams::handEndTilePx): 4.1 -> 3.5 cm; its arm's horizontal
-// angle (5.0 deg, the hand 3.4 cm too deep) is not asserted.
+// (hlModuleParams::handEndTilePx): 4.1 -> 3.5 cm; its depth is measured
+// also on the hand's own pixels at the arm's end, without the wrist's
+// (hlModuleParams::handDepthBandCm): its arm's horizontal angle 5.0 -> 5
+// deg (at the bound).
 TEST(StillE2EBareForearms, HandsAtTheirEnds)
 {
     hot::e2e::expectHolds(runOnce("still", "bareForearms"),
-                          {"left hand median <= 4 cm", "left arm angles median <= 5 deg", "right hand median <= 4 cm"});
+                          {"left hand median <= 4 cm", "left arm angles median <= 5 deg", "right hand median <= 4 cm",
+                           "right arm angles median <= 5 deg"});
 }
 
 // The hard room (short sleeves among the rest): the right hand within 4 cm
-// (4.7 -> 3.3 cm, the tiles as above); its arm's horizontal angle (6.3
-// deg) is not asserted.
+// (4.7 -> 3.3 -> 2.5 cm, the tiles and the hand's own pixels as above),
+// its arm's angles within 5 degrees (hor 6.6 -> 5 deg).
 TEST(StillE2EHard, RightHandAtItsEnd)
 {
-    hot::e2e::expectHolds(runOnce("still", "hard"), {"right hand median <= 4 cm"});
+    hot::e2e::expectHolds(runOnce("still", "hard"), {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
 }
 
 // The resting hands lie against the shirt, under the tracker's stereo block
@@ -56,5 +59,6 @@ TEST_P(StillAllE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StillAllE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur", "realLens",
-                                         "secondPerson", "weakTexture", "skinFurniture", "jpeg", "tilt"),
+                                         "secondPerson", "weakTexture", "skinFurniture", "jpeg", "tilt", "hard",
+                                         "bareForearms"),
                          hot::e2e::variantName);

@@ -59,6 +59,28 @@ TEST(hlParamsLoad, ReadsTheRegionMatchKeys)
     EXPECT_DOUBLE_EQ(module.handEndTileMaxGapPx, 1.0);
 }
 
+// The hand's depth on its own pixels at its forearm's end and the matching
+// range around the blob (docs/CONFIG.md) are read by name.
+TEST(hlParamsLoad, ReadsTheHandDepthKeys)
+{
+    const std::string path = writeYaml("hl_hand_depth.yml",
+                                       "module:\n  handDepthBandCm: 0\n  handDepthBandMinSidePx: 9\n"
+                                       "  handDepthBandMaxGapPx: 1.5\n  handDepthBehindPx: 1\n  handDepthFrontPx: 4\n");
+    hlModuleParams module;
+    EXPECT_DOUBLE_EQ(module.handDepthBandCm, 7.0);
+    EXPECT_EQ(module.handDepthBandMinSidePx, 11);
+    EXPECT_DOUBLE_EQ(module.handDepthBandMaxGapPx, 0.65);
+    EXPECT_DOUBLE_EQ(module.handDepthBehindPx, 2.0);
+    EXPECT_DOUBLE_EQ(module.handDepthFrontPx, 6.0);
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(path, nullptr, &module, &error)) << error;
+    EXPECT_DOUBLE_EQ(module.handDepthBandCm, 0.0);
+    EXPECT_EQ(module.handDepthBandMinSidePx, 9);
+    EXPECT_DOUBLE_EQ(module.handDepthBandMaxGapPx, 1.5);
+    EXPECT_DOUBLE_EQ(module.handDepthBehindPx, 1.0);
+    EXPECT_DOUBLE_EQ(module.handDepthFrontPx, 4.0);
+}
+
 TEST(hlParamsLoad, RejectsUnknownKeysAndChangesNothing)
 {
     hlParams params;
