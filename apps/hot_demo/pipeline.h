@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace hot::demo {
 
@@ -58,6 +59,12 @@ public:
     const ActivityHistory &history() const { return history_; }
     const hlHuman &human() const { return *human_; }
     tlTracker *tracker() const { return tracker_; }
+    // The hmLib module's hand decisions, one line each (hlModule::setTrace).
+    void setModuleTrace(hlModule::Trace trace)
+    {
+        if (module_)
+            module_->setTrace(std::move(trace));
+    }
 
 private:
     ObjectReport objectReport(const hlObject &object) const;

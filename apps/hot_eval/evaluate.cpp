@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ostream>
 #include <stdexcept>
 
 namespace hot::eval {
@@ -25,6 +26,27 @@ void copyInto(const cv::Mat &mat, double *out, int capacity)
     const int n = std::min<int>(capacity, static_cast<int>(m.total()));
     for (int i = 0; i < n; ++i)
         out[i] = m.at<double>(0, i);
+}
+
+// One hand's trace line (EvalOptions::trace): the truth's image point,
+// disparity, distance along the optical axis and visibility, the side [px]
+// of the module's hand blob there (handWidthCm at its disparity), and what
+// was reported with its error to the centroid.
+void traceHand(std::ostream &out, const char *name, const hot::scene::ObjectTruth &truth,
+               const hot::scene::RigCalibration &rig, double handWidthCm, const hot::demo::ObjectReport &report)
+{
+    char text[240];
+    const double depthCm = truth.d > 0.0 ? rig.rectFocalPx * rig.rectBaselineCm / truth.d : 0.0;
+    std::snprintf(text, sizeof text, "  %s truth (%.1f, %.1f) d %.2f px, z %.0f cm, visible %.2f, blob %.1f px; ",
+                  name, truth.u, truth.v, truth.d, depthCm, truth.visibility, truth.d * handWidthCm / rig.rectBaselineCm);
+    out << text << report.status;
+    if (report.hasPosition()) {
+        const Eigen::Vector3d off = report.world - truth.world;
+        std::snprintf(text, sizeof text, " (%.1f, %.1f) d %.2f px, %.1f cm off (x %.1f, y %.1f, z %.1f)",
+                      report.image.x(), report.image.y(), report.image.z(), off.norm(), off.x(), off.y(), off.z());
+        out << text;
+    }
+    out << "\n";
 }
 
 bool visible(const hot::scene::ObjectTruth &truth, int width, int height, double minVisibility)
@@ -260,6 +282,8 @@ Metrics evaluate(const hot::scene::SceneOptions &scene, const EvalOptions &optio
         return metrics;
     }
     const int width = renderer.calibration().width, height = renderer.calibration().height;
+    if (options.trace)
+        pipeline.setModuleTrace([out = options.trace](const std::string &line) { *out << "  " << line << "\n"; });
     const hlTimerParams &timer = pipeline.human().timer().params();
     const double warmupMs = timer.sampleMs * timer.samplesPerShort;
 
@@ -274,11 +298,18 @@ Metrics evaluate(const hot::scene::SceneOptions &scene, const EvalOptions &optio
     for (int i = 0; i < metrics.frames; ++i) {
         const hot::scene::Frame frame = renderer.render(i);
         hot::demo::FrameReport report;
+        if (options.trace)
+            *options.trace << "frame " << i << " t " << frame.tMs << " ms\n";
         if (!pipeline.process(i, frame.tMs, frame.left, frame.right, report)) {
             metrics.error = "frame " + std::to_string(i) + ": " + pipeline.error();
             return metrics;
         }
         const hot::scene::Truth &truth = frame.truth;
+        if (options.trace) {
+            const double handWidthCm = options.config.module.handWidthCm;
+            traceHand(*options.trace, "right", truth.rightHand, renderer.calibration(), handWidthCm, report.rightHand);
+            traceHand(*options.trace, "left", truth.leftHand, renderer.calibration(), handWidthCm, report.leftHand);
+        }
         head.add(report.head, truth.head, visible(truth.head, width, height, options.minVisibility));
         right.add(report.rightHand, truth.rightHand,
                   visible(truth.rightHand, width, height, options.minVisibility));

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct EvalOptions {
     // least this share of each one's duration.
     double minOverlap = 0.5;
     hot::demo::DemoConfig config{};
+    // When set, each frame's hand truth beside what was reported, and the
+    // module's hand decisions (hlModule::setTrace), as text lines
+    // (hot_eval --trace, docs/HMLIB.md "Tracing the hands").
+    std::ostream *trace = nullptr;
 };
 
 // One tracked part over the run.

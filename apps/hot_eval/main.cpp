@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -66,6 +67,10 @@ int main(int argc, char **argv)
     app.add_option("--seed", base.seed, "seed of textures, noise and jitter");
     app.add_flag("--quiet", quiet, "no progress line");
     app.add_option("--config", configPath, "YAML overriding the pipeline's defaults (docs/CONFIG.md)");
+    std::string tracePath;
+    app.add_option("--trace", tracePath,
+                   "file: each frame's hand truth, what was reported and the module's hand decisions "
+                   "(docs/HMLIB.md, \"Tracing the hands\")");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {
@@ -77,6 +82,15 @@ int main(int argc, char **argv)
     if (!configPath.empty() && !hot::demo::loadDemoConfig(configPath, evalOptions.config, configError)) {
         std::cerr << "hot_eval: " << configError << "\n";
         return 2;
+    }
+    std::ofstream trace;
+    if (!tracePath.empty()) {
+        trace.open(tracePath);
+        if (!trace) {
+            std::cerr << "hot_eval: cannot write " << tracePath << "\n";
+            return 2;
+        }
+        evalOptions.trace = &trace;
     }
     for (const auto &s : scenarios)
         if (std::find(hot::scene::scenarioNames().begin(), hot::scene::scenarioNames().end(), s) ==
@@ -104,6 +118,8 @@ int main(int argc, char **argv)
             hot::scene::SceneOptions scene = base;
             scene.scenario = scenario;
             hot::eval::applyVariant(variant, scene);
+            if (trace.is_open())
+                trace << "# " << scenario << " / " << variant << "\n";
             if (!quiet)
                 std::cerr << "hot_eval: " << scenario << " / " << variant << " (" << ++runs << "/"
                           << scenarios.size() * variants.size() << ")\n";

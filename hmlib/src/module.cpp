@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace hlmodule;
@@ -380,6 +381,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
     const auto *human = static_cast<const hlHuman *>(objectParam);
     // No hands without a head.
     if (!human || human->head().status() != hlStatus::Ok) {
+        traceLine(state, "locate %s: no head", object->type == TL_HL_R_HAND ? "right" : "left");
         object->status = TL_LOST;
         return TL_LOST;
     }
@@ -433,36 +435,50 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
                  memory.end());
     for (const std::pair<tlBox, double> &f : memory)
         remembered.push_back(f.first);
+    const char *name = right ? "right" : "left";
     const int status = locateConstrained(tracker, state, location, box, object, kMaxHandSearches, false, true, true, &reference, [&](const tlPoint &found, bool furniture, bool pastFace) {
-        if (furniture || distanceCm(found, head) > p.armLengthCm)
-            return Verdict::Rejected;
+        auto judged = [&](Verdict verdict, const char *rule) {
+            traceLine(state, "locate %s: candidate (%.1f, %.1f) d %.2f px, %.0f x %.0f px, %.1f cm from the head: %s",
+                      name, found.ix, found.iy, found.id, object->sizePx[0], object->sizePx[1],
+                      distanceCm(found, head), rule);
+            return verdict;
+        };
+        if (furniture)
+            return judged(Verdict::Rejected, "refused: furniture-sized extent");
+        if (distanceCm(found, head) > p.armLengthCm)
+            return judged(Verdict::Rejected, "refused: beyond arm's reach");
         if (pastFace && !handSized(tracker, state, *object, found, geometry))
-            return Verdict::Rejected;
+            return judged(Verdict::Rejected, "refused: past the face, larger than a hand");
         if (handBehindBlob(tracker, state, *object, found, geometry))
-            return Verdict::Rejected;
+            return judged(Verdict::Rejected, "refused: its skin lies behind the blob");
         // Not the face: a hand blob inside the head's box is the head.
         if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
             std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0)
-            return Verdict::Face;
+            return judged(Verdict::Face, "refused: the face");
         // Two objects cannot occupy one place. Compared in the image (at the
         // candidate's depth): the candidate's depth is the blob's, not yet
         // refined on the hand's skin as the other hand's was, and reads up
         // to 9 cm farther (crossing: the right hand located on the tracked
         // left one 10.3 cm from it in 3D, 6.5 cm in the image).
         if (other.present() && imageSeparationCm(geometry, found, other.trackerObject().location) < p.minSeparationCm)
-            return Verdict::Rejected;
+            return judged(Verdict::Rejected, "refused: on the other hand");
         // Furniture by its own skin at its depth, where the blob's extent
         // saw only a hand-sized part of it (the door's matched strip at the
         // image's edge, narrower than the blob, broken up in the hard room).
         if (onSkinFurniture(tracker, state, *object, found, kExcludedDispPx, geometry))
-            return Verdict::Furniture;
-        return Verdict::Accepted;
+            return judged(Verdict::Furniture, "refused: on skin-coloured furniture");
+        return judged(Verdict::Accepted, "accepted");
     }, remembered, &furnitureFound, p.handLocateArmEnd ? &shoulder : nullptr);
+    if (status != TL_OK)
+        traceLine(state, "locate %s: no candidate accepted (window %.0f x %.0f px at (%.0f, %.0f), d %.1f +- %.1f px)",
+                  name, box.iwidth, box.iheight, box.ix, box.iy, box.id, box.idisp / 2.0);
     if (p.furnitureMemoryMs > 0.0)
         for (const tlBox &volume : furnitureFound)
             memory.push_back({volume, now});
-    if (status == TL_OK)
+    if (status == TL_OK) {
         correctLocation(state, tracker, object, location, &head);
+        traceLine(state, "locate %s: located at (%.1f, %.1f) d %.2f px", name, location->ix, location->iy, location->id);
+    }
     return status;
 }
 
@@ -522,6 +538,14 @@ int rejectTrack(tlObject *object, const tlObject &before)
     object->confidence = 0.0;
     object->shapeChange = 100.0;
     return object->status;
+}
+
+// rejectTrack for a hand, the refusing `rule` traced (hlModule::setTrace).
+int rejectTrack(const hlModule::State &state, tlObject *object, const tlObject &before, const char *rule)
+{
+    traceLine(state, "track %s: (%.1f, %.1f) d %.2f px refused: %s", object->type == TL_HL_R_HAND ? "right" : "left",
+              object->location.ix, object->location.iy, object->location.id, rule);
+    return rejectTrack(object, before);
 }
 
 // True when a tracked hand lies in front of the head's blob (in the image,
@@ -747,6 +771,8 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     elsewhere = false;
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
+    if (status != TL_OK)
+        traceLine(state, "track %s: trackLib found no blob in its window", object->type == TL_HL_R_HAND ? "right" : "left");
     if (status != TL_OK || !human)
         return status;
     const hlObject &head = human->head();
@@ -756,7 +782,7 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         // A hand cannot leave arm's reach, nor sit on the face.
         if (distanceCm(*location, headAt) > p.armLengthCm ||
             distanceCm(*location, headAt) < p.minSeparationCm)
-            return rejectTrack(object, before);
+            return rejectTrack(state, object, before, "beyond arm's reach or on the face");
     }
     // A hand is small: a blob inside a large surface of its colour is
     // furniture. Checked once per kSurfaceCheckMs (the window's stereo
@@ -769,7 +795,7 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         if (tlRectified geometry; tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
                                   onLargeSurface(tracker, state, *object, *location, geometry)) {
             elsewhere = true;
-            return rejectTrack(object, before);
+            return rejectTrack(state, object, before, "on a large surface of its colour");
         }
     }
     // Two objects cannot occupy one place: the other hand keeps it when it
@@ -780,7 +806,7 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     const hlObject &other = object->type == TL_HL_R_HAND ? human->leftHand() : human->rightHand();
     tlRectified geometry;
     if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
-        return rejectTrack(object, before);
+        return rejectTrack(state, object, before, "no geometry");
     // Found again after a miss, in the doubled window the hand's speed does
     // not bound, a blob may be background skin the 15 px block gave the
     // hand's depth, as when locating (strokes hard: the second person 4 m
@@ -789,10 +815,10 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // not segmented). Checked only then: every frame would add a full-range
     // match of the hand's skin to each tracked frame.
     if (p.handBehindBlobAfterMiss && before.status != TL_OK && handBehindBlob(tracker, state, *object, *location, geometry))
-        return rejectTrack(object, before);
+        return rejectTrack(state, object, before, "found again, its skin behind the blob");
     if (other.present() && other.trackerObject().status == TL_OK &&
         imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm)
-        return rejectTrack(object, before);
+        return rejectTrack(state, object, before, "on the other hand");
     correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr);
     // A hand does not jump: a measured location farther from the last one
     // than handMaxSpeedCmS allows in the frame's time is another surface the
@@ -804,7 +830,7 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     if (p.handMaxSpeedCmS > 0.0 && before.status == TL_OK && object->timeMs > before.timeMs &&
         distanceCm(object->location, before.location) > p.handMaxSpeedCmS * (object->timeMs - before.timeMs) / 1000.0) {
         elsewhere = true;
-        return rejectTrack(object, before);
+        return rejectTrack(state, object, before, "faster than a hand");
     }
     return TL_OK;
 }
@@ -901,4 +927,9 @@ hlModule::~hlModule()
 const hlModuleParams &hlModule::params() const
 {
     return state_->params;
+}
+
+void hlModule::setTrace(Trace trace)
+{
+    state_->trace = std::move(trace);
 }

@@ -13,6 +13,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdarg>
+#include <cstdio>
 #include <vector>
 #include <utility>
 
@@ -49,9 +51,27 @@ struct hlModule::State {
     std::vector<std::pair<tlBox, double>> furniture[2];
     bool haveFaceColour = false;
     tlColorBounds handColour{};
+    hlModule::Trace trace; // hlModule::setTrace; empty: no tracing
 };
 
 namespace hlmodule {
+
+/// One printf-formatted line to the module's trace (hlModule::setTrace);
+/// nothing is formatted while none is set.
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+inline void traceLine(const hlModule::State &state, const char *format, ...)
+{
+    if (!state.trace)
+        return;
+    char text[256];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(text, sizeof text, format, args);
+    va_end(args);
+    state.trace(text);
+}
 
 /// A full-frame mask image over `buffer` (resized to width x height).
 tlImage maskView(std::vector<unsigned char> &buffer, int width, int height);

@@ -4,7 +4,9 @@
 
 #include <tracklib/tlCommon.h>
 
+#include <functional>
 #include <memory>
+#include <string>
 
 /// The seed's tlModule_hmLib.h constants (sections 5.5.2 and 5.5.3) as
 /// defaults; sizes in cm, disparities in px, fills in %.
@@ -383,6 +385,13 @@ public:
     /// 0 when registered, else the negative tlError of tlRegisterModule.
     int status() const { return status_; }
     const hlModuleParams &params() const;
+
+    /// Receives one line per hand decision (docs/HMLIB.md, "Tracing the
+    /// hands"): each candidate a locate search found and the rule that
+    /// refused it, each tracked frame a rule turned into a miss. Empty (the
+    /// default): nothing is formatted.
+    using Trace = std::function<void(const std::string &line)>;
+    void setTrace(Trace trace);
 
     struct State; ///< scratch masks and counters (src/module_internal.h)
 
