@@ -540,6 +540,19 @@ int rejectTrack(tlObject *object, const tlObject &before)
     return object->status;
 }
 
+// The distance [cm] from `from` to `to`, their depth difference less the
+// depth `slackPx` of disparity spans at `to` (a far hand's depth scatters
+// by that much from frame to frame; its image position does not).
+double movedCm(const tlRectified &geometry, double slackPx, const tlPoint &from, const tlPoint &to)
+{
+    const double dx = to.wx - from.wx, dy = to.wy - from.wy;
+    double dz = std::abs(to.wz - from.wz);
+    if (slackPx > 0.0 && to.id > slackPx)
+        dz = std::max(0.0, dz - (geometry.focalPx * geometry.baselineCm / (to.id - slackPx) -
+                                 geometry.focalPx * geometry.baselineCm / to.id));
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
 // rejectTrack for a hand, the refusing `rule` traced (hlModule::setTrace).
 int rejectTrack(const hlModule::State &state, tlObject *object, const tlObject &before, const char *rule)
 {
@@ -827,9 +840,17 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // tie rule: the hand, moving towards the camera out of its tracked
     // disparity range, was replaced by the striped poster's alias 39 cm
     // away one frame later).
-    if (p.handMaxSpeedCmS > 0.0 && before.status == TL_OK && object->timeMs > before.timeMs &&
-        distanceCm(object->location, before.location) > p.handMaxSpeedCmS * (object->timeMs - before.timeMs) / 1000.0) {
+    // After a miss (handMaxSpeedAfterMiss) the bound is over the time
+    // since the last measurement, which the miss left in `before`.
+    const bool measuredBefore = before.status == TL_OK || (p.handMaxSpeedAfterMiss && before.status == TL_OCCLUDED);
+    if (p.handMaxSpeedCmS > 0.0 && measuredBefore && object->timeMs > before.timeMs &&
+        movedCm(geometry, p.handSpeedDepthSlackPx, before.location, object->location) >
+            p.handMaxSpeedCmS * (object->timeMs - before.timeMs) / 1000.0) {
         elsewhere = true;
+        traceLine(state, "track %s: moved %.1f cm (x %.1f, y %.1f, z %.1f) in %.0f ms", object->type == TL_HL_R_HAND ? "right" : "left",
+                  movedCm(geometry, p.handSpeedDepthSlackPx, before.location, object->location),
+                  object->location.wx - before.location.wx, object->location.wy - before.location.wy,
+                  object->location.wz - before.location.wz, object->timeMs - before.timeMs);
         return rejectTrack(state, object, before, "faster than a hand");
     }
     return TL_OK;

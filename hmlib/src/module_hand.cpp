@@ -132,6 +132,29 @@ std::optional<double> handDisparity(tlTracker *tracker, hlModule::State &state, 
     return nearDisp;
 }
 
+// A far hand (a blob under handFarRegionSidePx) is a few pixels wide:
+// every 7 px block on it holds the shirt or the room beside it, and their
+// percentile reads it 0.1-0.2 px too near at 3 m (2-5 cm). Its skin matched
+// as one region gives its depth, either way, within handFarRegionMaxGapPx of
+// the blocks (farther off it is noise on a region of 20-40 pixels).
+std::optional<double> farHandDisparity(tlTracker *tracker, hlModule::State &state, const tlImage &colour,
+                                       const tlWindow &box, double blobDisp)
+{
+    const hlModuleParams &p = state.params;
+    const std::optional<double> blocks = handDisparity(tracker, state, colour, box, blobDisp, false);
+    if (!blocks)
+        return std::nullopt;
+    const int minDisp = std::max(0, static_cast<int>(std::floor(blobDisp - p.handDepthBehindPx)));
+    const int maxDisp = static_cast<int>(std::ceil(blobDisp + p.handDepthFrontPx));
+    double regionDisp = 0.0;
+    if (tlTrackerMatchRegion(tracker, &colour, &box, minDisp, maxDisp, p.handRegionCostCap, &regionDisp, nullptr) !=
+            TL_SUCCESS ||
+        std::abs(regionDisp - *blocks) > p.handFarRegionMaxGapPx)
+        return std::nullopt;
+    traceLine(state, "far hand: depth from its region, %.2f px (blocks %.2f px)", regionDisp, *blocks);
+    return regionDisp;
+}
+
 } // namespace
 
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
@@ -144,6 +167,12 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     tlWindow box;
     if (!handSkin(tracker, state, object, location, geometry, colour, box))
         return;
+    if (p.handFarRegionSidePx > 0 && p.handRegionCostCap > 0 &&
+        std::min(object.sizePx[0], object.sizePx[1]) < p.handFarRegionSidePx)
+        if (const std::optional<double> far = farHandDisparity(tracker, state, colour, box, location.id)) {
+            moveToDisparity(geometry, *far, location);
+            return;
+        }
     std::optional<double> measured;
     const std::vector<float> &us = state.handPixelU, &vs = state.handPixelV;
     auto inBox = [&](std::size_t i) {

@@ -29,10 +29,13 @@ struct hlModuleParams {
     /// A hand blob (handWidthCm x handHeightCm at the candidate's
     /// disparity) smaller than this [px] is not located
     /// (tlObject::locateMinSidePx; 8 is trackLib's bound for any object).
-    /// 6 and 7 locate the walking person's far hands (2.1-3.1 m) but their
-    /// depth scatter breaks the arm angles (docs/BENCHMARKS.md, "What
-    /// changed" 29).
-    int handLocateMinSidePx = 8;
+    /// 6 locates the walking person's far hands (5-7 px at 2.1-3.1 m; 8
+    /// found motionBlur's and weakTexture's right hand in no frame); their
+    /// depth is their skin's region match (handFarRegionSidePx) and their
+    /// speed bound holds after a miss (handMaxSpeedAfterMiss): without
+    /// those the arm angles and swaps broke (docs/BENCHMARKS.md, "What
+    /// changed" 32 and 38). 5 let lightingChanges swap.
+    int handLocateMinSidePx = 6;
     /// The skin blob of a head is the face: below the head's centroid (hair
     /// covers the top) and in front of it (a surface, not a centre). The
     /// centroid is this far above the face's centre [cm] and this far
@@ -103,6 +106,19 @@ struct hlModuleParams {
     /// too deep (arm hor 3 -> 5 deg), so only nearer.
     int handRegionCostCap = 40;
     double handRegionMaxGapPx = 1.5;
+    /// A hand whose blob is smaller than handFarRegionSidePx [px] each way
+    /// (a far hand: handWidthCm at its disparity) takes its depth from its
+    /// skin matched as one region (tlTrackerMatchRegion) instead of the
+    /// blocks' percentile, when the two differ by at most
+    /// handFarRegionMaxGapPx [px] either way. The walking person's hands at
+    /// 2.6-3.3 m read their skin 2-5 cm too near on 7 px blocks (0.1-0.2 px
+    /// too much disparity) and the arm's horizontal angle moves 2.3 deg a
+    /// cm; the region reads them within 1.5 cm. The gap: 2 px let the
+    /// noise variant's far hands jump 20 cm in depth from frame to frame,
+    /// 0.5 px left the blocks' bias in (walking sweep, docs/BENCHMARKS.md
+    /// "What changed" 38). 0: off.
+    int handFarRegionSidePx = 8;
+    double handFarRegionMaxGapPx = 1.0;
     /// The arm's pixels' distances from the shoulder (findHandEnd) are
     /// taken at one disparity per square tile of handEndTilePx [px] holding
     /// at least handEndTileMinPx of them, the tile's skin matched as one
@@ -174,6 +190,20 @@ struct hlModuleParams {
     /// rendered scenes' hands move at most 230 cm/s (pointing, walking).
     /// 0: off.
     double handMaxSpeedCmS = 300.0;
+    /// handMaxSpeedCmS also on a hand found again after a miss, over the
+    /// distance and time since its last measurement: the occluded window
+    /// is twice as large and held the other hand (walking realLens with
+    /// 6 px hands: the left hand, hidden behind the hip, was tracked onto
+    /// the right one 50 cm away two frames after its last measurement).
+    bool handMaxSpeedAfterMiss = true;
+    /// handMaxSpeedCmS measures the move in depth less the depth that
+    /// handSpeedDepthSlackPx [px] of disparity spans at the hand (a far
+    /// hand's depth scatters from frame to frame, its image position does
+    /// not): walking noise's left hand at 3 m moved 14 cm in a frame and
+    /// was measured to move 21 cm, 20 in depth, over the 20 cm bound; the
+    /// miss let the occluded window take the right hand's arm (hands
+    /// swapped for 3200 ms). 0.3 px is 0.8 cm at 1.5 m, 7.5 cm at 3 m.
+    double handSpeedDepthSlackPx = 0.3;
     /// A track refused as another surface (by the large-surface rule or
     /// handMaxSpeedCmS) is tracked again with this window margin [cm]
     /// around the prediction (instead of handTrackWinXCm), and kept when it
