@@ -110,6 +110,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handDepthBehindPx", &m.handDepthBehindPx}, {"handDepthFrontPx", &m.handDepthFrontPx},
           {"torsoMaxSkinPct", &m.torsoMaxSkinPct},
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
+          {"handEndFarBandCm", &m.handEndFarBandCm},
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handFaceGapPx", &m.handFaceGapPx},
           {"handEndBeforeFaceMaxWidthCm", &m.handEndBeforeFaceMaxWidthCm},

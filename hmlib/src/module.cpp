@@ -842,13 +842,17 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // away one frame later).
     // After a miss (handMaxSpeedAfterMiss) the bound is over the time
     // since the last measurement, which the miss left in `before`.
+    // A far hand's (handFarRegionSidePx) move in depth counts less
+    // handSpeedDepthSlackPx.
     const bool measuredBefore = before.status == TL_OK || (p.handMaxSpeedAfterMiss && before.status == TL_OCCLUDED);
+    const bool far = std::min(object->sizePx[0], object->sizePx[1]) < p.handFarRegionSidePx;
+    const double slackPx = far ? p.handSpeedDepthSlackPx : 0.0;
     if (p.handMaxSpeedCmS > 0.0 && measuredBefore && object->timeMs > before.timeMs &&
-        movedCm(geometry, p.handSpeedDepthSlackPx, before.location, object->location) >
+        movedCm(geometry, slackPx, before.location, object->location) >
             p.handMaxSpeedCmS * (object->timeMs - before.timeMs) / 1000.0) {
         elsewhere = true;
         traceLine(state, "track %s: moved %.1f cm (x %.1f, y %.1f, z %.1f) in %.0f ms", object->type == TL_HL_R_HAND ? "right" : "left",
-                  movedCm(geometry, p.handSpeedDepthSlackPx, before.location, object->location),
+                  movedCm(geometry, slackPx, before.location, object->location),
                   object->location.wx - before.location.wx, object->location.wy - before.location.wy,
                   object->location.wz - before.location.wz, object->timeMs - before.timeMs);
         return rejectTrack(state, object, before, "faster than a hand");

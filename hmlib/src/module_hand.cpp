@@ -434,13 +434,20 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     // flat, its forearm along the line of sight: its end is wider than a
     // hand's edge, and no furniture joins it there (what lies behind the
     // face at its depth was left out with it).
-    // (The parameters are copied only then, not on every frame's call.)
-    std::optional<hlModuleParams> beforeFace;
+    // (The parameters are copied only for these two, not on every frame's call.)
+    std::optional<hlModuleParams> adjusted;
     if (facePixels > 0) {
-        beforeFace = p;
-        beforeFace->handEndMaxWidthCm = std::max(p.handEndMaxWidthCm, p.handEndBeforeFaceMaxWidthCm);
+        adjusted = p;
+        adjusted->handEndMaxWidthCm = std::max(p.handEndMaxWidthCm, p.handEndBeforeFaceMaxWidthCm);
     }
-    const HandEnd end = handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), beforeFace ? *beforeFace : p,
+    // A far hand's end is a narrower band (handEndFarBandCm): the pixels'
+    // distances from the shoulder spread with their depth.
+    if (p.handEndFarBandCm > 0.0 && std::min(object.sizePx[0], object.sizePx[1]) < p.handFarRegionSidePx) {
+        if (!adjusted)
+            adjusted = p;
+        adjusted->handEndBandCm = p.handEndFarBandCm;
+    }
+    const HandEnd end = handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), adjusted ? *adjusted : p,
                                   state.handEndOrder, u, v);
     if (end == HandEnd::Found) {
         measured.ix = u;

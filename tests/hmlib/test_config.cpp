@@ -119,7 +119,9 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
                                                     "  headShapeMinDispPx: 1\n  handBehindBlobMaxPx: 3\n"
                                                     "  handBehindBlobAfterMiss: 0\n"
-                                                    "  handLocateMinSidePx: 6\n"
+                                                    "  handLocateMinSidePx: 7\n"
+                                                    "  handFarRegionSidePx: 0\n  handFarRegionMaxGapPx: 0.5\n"
+                                                    "  handMaxSpeedAfterMiss: 0\n  handSpeedDepthSlackPx: 0.5\n"
                                                     "  headCoveredMaxJumpCm: 25\n"
                                                     "  headMissedMaxJumpCm: 30\n"
                                                     "  headCoverBelowCm: 0\n"),
@@ -135,12 +137,16 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_DOUBLE_EQ(module.headShapeMinDispPx, 1.0); // default 0.5
     EXPECT_DOUBLE_EQ(module.handBehindBlobMaxPx, 3.0); // default 4.5
     EXPECT_FALSE(module.handBehindBlobAfterMiss); // default on
-    EXPECT_EQ(module.handLocateMinSidePx, 6); // default 8
+    EXPECT_EQ(module.handLocateMinSidePx, 7); // default 6
+    EXPECT_EQ(module.handFarRegionSidePx, 0); // default 8
+    EXPECT_DOUBLE_EQ(module.handFarRegionMaxGapPx, 0.5); // default 1
+    EXPECT_FALSE(module.handMaxSpeedAfterMiss); // default on
+    EXPECT_DOUBLE_EQ(module.handSpeedDepthSlackPx, 0.5); // default 0.3
     // It reaches the hands' tracker objects, not the head's (trackLib's own 8 px).
     tlObject hand{}, head{};
     hlModuleObjectDefaults(&module, TL_HL_R_HAND, &hand);
     hlModuleObjectDefaults(&module, TL_HL_HEAD, &head);
-    EXPECT_EQ(hand.locateMinSidePx, 6);
+    EXPECT_EQ(hand.locateMinSidePx, 7);
     EXPECT_EQ(head.locateMinSidePx, 0);
     EXPECT_DOUBLE_EQ(module.headCoveredMaxJumpCm, 25.0); // default 20
     EXPECT_DOUBLE_EQ(module.headMissedMaxJumpCm, 30.0); // default 20

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -34,7 +36,8 @@ struct RunErrors {
     Eigen::Vector3d headBias = Eigen::Vector3d::Zero(), handBias = Eigen::Vector3d::Zero();
 };
 
-RunErrors runScene(const hot::scene::SceneOptions &options, const hlModuleParams &params = {})
+RunErrors runScene(const hot::scene::SceneOptions &options, const hlModuleParams &params = {},
+                   hlModule::Trace trace = {})
 {
     hot::scene::SceneRenderer renderer(options);
     const auto &rig = renderer.calibration();
@@ -45,6 +48,7 @@ RunErrors runScene(const hot::scene::SceneOptions &options, const hlModuleParams
     EXPECT_EQ(tlTrackerSetCalib(tracker.get(), &calib), 0);
     hlModule module(tracker.get(), params);
     EXPECT_EQ(module.status(), 0);
+    module.setTrace(std::move(trace));
     hlTrackLibBackend backend(tracker.get(), &module.params());
     hlHuman human(backend);
 
@@ -520,4 +524,39 @@ TEST(hlModule, HandBesideCabinetAliasIsTrackedAgainNearItsPrediction)
     EXPECT_LT(median(retracked.leftHand), 4.0);
     EXPECT_LE(std::count_if(retracked.leftHand.begin(), retracked.leftHand.end(), [](double e) { return e > 5.0; }), 1);
     EXPECT_LT(without.leftOk, without.frames * 4 / 5);
+}
+
+// The walking person's hands hang edge-on at 2.1-3.3 m: their 5 cm blob is
+// 5-7 px, under trackLib's 8 px, and with the hands' minimum at 8 the
+// motion-blurred right hand was never located (the trace: no candidate
+// accepted, every frame). At 6 px (the default) it is located, its depth
+// taken from its skin's region (the trace says so), and it is within the
+// promise's 4 cm (measured 76 of 120 frames, median 1.8 cm; hot_eval
+// walking motionBlur) with no frame nearer the other hand's truth.
+TEST(hlModule, FarWalkingHandIsLocatedAndMeasuredOnItsRegion)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "walking";
+    options.motionBlur = true;
+    std::vector<std::string> lines;
+    const RunErrors e = runScene(options, {}, [&](const std::string &line) { lines.push_back(line); });
+    report("walking motionBlur", e);
+    EXPECT_GT(e.rightOk, e.frames / 2);
+    EXPECT_LT(median(e.rightHand), 3.0);
+    EXPECT_EQ(e.wrongLabels, 0);
+    auto count = [&](const std::string &start) {
+        return std::count_if(lines.begin(), lines.end(),
+                             [&](const std::string &line) { return line.rfind(start, 0) == 0; });
+    };
+    EXPECT_GT(count("far hand: depth from its region"), e.frames / 2);
+    EXPECT_GT(count("locate right: located at"), 0);
+
+    hlModuleParams eightPx;
+    eightPx.handLocateMinSidePx = 8;
+    lines.clear();
+    const RunErrors at8 = runScene(options, eightPx, [&](const std::string &line) { lines.push_back(line); });
+    report("walking motionBlur, 8 px hands", at8);
+    EXPECT_EQ(at8.rightOk, 0);
+    EXPECT_EQ(count("locate right: located at"), 0);
+    EXPECT_GT(count("locate right: no candidate accepted"), at8.frames / 2);
 }

@@ -162,6 +162,13 @@ struct hlModuleParams {
     /// shoulderBelowHeadCm below it. forearmMinExtentCm 0: off.
     double forearmMinExtentCm = 16.0;
     double handEndBandCm = 8.0;
+    /// A far hand's (handFarRegionSidePx) end band [cm]: at 2.3-3.3 m a
+    /// bare forearm's pixels spread in distance from the shoulder (their
+    /// tiles' depth), and the last 8 cm took in the wrist: walking
+    /// bareForearms' far hands read 3.4-4.2 cm too high (4.2/4.1 cm
+    /// medians); 6 cm: 3.5/3.6, 4 cm: 3.3/3.2 but walking hard's left hand
+    /// 4.1 (6: 3.9). 0: handEndBandCm for every hand.
+    double handEndFarBandCm = 6.0;
     /// A forearm bent towards the camera spans less than forearmMinExtentCm
     /// from the shoulder (the resting left arm of the rendered scenes: 12-13
     /// cm); skin joined to the hand covering more than this [cm2] is still
@@ -196,7 +203,8 @@ struct hlModuleParams {
     /// 6 px hands: the left hand, hidden behind the hip, was tracked onto
     /// the right one 50 cm away two frames after its last measurement).
     bool handMaxSpeedAfterMiss = true;
-    /// handMaxSpeedCmS measures the move in depth less the depth that
+    /// For a far hand (handFarRegionSidePx; for every hand it broke
+    /// crossing and strokes hard) handMaxSpeedCmS measures the move in depth less the depth that
     /// handSpeedDepthSlackPx [px] of disparity spans at the hand (a far
     /// hand's depth scatters from frame to frame, its image position does
     /// not): walking noise's left hand at 3 m moved 14 cm in a frame and
