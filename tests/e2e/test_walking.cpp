@@ -31,24 +31,26 @@ TEST_P(WalkingAllE2E, EveryPromise)
 
 INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
                          testing::Values("clean", "beigeShirt", "noise", "secondPerson", "tilt", "lightingChanges",
-                                         "realLens"),
+                                         "realLens", "motionBlur", "weakTexture", "bareForearms"),
                          hot::e2e::variantName);
+
+// motionBlur, weakTexture and bareForearms hold every promise (above) since
+// the far hands (5-7 px at 2.1-3.1 m) are located (handLocateMinSidePx 6)
+// and measured on their skin's region (handFarRegionSidePx), their end
+// along a bare forearm a 6 cm band (handEndFarBandCm): motionBlur's and
+// weakTexture's right hand was never found (now 1.8 and 2.1 cm),
+// bareForearms' hands 4.0/4.4 -> 3.5/3.6 cm (docs/BENCHMARKS.md, "What
+// changed" 38). In the hard room the left hand holds too (5.0 -> 3.7 cm).
+TEST(WalkingE2E, HardLeftHand)
+{
+    hot::e2e::expectHolds(runOnce("walking", "hard"), {"left hand median <= 4 cm"});
+}
 
 // lightingChanges holds every promise again (above) since the hands' and
 // arms' skin is matched as regions (hlModuleParams::handRegionCostCap,
 // handEndTilePx): its left hand, at 2-3 m where 0.1 px of disparity is
-// 2-3 cm, 4.02 -> 3.7 cm.
-// Under bareForearms and motionBlur the left arm's angles hold (hor 6 -> 5,
-// at the bound, and 6 -> 2 deg; docs/BENCHMARKS.md "What changed" 33).
-class WalkingLeftArmE2E : public testing::TestWithParam<std::string> {};
-
-TEST_P(WalkingLeftArmE2E, LeftArmAngles)
-{
-    hot::e2e::expectHolds(runOnce("walking", GetParam()), {"left arm angles median <= 5 deg"});
-}
-
-INSTANTIATE_TEST_SUITE_P(Variants, WalkingLeftArmE2E, testing::Values("bareForearms", "motionBlur"),
-                         hot::e2e::variantName);
+// 2-3 cm, 4.02 -> 3.7 cm; bareForearms' and motionBlur's left arms since
+// then too (hor 6 -> 5 and 6 -> 2 deg; docs/BENCHMARKS.md "What changed" 33).
 
 // In front of the skin-coloured cabinet at 3 m the head's shape is measured
 // on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):

@@ -531,8 +531,9 @@ TEST(hlModule, HandBesideCabinetAliasIsTrackedAgainNearItsPrediction)
 // motion-blurred right hand was never located (the trace: no candidate
 // accepted, every frame). At 6 px (the default) it is located, its depth
 // taken from its skin's region (the trace says so), and it is within the
-// promise's 4 cm (measured 76 of 120 frames, median 1.8 cm; hot_eval
-// walking motionBlur) with no frame nearer the other hand's truth.
+// promise's 4 cm (measured here: 93 of 120 frames, median 2.0 cm; hot_eval
+// walking motionBlur 77 % of visible frames, 1.8 cm) with no frame nearer
+// the other hand's truth.
 TEST(hlModule, FarWalkingHandIsLocatedAndMeasuredOnItsRegion)
 {
     hot::scene::SceneOptions options;

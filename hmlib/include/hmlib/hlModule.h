@@ -167,7 +167,7 @@ struct hlModuleParams {
     /// tiles' depth), and the last 8 cm took in the wrist: walking
     /// bareForearms' far hands read 3.4-4.2 cm too high (4.2/4.1 cm
     /// medians); 6 cm: 3.5/3.6, 4 cm: 3.3/3.2 but walking hard's left hand
-    /// 4.1 (6: 3.9). 0: handEndBandCm for every hand.
+    /// 4.1 (6: 3.7). 0: handEndBandCm for every hand.
     double handEndFarBandCm = 6.0;
     /// A forearm bent towards the camera spans less than forearmMinExtentCm
     /// from the shoulder (the resting left arm of the rendered scenes: 12-13
