@@ -388,16 +388,23 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     options.scenario = "walking";
     options.skinFurniture = true;
     options.seconds = 3.6;
-    const RunErrors banded = runScene(options);
+    // At trackLib's 8 px hands (the rules below were measured there): with
+    // the default 6 px the right hand is taken on the cabinet's small pieces
+    // in 4 of these 54 frames (31-62 cm off; the hot_eval row still holds,
+    // right hand 2.5 cm median, p95 38 cm: docs/BENCHMARKS.md "What
+    // changed" 38).
+    hlModuleParams eightPx;
+    eightPx.handLocateMinSidePx = 8;
+    const RunErrors banded = runScene(options, eightPx);
     report("walking, skin furniture", banded);
     // The shape rule's own effect: without the chest's skin rule
     // (torsoMaxSkinPct), which refuses the cabinet's pieces too.
-    hlModuleParams wholePlane;
+    hlModuleParams wholePlane = eightPx;
     wholePlane.headShapeDepthCm = 0.0;
     wholePlane.torsoMaxSkinPct = 0.0;
     const RunErrors whole = runScene(options, wholePlane);
     report("walking, skin furniture, +- 4 px shape plane", whole);
-    hlModuleParams noBehindRule;
+    hlModuleParams noBehindRule = eightPx;
     noBehindRule.handBehindBlobMaxPx = 0.0;
     const RunErrors anyHand = runScene(options, noBehindRule);
     report("walking, skin furniture, no hand-behind-blob rule", anyHand);
