@@ -116,7 +116,7 @@ struct hlModuleParams {
     /// cm; the region reads them within 1.5 cm. The gap: 2 px let the
     /// noise variant's far hands jump 20 cm in depth from frame to frame,
     /// 0.5 px left the blocks' bias in (walking sweep, docs/BENCHMARKS.md
-    /// "What changed" 38). 0: off.
+    /// "What changed" 43). 0: off.
     int handFarRegionSidePx = 8;
     double handFarRegionMaxGapPx = 1.0;
     /// The arm's pixels' distances from the shoulder (findHandEnd) are
