@@ -845,7 +845,7 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // A far hand's (handFarRegionSidePx) move in depth counts less
     // handSpeedDepthSlackPx.
     const bool measuredBefore = before.status == TL_OK || (p.handMaxSpeedAfterMiss && before.status == TL_OCCLUDED);
-    const bool far = std::min(object->sizePx[0], object->sizePx[1]) < p.handFarRegionSidePx;
+    const bool far = isFarHand(p, *object, object->location.id, geometry);
     const double slackPx = far ? p.handSpeedDepthSlackPx : 0.0;
     if (p.handMaxSpeedCmS > 0.0 && measuredBefore && object->timeMs > before.timeMs &&
         movedCm(geometry, slackPx, before.location, object->location) >

@@ -167,8 +167,7 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     tlWindow box;
     if (!handSkin(tracker, state, object, location, geometry, colour, box))
         return;
-    if (p.handFarRegionSidePx > 0 && p.handRegionCostCap > 0 &&
-        std::min(object.sizePx[0], object.sizePx[1]) < p.handFarRegionSidePx)
+    if (p.handRegionCostCap > 0 && isFarHand(p, object, location.id, geometry))
         if (const std::optional<double> far = farHandDisparity(tracker, state, colour, box, location.id)) {
             moveToDisparity(geometry, *far, location);
             return;
@@ -442,7 +441,7 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     }
     // A far hand's end is a narrower band (handEndFarBandCm): the pixels'
     // distances from the shoulder spread with their depth.
-    if (p.handEndFarBandCm > 0.0 && std::min(object.sizePx[0], object.sizePx[1]) < p.handFarRegionSidePx) {
+    if (p.handEndFarBandCm > 0.0 && isFarHand(p, object, measured.id, geometry)) {
         if (!adjusted)
             adjusted = p;
         adjusted->handEndBandCm = p.handEndFarBandCm;

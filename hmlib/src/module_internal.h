@@ -13,6 +13,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <vector>
@@ -93,6 +94,17 @@ bool moveToDisparity(const tlRectified &geometry, double disparity, tlPoint &poi
 /// Where the arm of `type`'s hand joins the body, estimated from the head
 /// (world, cm): shoulderOffsetXCm to the hand's side, shoulderBelowHeadCm
 /// below, at the head's depth.
+// A far hand (hlModuleParams::handFarRegionSidePx, handFarBeyondCm): its
+// blob under the side bound and, with that bound, beyond the distance.
+inline bool isFarHand(const hlModuleParams &p, const tlObject &object, double disparityPx,
+                      const tlRectified &geometry)
+{
+    if (std::min(object.sizePx[0], object.sizePx[1]) >= p.handFarRegionSidePx)
+        return false;
+    return p.handFarBeyondCm <= 0.0 ||
+           (disparityPx > 0.0 && geometry.focalPx * geometry.baselineCm / disparityPx > p.handFarBeyondCm);
+}
+
 inline tlPoint shoulderOf(const hlModuleParams &p, const tlPoint &head, tlObjectType type)
 {
     const double side = type == TL_HL_R_HAND ? -1.0 : 1.0;

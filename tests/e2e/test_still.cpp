@@ -38,19 +38,25 @@ TEST(StillE2EBareForearms, HandsAtTheirEnds)
 }
 
 // The hard room (short sleeves among the rest): the right hand within 4 cm
-// (4.7 -> 3.3 -> 2.5 -> 2.7 cm, the tiles and the hand's own pixels as
-// above). Every other promise holds but its arm's horizontal angle: 6.6 ->
-// 5 deg with the hand's own pixels, then just over 5 again (5.0) with the
-// far hands' rules of "What changed" 43, whose blob-size bound
-// (handFarRegionSidePx 8) this hand reaches in some frames; with that rule
-// or its speed slack off it holds, with a bound of 7 px walking
-// bareForearms' and hard's left hands break (BENCHMARKS.md, "Why the rest
-// fails").
+// (4.7 -> 3.3 -> 2.5 cm, the tiles and the hand's own pixels as above),
+// its arm's angles within 5 degrees (hor 6.6 -> 5 deg). Its blob is 7-8 px
+// at 2 m, as small as walking's far hands: with the far hands' rules on it
+// (hlModuleParams::handFarBeyondCm 0, the blob's size alone) the arm reads
+// hor 5.0 deg, just over the promise (docs/BENCHMARKS.md "What changed" 44).
 TEST(StillE2EHard, RightHandAtItsEnd)
 {
-    const hot::eval::Metrics metrics = runOnce("still", "hard");
-    hot::e2e::expectHolds(metrics, {"right hand median <= 4 cm"});
-    hot::e2e::expectAllHoldBut(metrics, {"right arm angles median <= 5 deg"});
+    hot::e2e::expectHolds(runOnce("still", "hard"), {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
+    hot::scene::SceneOptions scene;
+    scene.scenario = "still";
+    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
+    hot::eval::EvalOptions options;
+    options.config.module.handFarBeyondCm = 0.0;
+    const hot::eval::Metrics sizeAlone = hot::eval::evaluate(scene, options);
+    bool armHeld = true;
+    for (const hot::eval::Promise &p : hot::eval::checkPromises(sizeAlone))
+        if (p.name == "right arm angles median <= 5 deg")
+            armHeld = p.held;
+    EXPECT_FALSE(armHeld) << "still hard with the far rules on a 2 m hand";
 }
 
 // The resting hands lie against the shirt, under the tracker's stereo block
@@ -67,6 +73,6 @@ TEST_P(StillAllE2E, AllPromisesHold)
 
 INSTANTIATE_TEST_SUITE_P(Variants, StillAllE2E,
                          testing::Values("clean", "beigeShirt", "lightingChanges", "noise", "motionBlur", "realLens",
-                                         "secondPerson", "weakTexture", "skinFurniture", "jpeg", "tilt",
+                                         "secondPerson", "weakTexture", "skinFurniture", "jpeg", "tilt", "hard",
                                          "bareForearms"),
                          hot::e2e::variantName);

@@ -47,8 +47,8 @@ TEST(WalkingE2E, HardLeftHand)
 }
 
 // motionBlur's right hand, never found before, is found and within 4 cm
-// (2.9 cm, 45 % of the frames); now that it is, its arm's horizontal angle
-// is measured, and it is 5.9 deg off: every other promise holds.
+// (3.0 cm, 45 % of the frames); now that it is, its arm's horizontal angle
+// is measured, and it is 6.0 deg off: every other promise holds.
 TEST(WalkingE2E, MotionBlurEveryPromiseButTheRightArm)
 {
     hot::e2e::expectAllHoldBut(runOnce("walking", "motionBlur"), {"right arm angles median <= 5 deg"});

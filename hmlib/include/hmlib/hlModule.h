@@ -119,6 +119,12 @@ struct hlModuleParams {
     /// "What changed" 43). 0: off.
     int handFarRegionSidePx = 8;
     double handFarRegionMaxGapPx = 1.0;
+    /// A hand is far (the three rules of handFarRegionSidePx) only beyond
+    /// handFarBeyondCm [cm] as well: the still person's hands at 2 m are
+    /// 7-8 px blobs too, and still hard's right arm read 5.0 deg with them
+    /// far; 200 left it so, 220 broke walking hard's left hand (docs/
+    /// BENCHMARKS.md "What changed" 44). 0: the blob's size alone.
+    double handFarBeyondCm = 210.0;
     /// The arm's pixels' distances from the shoulder (findHandEnd) are
     /// taken at one disparity per square tile of handEndTilePx [px] holding
     /// at least handEndTileMinPx of them, the tile's skin matched as one
