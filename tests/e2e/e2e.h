@@ -82,6 +82,29 @@ inline void expectAllHoldBut(const hot::eval::Metrics &metrics, const std::vecto
     }
 }
 
+// The metrics of `scenario` with scene `variant` and a changed setting in
+// `options` (a counterfactual: what a rule does), rendered afresh, not kept.
+inline hot::eval::Metrics runWith(const std::string &scenario, const std::string &variant,
+                                  const hot::eval::EvalOptions &options)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = scenario;
+    EXPECT_TRUE(hot::eval::applyVariant(variant, scene)) << variant;
+    hot::eval::Metrics metrics = hot::eval::evaluate(scene, options);
+    EXPECT_TRUE(metrics.error.empty()) << metrics.error;
+    return metrics;
+}
+
+// Whether the promise `name` applies to the run and holds.
+inline bool promiseHeld(const hot::eval::Metrics &metrics, const std::string &name)
+{
+    for (const hot::eval::Promise &p : hot::eval::checkPromises(metrics))
+        if (p.name == name)
+            return p.held;
+    ADD_FAILURE() << metrics.scenario << ": no promise named '" << name << "'";
+    return false;
+}
+
 // gtest parameter names: the variant itself.
 inline std::string variantName(const testing::TestParamInfo<std::string> &info)
 {

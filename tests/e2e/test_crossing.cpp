@@ -53,13 +53,10 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // left one's label for 1667 ms. Rejected, the hand is lost and located again.
 TEST(CrossingRule, TrackedHandDoesNotJump)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "crossing";
-    ASSERT_TRUE(hot::eval::applyVariant("tilt", scene));
     const hot::eval::Metrics &with = runOnce("crossing", "tilt");
     hot::eval::EvalOptions options;
     options.config.module.handMaxSpeedCmS = 0.0;
-    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "tilt", options);
     std::printf("crossing tilt: longest swap %.0f ms, %.0f ms with jumps allowed\n", with.swaps.longestMs,
                 without.swaps.longestMs);
     EXPECT_LE(with.swaps.longestMs, 500.0);
@@ -114,13 +111,10 @@ TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 // docs/BENCHMARKS.md "What changed" 33), the left hand 4.0 cm.
 TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "crossing";
-    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
     const hot::eval::Metrics &with = runOnce("crossing", "hard");
     hot::eval::EvalOptions options;
     options.config.module.handRetrackWinCm = 0.0;
-    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
     std::printf("crossing hard: left hand %.1f cm, longest swap %.0f ms; without retracking %.1f cm, %.0f ms\n",
                 with.leftHand.medianErrorCm, with.swaps.longestMs, without.leftHand.medianErrorCm,
                 without.swaps.longestMs);
@@ -142,14 +136,11 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 // counterfactual turns both off.
 TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "crossing";
-    ASSERT_TRUE(hot::eval::applyVariant("bareForearms", scene));
     const hot::eval::Metrics &with = runOnce("crossing", "bareForearms");
     hot::eval::EvalOptions options;
     options.config.module.handFaceGapPx = 0.0;
     options.config.module.headCoverBelowCm = 0.0;
-    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "bareForearms", options);
     std::printf("crossing bareForearms: head %d/%d, %d with the face in the arm\n", with.head.detectedFrames,
                 with.head.visibleFrames, without.head.detectedFrames);
     EXPECT_GE(with.head.detectionRate, 0.98);
@@ -171,13 +162,10 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 // 34 and 38).
 TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "crossing";
-    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
     const hot::eval::Metrics &with = runOnce("crossing", "hard");
     hot::eval::EvalOptions options;
     options.config.module.headMissedMaxJumpCm = 0.0;
-    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
     std::printf("crossing hard: head %d/%d, p95 %.1f cm; %d/%d, p95 %.1f cm when a missed head may jump\n",
                 with.head.detectedFrames, with.head.visibleFrames, with.head.p95ErrorCm,
                 without.head.detectedFrames, without.head.visibleFrames, without.head.p95ErrorCm);

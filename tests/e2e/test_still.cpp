@@ -46,17 +46,10 @@ TEST(StillE2EBareForearms, HandsAtTheirEnds)
 TEST(StillE2EHard, RightHandAtItsEnd)
 {
     hot::e2e::expectHolds(runOnce("still", "hard"), {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
-    hot::scene::SceneOptions scene;
-    scene.scenario = "still";
-    ASSERT_TRUE(hot::eval::applyVariant("hard", scene));
     hot::eval::EvalOptions options;
     options.config.module.handFarBeyondCm = 0.0;
-    const hot::eval::Metrics sizeAlone = hot::eval::evaluate(scene, options);
-    bool armHeld = true;
-    for (const hot::eval::Promise &p : hot::eval::checkPromises(sizeAlone))
-        if (p.name == "right arm angles median <= 5 deg")
-            armHeld = p.held;
-    EXPECT_FALSE(armHeld) << "still hard with the far rules on a 2 m hand";
+    EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("still", "hard", options), "right arm angles median <= 5 deg"))
+        << "still hard with the far rules on a 2 m hand";
 }
 
 // The resting hands lie against the shirt, under the tracker's stereo block

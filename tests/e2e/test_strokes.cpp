@@ -123,13 +123,9 @@ TEST(StrokesHardE2E, WithoutTheCheckAfterAMissTheFirstStrokeIsMissed)
 // missed again.
 TEST(StrokesJpegE2E, WithTheFormerHalfPixelGateTheFirstStrokeIsMissed)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "strokes";
-    ASSERT_TRUE(hot::eval::applyVariant("jpeg", scene));
     hot::eval::EvalOptions options;
     options.config.module.handPastFaceMinGapPx = 0.5;
-    const hot::eval::Metrics m = hot::eval::evaluate(scene, options);
-    ASSERT_TRUE(m.error.empty()) << m.error;
+    const hot::eval::Metrics m = hot::e2e::runWith("strokes", "jpeg", options);
     EXPECT_LT(m.motion.f1, 0.9);
     EXPECT_LT(m.motion.matched, m.motion.truthSegments);
 }
