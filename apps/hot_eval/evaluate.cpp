@@ -51,6 +51,40 @@ void traceHand(std::ostream &out, const char *name, const hot::scene::ObjectTrut
     out << "\n";
 }
 
+// The head's trace line: what was reported and its error to the truth.
+void traceHead(std::ostream &out, const hot::scene::ObjectTruth &truth, const hot::demo::ObjectReport &report)
+{
+    out << "  head " << report.status;
+    if (report.hasPosition()) {
+        char text[160];
+        const Eigen::Vector3d off = report.world - truth.world;
+        std::snprintf(text, sizeof text, " %.1f cm off (x %.1f, y %.1f, z %.1f)", off.norm(), off.x(), off.y(),
+                      off.z());
+        out << text;
+    }
+    out << "\n";
+}
+
+// One arm's trace line: the reported arm's horizontal and vertical angles
+// against the truth's, and the horizontal angle error with the truth's head
+// and the reported hand, and with the reported head and the truth's hand
+// (which of the two measurements carries the error) [deg].
+void traceArm(std::ostream &out, const char *name, const hot::demo::ArmReport &arm, const hot::scene::Truth &truth,
+              const hot::demo::ObjectReport &head, const hot::demo::ObjectReport &hand, int side)
+{
+    const hot::scene::ObjectTruth &handTruth = side < 0 ? truth.rightHand : truth.leftHand;
+    const hlArmPose real = hlPose::armPose(truth.head.world, handTruth.world, side);
+    const hlArmPose handOnly = hlPose::armPose(truth.head.world, hand.world, side);
+    const hlArmPose headOnly = hlPose::armPose(head.world, handTruth.world, side);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "  %s arm hor %.1f (truth %.1f, err %.1f; hand alone %.1f, head alone %.1f) vert %.1f (truth %.1f)\n",
+                  name, arm.horAngle, real.horAngle, hlWrapDeg(arm.horAngle - real.horAngle),
+                  hlWrapDeg(handOnly.horAngle - real.horAngle), hlWrapDeg(headOnly.horAngle - real.horAngle),
+                  arm.vertAngle, real.vertAngle);
+    out << text;
+}
+
 bool visible(const hot::scene::ObjectTruth &truth, int width, int height, double minVisibility)
 {
     return truth.visibility >= minVisibility && truth.u >= 0 && truth.u < width && truth.v >= 0 &&
@@ -311,6 +345,11 @@ Metrics evaluate(const hot::scene::SceneOptions &scene, const EvalOptions &optio
             const double handWidthCm = options.config.module.handWidthCm;
             traceHand(*options.trace, "right", truth.rightHand, renderer.calibration(), handWidthCm, report.rightHand);
             traceHand(*options.trace, "left", truth.leftHand, renderer.calibration(), handWidthCm, report.leftHand);
+            traceHead(*options.trace, truth.head, report.head);
+            if (report.pose.valid && report.pose.right && report.rightHand.status == "ok")
+                traceArm(*options.trace, "right", *report.pose.right, truth, report.head, report.rightHand, -1);
+            if (report.pose.valid && report.pose.left && report.leftHand.status == "ok")
+                traceArm(*options.trace, "left", *report.pose.left, truth, report.head, report.leftHand, +1);
         }
         head.add(report.head, truth.head, visible(truth.head, width, height, options.minVisibility));
         right.add(report.rightHand, truth.rightHand,
