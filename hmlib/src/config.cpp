@@ -103,6 +103,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handBehindBlobAfterMiss", &m.handBehindBlobAfterMiss}, {"handNearPercentile", &m.handNearPercentile},
           {"handRegionCostCap", &m.handRegionCostCap}, {"handRegionMaxGapPx", &m.handRegionMaxGapPx},
           {"handFarRegionSidePx", &m.handFarRegionSidePx}, {"handFarRegionMaxGapPx", &m.handFarRegionMaxGapPx},
+          {"handFarRegionWeight", &m.handFarRegionWeight},
           {"handFarBeyondCm", &m.handFarBeyondCm},
           {"handEndTilePx", &m.handEndTilePx}, {"handEndTileMinPx", &m.handEndTileMinPx},
           {"handEndTileMaxGapPx", &m.handEndTileMaxGapPx},

@@ -136,7 +136,10 @@ std::optional<double> handDisparity(tlTracker *tracker, hlModule::State &state, 
 // every 7 px block on it holds the shirt or the room beside it, and their
 // percentile reads it 0.1-0.2 px too near at 3 m (2-5 cm). Its skin matched
 // as one region gives its depth, either way, within handFarRegionMaxGapPx of
-// the blocks (farther off it is noise on a region of 20-40 pixels).
+// the blocks (farther off it is noise on a region of 20-40 pixels). The
+// region errs too (too far under blur, noise and a bare wrist in its
+// window), apart from the blocks: its depth is the two's weighted mean
+// (handFarRegionWeight).
 std::optional<double> farHandDisparity(tlTracker *tracker, hlModule::State &state, const tlImage &colour,
                                        const tlWindow &box, double blobDisp)
 {
@@ -152,7 +155,8 @@ std::optional<double> farHandDisparity(tlTracker *tracker, hlModule::State &stat
         std::abs(regionDisp - *blocks) > p.handFarRegionMaxGapPx)
         return std::nullopt;
     traceLine(state, "far hand: depth from its region, %.2f px (blocks %.2f px)", regionDisp, *blocks);
-    return regionDisp;
+    const double weight = std::clamp(p.handFarRegionWeight, 0.0, 1.0);
+    return weight * regionDisp + (1.0 - weight) * *blocks;
 }
 
 } // namespace

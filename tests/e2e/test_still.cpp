@@ -41,13 +41,17 @@ TEST(StillE2EBareForearms, HandsAtTheirEnds)
 // (4.7 -> 3.3 -> 2.5 cm, the tiles and the hand's own pixels as above),
 // its arm's angles within 5 degrees (hor 6.6 -> 5 deg). Its blob is 7-8 px
 // at 2 m, as small as walking's far hands: with the far hands' rules on it
-// (hlModuleParams::handFarBeyondCm 0, the blob's size alone) the arm reads
-// hor 5.0 deg, just over the promise (docs/BENCHMARKS.md "What changed" 44).
+// (hlModuleParams::handFarBeyondCm 0, the blob's size alone) and the far
+// depth from the region alone (handFarRegionWeight 1) the arm reads hor
+// 5.0 deg, just over the promise (docs/BENCHMARKS.md "What changed" 44);
+// with the far depth the mean of region and blocks (change 45) the far
+// rules on it no longer break it.
 TEST(StillE2EHard, RightHandAtItsEnd)
 {
     hot::e2e::expectHolds(runOnce("still", "hard"), {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
     hot::eval::EvalOptions options;
     options.config.module.handFarBeyondCm = 0.0;
+    options.config.module.handFarRegionWeight = 1.0;
     EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("still", "hard", options), "right arm angles median <= 5 deg"))
         << "still hard with the far rules on a 2 m hand";
 }

@@ -31,7 +31,7 @@ TEST_P(WalkingAllE2E, EveryPromise)
 
 INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
                          testing::Values("clean", "beigeShirt", "noise", "secondPerson", "tilt", "lightingChanges",
-                                         "realLens", "weakTexture", "bareForearms"),
+                                         "realLens", "weakTexture", "bareForearms", "motionBlur"),
                          hot::e2e::variantName);
 
 // weakTexture and bareForearms hold every promise (above) since the far
@@ -46,13 +46,26 @@ TEST(WalkingE2E, HardLeftHand)
     hot::e2e::expectHolds(runOnce("walking", "hard"), {"left hand median <= 4 cm"});
 }
 
-// motionBlur's right hand, never found before, is found and within 4 cm
-// (3.0 cm, 45 % of the frames); now that it is, its arm's horizontal angle
-// is measured, and it is 6.0 deg off: every other promise holds.
-TEST(WalkingE2E, MotionBlurEveryPromiseButTheRightArm)
+// In the hard room the far right hand's depth is the weighted mean of its
+// skin's region match and its blocks' percentile (handFarRegionWeight
+// 0.65): the region alone read the far hands' skin 3.0 cm too far
+// (median), the right hand 5.2 cm off and its arm hor 7.5 deg; now 3.8 cm
+// and at most 5 deg (docs/BENCHMARKS.md "What changed" 45). With the region alone
+// (weight 1) the right hand breaks again.
+TEST(WalkingE2E, HardRightHandAndArm)
 {
-    hot::e2e::expectAllHoldBut(runOnce("walking", "motionBlur"), {"right arm angles median <= 5 deg"});
+    hot::e2e::expectHolds(runOnce("walking", "hard"),
+                          {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
+    hot::eval::EvalOptions options;
+    options.config.module.handFarRegionWeight = 1.0;
+    EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("walking", "hard", options), "right hand median <= 4 cm"))
+        << "walking hard with the far hand's depth from its region alone";
 }
+
+// motionBlur's right hand, never found before, is found and within 4 cm
+// (2.9 cm, 45 % of the frames); its arm's horizontal angle, 6.0 deg off
+// with the far hand's depth from its region alone, holds every promise
+// (above) with handFarRegionWeight (docs/BENCHMARKS.md "What changed" 45).
 
 // lightingChanges holds every promise again (above) since the hands' and
 // arms' skin is matched as regions (hlModuleParams::handRegionCostCap,

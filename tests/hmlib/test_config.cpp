@@ -121,6 +121,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  handBehindBlobAfterMiss: 0\n"
                                                     "  handLocateMinSidePx: 7\n"
                                                     "  handFarRegionSidePx: 0\n  handFarRegionMaxGapPx: 0.5\n  handFarBeyondCm: 150\n"
+                                                    "  handFarRegionWeight: 1\n"
                                                     "  handMaxSpeedAfterMiss: 0\n  handSpeedDepthSlackPx: 0.5\n"
                                                     "  headCoveredMaxJumpCm: 25\n"
                                                     "  headMissedMaxJumpCm: 30\n"
@@ -141,6 +142,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_EQ(module.handFarRegionSidePx, 0); // default 8
     EXPECT_DOUBLE_EQ(module.handFarRegionMaxGapPx, 0.5); // default 1
     EXPECT_DOUBLE_EQ(module.handFarBeyondCm, 150.0); // default 210
+    EXPECT_DOUBLE_EQ(module.handFarRegionWeight, 1.0); // default 0.65
     EXPECT_FALSE(module.handMaxSpeedAfterMiss); // default on
     EXPECT_DOUBLE_EQ(module.handSpeedDepthSlackPx, 0.5); // default 0.3
     // It reaches the hands' tracker objects, not the head's (trackLib's own 8 px).

@@ -119,6 +119,16 @@ struct hlModuleParams {
     /// "What changed" 43). 0: off.
     int handFarRegionSidePx = 8;
     double handFarRegionMaxGapPx = 1.0;
+    /// The far hand's disparity is handFarRegionWeight of its region's and
+    /// the rest of its blocks' percentile (0-1; 1: the region's alone). The
+    /// two err apart: under walking hard's mix the region read the far
+    /// hands' skin 3.0 cm too far (median; 4.0 cm off), the blocks 0.3 cm
+    /// (2.9 cm off); in the walking variants alone the mean of the two was
+    /// as close as the region or closer but realLens. A narrow window
+    /// (walking sweep, docs/BENCHMARKS.md "What changed" 45): 0.5 and 0.6
+    /// broke realLens' right arm (5.2 deg), 0.7 left hard's right hand at
+    /// 4.0 cm.
+    double handFarRegionWeight = 0.65;
     /// A hand is far (the three rules of handFarRegionSidePx) only beyond
     /// handFarBeyondCm [cm] as well: the still person's hands at 2 m are
     /// 7-8 px blobs too, and still hard's right arm read 5.0 deg with them
