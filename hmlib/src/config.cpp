@@ -126,6 +126,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"furnitureMinAreaCm2", &m.furnitureMinAreaCm2}, {"furnitureMinSideCm", &m.furnitureMinSideCm},
           {"furnitureMemoryMs", &m.furnitureMemoryMs}, {"furnitureSkinGapPx", &m.furnitureSkinGapPx},
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
+          {"handNeckCm", &m.handNeckCm}, {"handNeckFrontPx", &m.handNeckFrontPx},
+          {"handNeckMaxSidePx", &m.handNeckMaxSidePx},
           {"handMaxExtentCm", &m.handMaxExtentCm}, {"handExtentDispPx", &m.handExtentDispPx},
           {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"trackCoveredHeadFillPct", &m.trackCoveredHeadFillPct},
           {"headCoveredWinCm", &m.headCoveredWinCm}, {"headCoveredMaxJumpCm", &m.headCoveredMaxJumpCm},

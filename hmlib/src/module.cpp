@@ -78,6 +78,20 @@ bool onFace(const hlModuleParams &p, const tlPoint &point, const tlPoint &head)
     return std::abs(point.wx - head.wx) < p.headWidthCm / 2.0 && std::abs(point.wy - head.wy) < p.headHeightCm / 2.0;
 }
 
+// Whether a hand candidate (world, cm; its blob's disparity and size) is
+// the neck (hlModuleParams::handNeckCm): a blob under handNeckMaxSidePx,
+// under the face rule's box, within its width, less than handNeckFrontPx
+// nearer than the head's blob.
+bool onNeck(const hlModuleParams &p, const tlObject &object, const tlPoint &point, const tlPoint &head)
+{
+    if (p.handNeckCm <= 0.0 || std::min(object.sizePx[0], object.sizePx[1]) >= p.handNeckMaxSidePx)
+        return false;
+    const double faceBottomCm = p.headHeightCm / 2.0 + p.handHeightCm / 2.0;
+    const double belowCm = head.wy - point.wy;
+    return std::abs(point.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 && belowCm >= faceBottomCm &&
+           belowCm < faceBottomCm + p.handNeckCm && point.id - head.id < p.handNeckFrontPx;
+}
+
 void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location,
                      const tlPoint *head = nullptr)
 {
@@ -455,6 +469,8 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
             std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0)
             return judged(Verdict::Face, "refused: the face");
+        if (onNeck(p, *object, found, head))
+            return judged(Verdict::Face, "refused: the neck");
         // Two objects cannot occupy one place. Compared in the image (at the
         // candidate's depth): the candidate's depth is the blob's, not yet
         // refined on the hand's skin as the other hand's was, and reads up

@@ -62,10 +62,26 @@ TEST(WalkingE2E, HardRightHandAndArm)
         << "walking hard with the far hand's depth from its region alone";
 }
 
-// motionBlur's right hand, never found before, is found and within 4 cm
-// (2.9 cm, 45 % of the frames); its arm's horizontal angle, 6.0 deg off
-// with the far hand's depth from its region alone, holds every promise
-// (above) with handFarRegionWeight (docs/BENCHMARKS.md "What changed" 45).
+// motionBlur's right hand, never found before, is found (45 % of the
+// frames) since the far hands are located down to 6 px (docs/BENCHMARKS.md
+// "What changed" 43); its arm's horizontal angle read 6.0 deg off, most of
+// it 7 frames where the person's neck, a 6-7 px skin blob of its own under
+// the blurred face, was located as the hand (69 cm off, the arm 13-150 deg
+// off). The neck is refused as the face (hlModuleParams::handNeckCm,
+// handNeckFrontPx): every promise holds (hor 4 deg, the hand 3.0 -> 1.7
+// cm, p95 69.6 -> 21.0 cm), and without the rule the arm breaks again.
+TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
+{
+    const hot::eval::Metrics &m = runOnce("walking", "motionBlur");
+    hot::e2e::expectAllHold(m);
+    EXPECT_LT(m.rightHand.medianErrorCm, 2.5);
+    EXPECT_LT(m.rightHand.p95ErrorCm, 40.0); // the neck frames made it 69.6 cm
+    hot::eval::EvalOptions withoutNeckRule;
+    withoutNeckRule.config.module.handNeckCm = 0.0;
+    const hot::eval::Metrics without = hot::e2e::runWith("walking", "motionBlur", withoutNeckRule);
+    EXPECT_FALSE(hot::e2e::promiseHeld(without, "right arm angles median <= 5 deg"));
+    EXPECT_GT(without.rightHand.p95ErrorCm, 40.0);
+}
 
 // lightingChanges holds every promise again (above) since the hands' and
 // arms' skin is matched as regions (hlModuleParams::handRegionCostCap,

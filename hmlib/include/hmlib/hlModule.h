@@ -369,6 +369,23 @@ struct hlModuleParams {
     /// sleeve's disparity, 19.2 px for 21.8, tracked there and lost
     /// mid-stroke; refused, it is located two frames later at 21.4 px).
     double handPastFaceMinGapPx = 1.0;
+    /// The neck is the face's: a hand candidate whose blob is under
+    /// handNeckMaxSidePx [px] each way, under the face rule's box (within
+    /// its width, down to handNeckCm [cm] below it) and less than
+    /// handNeckFrontPx [px] nearer than the head's blob is refused as the
+    /// face (and searched past in front of it). Under motion blur the
+    /// walking person's neck, 13-16 cm below the head's centre, is a 6-7 px
+    /// skin blob of its own at the face's disparity (-0.6 to +0.7 px),
+    /// admitted since hands are located down to 6 px, and was located as
+    /// the far right hand in 7 of 120 frames (69 cm off, the arm's
+    /// horizontal angle 13-150 degrees off). The hands crossing in front of
+    /// the neck are 1.2-2.9 px nearer than the face. Blobs of 8 px and more
+    /// under the head are the crossed hands when the head was taken on them
+    /// (crossing bareForearms: the right hand 85 -> 78 % of the frames with
+    /// the rule on every size). 0: off.
+    double handNeckCm = 10.0;
+    double handNeckFrontPx = 1.0;
+    double handNeckMaxSidePx = 8.0;
 
     // tracking (TL_HL_TRACK_*)
     double trackHeadDispPx = 2.0, trackHeadFillPct = 50.0;
