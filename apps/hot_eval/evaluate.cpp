@@ -28,17 +28,17 @@ void copyInto(const cv::Mat &mat, double *out, int capacity)
         out[i] = m.at<double>(0, i);
 }
 
-// One hand's trace line (EvalOptions::trace): the truth's image point,
+// One part's trace line (EvalOptions::trace): the truth's image point,
 // disparity, distance along the optical axis and visibility, the side [px]
-// of the module's hand blob there (handWidthCm at its disparity), and what
-// was reported with its error to the centroid.
+// of the module's blob there (`widthCm`, handWidthCm or headWidthCm, at its
+// disparity), and what was reported with its error to the centroid.
 void traceHand(std::ostream &out, const char *name, const hot::scene::ObjectTruth &truth,
-               const hot::scene::RigCalibration &rig, double handWidthCm, const hot::demo::ObjectReport &report)
+               const hot::scene::RigCalibration &rig, double widthCm, const hot::demo::ObjectReport &report)
 {
     char text[240];
     const double depthCm = truth.d > 0.0 ? rig.rectFocalPx * rig.rectBaselineCm / truth.d : 0.0;
     std::snprintf(text, sizeof text, "  %s truth (%.1f, %.1f) d %.2f px, z %.0f cm, visible %.2f, blob %.1f px; ",
-                  name, truth.u, truth.v, truth.d, depthCm, truth.visibility, truth.d * handWidthCm / rig.rectBaselineCm);
+                  name, truth.u, truth.v, truth.d, depthCm, truth.visibility, truth.d * widthCm / rig.rectBaselineCm);
     out << text << report.status;
     if (report.hasPosition()) {
         const Eigen::Vector3d off = report.world - truth.world;
@@ -46,20 +46,6 @@ void traceHand(std::ostream &out, const char *name, const hot::scene::ObjectTrut
         std::snprintf(text, sizeof text, " (%.1f, %.1f) d %.2f px, %.1f cm off (x %.1f, y %.1f, z %.1f; skin z %.1f)",
                       report.image.x(), report.image.y(), report.image.z(), off.norm(), off.x(), off.y(), off.z(),
                       skinOff.z());
-        out << text;
-    }
-    out << "\n";
-}
-
-// The head's trace line: what was reported and its error to the truth.
-void traceHead(std::ostream &out, const hot::scene::ObjectTruth &truth, const hot::demo::ObjectReport &report)
-{
-    out << "  head " << report.status;
-    if (report.hasPosition()) {
-        char text[160];
-        const Eigen::Vector3d off = report.world - truth.world;
-        std::snprintf(text, sizeof text, " %.1f cm off (x %.1f, y %.1f, z %.1f)", off.norm(), off.x(), off.y(),
-                      off.z());
         out << text;
     }
     out << "\n";
@@ -345,7 +331,8 @@ Metrics evaluate(const hot::scene::SceneOptions &scene, const EvalOptions &optio
             const double handWidthCm = options.config.module.handWidthCm;
             traceHand(*options.trace, "right", truth.rightHand, renderer.calibration(), handWidthCm, report.rightHand);
             traceHand(*options.trace, "left", truth.leftHand, renderer.calibration(), handWidthCm, report.leftHand);
-            traceHead(*options.trace, truth.head, report.head);
+            traceHand(*options.trace, "head", truth.head, renderer.calibration(), options.config.module.headWidthCm,
+                      report.head);
             if (report.pose.valid && report.pose.right && report.rightHand.status == "ok")
                 traceArm(*options.trace, "right", *report.pose.right, truth, report.head, report.rightHand, -1);
             if (report.pose.valid && report.pose.left && report.leftHand.status == "ok")

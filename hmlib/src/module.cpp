@@ -367,12 +367,17 @@ int locateHead(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject
         searched.iheight = geometry.height;
     }
     const int status = locateConstrained(tracker, state, location, searched, object, kMaxHeadSearches, true, false, false, nullptr, [&](const tlPoint &found, bool, bool) {
-        return found.wy >= state.params.headMinHeightCm && found.wz <= state.params.headMaxDistanceCm &&
-                       headShapeOk(tracker, state, *object, found, geometry) &&
-                       torsoBelow(tracker, state, found, geometry)
-                   ? Verdict::Accepted
-                   : Verdict::Rejected;
+        const char *rule = found.wy < state.params.headMinHeightCm       ? "too low"
+                           : found.wz > state.params.headMaxDistanceCm   ? "beyond the room"
+                           : !headShapeOk(tracker, state, *object, found, geometry) ? "no head's shape"
+                           : !torsoBelow(tracker, state, found, geometry)           ? "no torso below"
+                                                                                    : nullptr;
+        traceLine(state, "locate head: candidate (%.1f, %.1f) d %.2f px, %.0f x %.0f px: %s", found.ix, found.iy,
+                  found.id, object->sizePx[0], object->sizePx[1], rule ? rule : "accepted");
+        return rule ? Verdict::Rejected : Verdict::Accepted;
     });
+    if (status != TL_OK)
+        traceLine(state, "locate head: no candidate accepted");
     if (status == TL_OK) {
         state.lastHeadCheckMs = tlTrackerTime(tracker);
         rememberWholeHead(state, *object);
@@ -569,10 +574,16 @@ double movedCm(const tlRectified &geometry, double slackPx, const tlPoint &from,
     return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-// rejectTrack for a hand, the refusing `rule` traced (hlModule::setTrace).
+// The traced name of a tracked part.
+const char *partName(const tlObject &object)
+{
+    return object.type == TL_HL_HEAD ? "head" : object.type == TL_HL_R_HAND ? "right" : "left";
+}
+
+// rejectTrack with the refusing `rule` traced (hlModule::setTrace).
 int rejectTrack(const hlModule::State &state, tlObject *object, const tlObject &before, const char *rule)
 {
-    traceLine(state, "track %s: (%.1f, %.1f) d %.2f px refused: %s", object->type == TL_HL_R_HAND ? "right" : "left",
+    traceLine(state, "track %s: (%.1f, %.1f) d %.2f px refused: %s", partName(*object),
               object->location.ix, object->location.iy, object->location.id, rule);
     return rejectTrack(object, before);
 }
@@ -657,8 +668,10 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
     hidden = true;
-    if (status != TL_OK)
+    if (status != TL_OK) {
+        traceLine(state, "track head: trackLib found no blob in its window");
         return status;
+    }
     // The head's size cannot change suddenly (a hand passing in front of it
     // doubles the blob); a hand-sized blob is not the head either. A blob
     // growing back towards the head's whole size is the face reappearing
@@ -668,14 +681,14 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     const bool hiding = covered && object->areaPx < before.areaPx;
     if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct &&
         !regrowsWhole(state, *object, before) && !hiding)
-        return rejectTrack(object, before);
+        return rejectTrack(state, object, before, "its size changed");
     hidden = false;
     // A head tracked onto something else (or located there when the person
     // was hidden) is dropped: never beyond the room's depth, and, every
     // headRecheckMs, still above a torso (a poster on the wall has none
     // standing out at its depth... it has a wall: the distance catches it).
     if (location->wz > state.params.headMaxDistanceCm)
-        return rejectTrack(object, before);
+        return rejectTrack(state, object, before, "beyond the room");
     // A head does not jump: a track that moved by more than half a head's
     // width in one frame, or by more than a pixel of disparity (15 cm at
     // 2 m), may have slid onto a skin-coloured cabinet beside the face (a
@@ -705,7 +718,7 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             const bool tooFar = (covered && movedFarther(state.params.headCoveredMaxJumpCm)) ||
                                 (before.status == TL_OCCLUDED && movedFarther(state.params.headMissedMaxJumpCm));
             if (jumped && (tooFar || !headShapeOk(tracker, state, *object, *location, geometry)))
-                return rejectTrack(object, before);
+                return rejectTrack(state, object, before, tooFar ? "jumped too far" : "jumped, no head's shape");
         }
     }
     hidden = false;
@@ -714,7 +727,7 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         state.lastHeadCheckMs = now;
         tlRectified geometry;
         if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS && !torsoBelow(tracker, state, *location, geometry))
-            return rejectTrack(object, before);
+            return rejectTrack(state, object, before, "no torso below (recheck)");
     }
     rememberWholeHead(state, *object);
     correctLocation(state, tracker, object, location);

@@ -122,7 +122,10 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
     if (!disp.data || !skinDisparityAt(disp, colour, box, 0.5, state.handDepths, faceDisp))
         return false;
     const double shift = std::abs(faceDisp - face.id);
-    return shift >= p.headFarMinShiftPx && shift < p.headFarMaxShiftPx && moveToDisparity(geometry, faceDisp, face);
+    const bool taken = shift >= p.headFarMinShiftPx && shift < p.headFarMaxShiftPx;
+    traceLine(state, "far face: d %.2f px, its skin's %.2f px from %d px blocks%s", face.id, faceDisp, p.headFarBlockPx,
+              taken ? ", taken" : "");
+    return taken && moveToDisparity(geometry, faceDisp, face);
 }
 
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)
