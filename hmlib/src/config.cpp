@@ -83,6 +83,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handCentreBehindSurfaceCm", &m.handCentreBehindSurfaceCm},
           {"headFarBeyondCm", &m.headFarBeyondCm}, {"headFarBlockPx", &m.headFarBlockPx},
           {"headFarMinShiftPx", &m.headFarMinShiftPx}, {"headFarMaxShiftPx", &m.headFarMaxShiftPx},
+          {"headFarPlaceBandPx", &m.headFarPlaceBandPx},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
           {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},
           {"headErodeCoeff", &m.headErodeCoeff}, {"headDilateCoeff", &m.headDilateCoeff},

@@ -672,6 +672,11 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         traceLine(state, "track head: trackLib found no blob in its window");
         return status;
     }
+    {
+        tlRectified geometry;
+        if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS)
+            placeFarHead(tracker, state, before, geometry, *object, *location);
+    }
     // The head's size cannot change suddenly (a hand passing in front of it
     // doubles the blob); a hand-sized blob is not the head either. A blob
     // growing back towards the head's whole size is the face reappearing

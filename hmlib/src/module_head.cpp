@@ -12,6 +12,10 @@ namespace hlmodule {
 
 namespace {
 
+// trackLib's weight of a newly measured image velocity (track.cpp): the
+// velocity the tracker computed from its own blob is corrected by as much.
+constexpr double kTrackVelocityWeight = 0.7;
+
 // The share of `window`'s pixels in trackLib's skin box (0 when the
 // window cannot be filtered).
 double skinShare(tlTracker *tracker, hlModule::State &state, const tlWindow &window, const tlRectified &geometry)
@@ -27,6 +31,13 @@ double skinShare(tlTracker *tracker, hlModule::State &state, const tlWindow &win
             skin += row[x] != 0;
     }
     return static_cast<double>(skin) / (static_cast<double>(window.width) * window.height);
+}
+
+// Whether a face at `disparityPx` lies beyond headFarBeyondCm (f B / d).
+bool isFarHead(const hlModuleParams &p, const tlRectified &geometry, double disparityPx)
+{
+    return p.headFarBeyondCm > 0.0 && p.headFarBlockPx > 0 && disparityPx > 0.0 &&
+           geometry.focalPx * geometry.baselineCm / disparityPx > p.headFarBeyondCm;
 }
 
 } // namespace
@@ -108,9 +119,10 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
                         tlPoint &face)
 {
     const hlModuleParams &p = state.params;
-    if (p.headFarBeyondCm <= 0.0 || p.headFarBlockPx <= 0 || face.id <= 0.0 ||
-        geometry.focalPx * geometry.baselineCm / face.id <= p.headFarBeyondCm)
+    if (!isFarHead(p, geometry, face.id)) {
+        state.headFarDispPx = 0.0;
         return false;
+    }
     const tlWindow box = centredWindow(face.ix, face.iy, head.sizePx[0], head.sizePx[1], geometry.width, geometry.height);
     tlImage colour;
     if (box.width <= 0 || box.height <= 0 || !skinInWindow(tracker, state, box, head.color, geometry, colour))
@@ -122,10 +134,57 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
     if (!disp.data || !skinDisparityAt(disp, colour, box, 0.5, state.handDepths, faceDisp))
         return false;
     const double shift = std::abs(faceDisp - face.id);
+    if (shift < p.headFarMaxShiftPx && state.headFarPlacedMs != tlTrackerTime(tracker)) {
+        state.headFarDispPx = faceDisp;
+        state.headFarDispRatePx = 0.0;
+    }
     const bool taken = shift >= p.headFarMinShiftPx && shift < p.headFarMaxShiftPx;
     traceLine(state, "far face: d %.2f px, its skin's %.2f px from %d px blocks%s", face.id, faceDisp, p.headFarBlockPx,
               taken ? ", taken" : "");
     return taken && moveToDisparity(geometry, faceDisp, face);
+}
+
+bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, const tlRectified &geometry,
+                  tlObject &object, tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    const double dtSeconds = (object.timeMs - before.timeMs) / 1000.0;
+    if (p.headFarPlaceBandPx <= 0.0 || state.headFarDispPx <= 0.0 || dtSeconds <= 0.0 ||
+        !isFarHead(p, geometry, before.location.id))
+        return false;
+    // The face's disparity when last measured, moved on at its rate: the
+    // face walking nearer at 3 m gains up to 0.2 px a frame.
+    // Never behind the tracker's plane: its 15 px blocks mix the face with
+    // what lies behind it, and the face is the nearer part.
+    const double faceDisp = std::max(state.headFarDispPx + state.headFarDispRatePx * dtSeconds, location.id);
+    const tlWindow &window = object.window;
+    tlImage colour;
+    if (window.width <= 0 || window.height <= 0 || !skinInWindow(tracker, state, window, object.color, geometry, colour))
+        return false;
+    const double reachPx = p.headFarPlaceBandPx + 0.5;
+    const tlDispImage disp = narrowDisparity(tracker, state, window, static_cast<int>(std::floor(faceDisp - reachPx)),
+                                             static_cast<int>(std::ceil(faceDisp + reachPx)), p.headFarBlockPx);
+    tlPoint found = location;
+    double fill = 0.0;
+    if (!disp.data || tlFindBlob(&disp, &colour, static_cast<int>(object.sizePx[0]), static_cast<int>(object.sizePx[1]),
+                                 faceDisp, p.headFarPlaceBandPx, p.trackHeadFillPct, &window, &found, &fill) != TL_SUCCESS)
+        return false;
+    traceLine(state, "far head: placed (%.1f, %.1f) on its face's %.2f px, tracked at (%.1f, %.1f) d %.2f px", found.ix,
+              found.iy, faceDisp, location.ix, location.iy, location.id);
+    const bool placedLast = state.headFarPlacedMs == before.timeMs;
+    state.headFarDispRatePx = placedLast ? kTrackVelocityWeight * (found.id - state.headFarDispPx) / dtSeconds +
+                                               (1.0 - kTrackVelocityWeight) * state.headFarDispRatePx
+                                         : 0.0;
+    state.headFarDispPx = found.id;
+    state.headFarPlacedMs = object.timeMs;
+    object.velocity[0] += kTrackVelocityWeight * (found.ix - location.ix) / dtSeconds;
+    object.velocity[1] += kTrackVelocityWeight * (found.iy - location.iy) / dtSeconds;
+    location.ix = found.ix;
+    location.iy = found.iy;
+    if (tlImage2WorldGeom(&geometry, &location, &location) != TL_SUCCESS)
+        return false;
+    object.location = location;
+    return true;
 }
 
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)

@@ -45,6 +45,14 @@ struct hlModule::State {
     // whole (located, or tracked with a fill of at least locateHeadFillPct):
     // the size the shape rule compares a regrowing face with (0: none yet).
     double headWholeAreaPx = 0.0, headWholeDispPx = 0.0;
+    // The far face's disparity [px] last measured with headFarBlockPx
+    // blocks on its skin (refineFarFaceDepth; 0: none since it was located
+    // or came near), around which placeFarHead takes its plane.
+    double headFarDispPx = 0.0;
+    // Its rate [px/s] over successive placements (placeFarHead), and when
+    // [ms] it was last placed there (the blob's plane then gives the face's
+    // disparity, not refineFarFaceDepth's median over the blob's box).
+    double headFarDispRatePx = 0.0, headFarPlacedMs = -1.0;
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.
     // The furniture volumes each hand's search found (index 0 left, 1
@@ -159,6 +167,15 @@ void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindC
 // stay. RETURN true when it moved.
 bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
                         tlPoint &face);
+// A far tracked head placed again on its face's own depth
+// (hlModuleParams::headFarPlaceBandPx): in `object`'s tracking window, the
+// blob of its size filling trackHeadFillPct of the skin matched with
+// headFarBlockPx blocks within the band around State::headFarDispPx.
+// `object` and `location` (image members, world recomputed at the
+// tracker's disparity, velocity corrected) move there. RETURN true when
+// it moved.
+bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, const tlRectified &geometry,
+                  tlObject &object, tlPoint &location);
 // A torso below the head: in the chest (the upper half of the torso's
 // window: the lower half holds a desk or the lap when seated, and more of
 // the floor when the camera looks down), the share of the pixels with a

@@ -92,11 +92,21 @@ TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 // In front of the skin-coloured cabinet at 3 m the head's shape is measured
 // on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):
 // the head median holds (2.3 -> 1.9 cm), and the right hand is not taken on
-// the cabinet's edge (handBehindBlobMaxPx). The head is still missed in 7
-// of 120 frames (113/120; docs/BENCHMARKS.md, "What changed" 24 and 35).
+// the cabinet's edge (handBehindBlobMaxPx). The head is still missed in 3
+// of 120 frames (117/120, 113 before the far head was placed on its
+// face's depth; docs/BENCHMARKS.md, "What changed" 24, 35 and 47).
 TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
 {
     hot::e2e::expectAllHoldBut(runOnce("walking", "skinFurniture"), {"head detected >= 98%"});
+}
+
+// jpeg's head median holds since the far head is placed on its face's own
+// depth (hlModuleParams::headFarPlaceBandPx: 2.0 -> 1.9 cm, the track no
+// longer slides off the face at 3 m); its head is found in 117 of 120
+// frames, one short (docs/BENCHMARKS.md "What changed" 47).
+TEST(WalkingE2E, JpegHeadMedian)
+{
+    hot::e2e::expectHolds(runOnce("walking", "jpeg"), {"head median <= 2 cm"});
 }
 
 // The head walking to 3 m (Z 210-310 cm, a 15x20 px face at the far end):

@@ -465,7 +465,12 @@ TEST(hlModule, FarFaceDepthFromSmallBlocks)
     options.scenario = "walking";
     options.jpegQuality = 85;
     options.seconds = 2.0;
-    const RunErrors refined = runScene(options);
+    // The re-measure alone: placing the far head on its face's depth
+    // (headFarPlaceBandPx, FarHeadPlacedOnItsFaceBesideTheCabinet) moves
+    // its image point.
+    hlModuleParams depthOnly;
+    depthOnly.headFarPlaceBandPx = 0.0;
+    const RunErrors refined = runScene(options, depthOnly);
     report("walking far end, jpeg 85", refined);
     hlModuleParams off;
     off.headFarBeyondCm = 0.0;
@@ -479,6 +484,38 @@ TEST(hlModule, FarFaceDepthFromSmallBlocks)
     EXPECT_EQ(refined.headOk, tracker.headOk); // the tracker's image point and disparity stay
     EXPECT_LT(median(refined.head), median(tracker.head) - 0.2);
     EXPECT_LT(p90(refined.head), p90(tracker.head) - 1.5);
+}
+
+// The walk's far end in front of the skin-coloured cabinet (walking
+// skinFurniture, its first second, 15 frames: the face at 275-305 cm, the
+// cabinet 0.7-1 px behind it): the tracker's 15 px blocks merge the two,
+// the cabinet fills the tracked blob better than the face, and the track
+// slid onto it (12.9 cm off, then lost in 4 frames: 11 of 15 found).
+// Placed each frame on its face's own depth (the tracking window's skin
+// matched with 7 px blocks, the blob taken +- headFarPlaceBandPx around the
+// face's last disparity, hlModuleParams::headFarPlaceBandPx), it stays on
+// the face: 15 of 15, never 4 cm off.
+TEST(hlModule, FarHeadPlacedOnItsFaceBesideTheCabinet)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "walking";
+    options.skinFurniture = true;
+    options.seconds = 1.0;
+    const RunErrors placed = runScene(options);
+    report("walking far end, skin furniture", placed);
+    hlModuleParams off;
+    off.headFarPlaceBandPx = 0.0;
+    const RunErrors tracked = runScene(options, off);
+    report("walking far end, skin furniture, the tracker's blob", tracked);
+    const auto worst = [](const std::vector<double> &errors) {
+        return errors.empty() ? 1e9 : *std::max_element(errors.begin(), errors.end());
+    };
+    std::printf("head found %d / %d of %d frames, worst %.1f / %.1f cm (placed / tracker's blob)\n", placed.headOk,
+                tracked.headOk, placed.frames, worst(placed.head), worst(tracked.head));
+    EXPECT_EQ(placed.headOk, placed.frames);
+    EXPECT_LE(tracked.headOk, tracked.frames - 3);
+    EXPECT_LT(worst(placed.head), 5.0);
+    EXPECT_GT(worst(tracked.head), 10.0);
 }
 
 // The shape plane's far side is headShapeDepthCm converted at the

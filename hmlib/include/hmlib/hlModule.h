@@ -63,6 +63,15 @@ struct hlModuleParams {
     int headFarBlockPx = 7;
     double headFarMinShiftPx = 0.15;
     double headFarMaxShiftPx = 1.0;
+    /// A far face (beyond headFarBeyondCm) tracked is placed again on its
+    /// own depth: the tracked window's skin matched with headFarBlockPx
+    /// blocks, and the blob (the tracked blob's size, trackHeadFillPct)
+    /// taken in a plane +- this [px] around the face's last 7 px
+    /// disparity (State::headFarDispPx). At 3 m the tracker's 15 px blocks
+    /// merge the face with a skin-coloured cabinet 0.7-1 px behind it,
+    /// whose plane fills its blob better than the face does, and the track
+    /// slid onto the cabinet (walking skinFurniture and hard). 0: off.
+    double headFarPlaceBandPx = 0.5;
     /// Likewise a hand's centroid lies behind its visible surface (about
     /// half a hand's 4 cm thickness; measured -2.1 cm in depth).
     double handCentreBehindSurfaceCm = 2.0;
