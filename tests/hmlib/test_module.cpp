@@ -395,6 +395,10 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     // changed" 38).
     hlModuleParams eightPx;
     eightPx.handLocateMinSidePx = 8;
+    // The shape rule's effect is measured without the far head's placement
+    // on its face's depth (headFarPlaceBandPx), which since change 45 keeps
+    // the head on the face with the +- 4 px shape plane too (median 2.3 cm).
+    eightPx.headFarPlaceBandPx = 0.0;
     const RunErrors banded = runScene(options, eightPx);
     report("walking, skin furniture", banded);
     // The shape rule's own effect: without the chest's skin rule
@@ -439,9 +443,14 @@ TEST(hlModule, SkinColouredCabinetIsNoTorso)
     options.scenario = "walking";
     options.skinFurniture = true;
     options.seconds = 1.6;
-    const RunErrors clothed = runScene(options);
+    // Without the far head's placement on its face's depth
+    // (headFarPlaceBandPx), which since change 45 keeps the track off the
+    // cabinet, so that no cabinet piece is located as the head either way.
+    hlModuleParams tracked;
+    tracked.headFarPlaceBandPx = 0.0;
+    const RunErrors clothed = runScene(options, tracked);
     report("walking, skin furniture, 1.6 s", clothed);
-    hlModuleParams anyChest;
+    hlModuleParams anyChest = tracked;
     anyChest.torsoMaxSkinPct = 0.0;
     const RunErrors any = runScene(options, anyChest);
     report("walking, skin furniture, 1.6 s, any chest", any);
@@ -579,8 +588,9 @@ TEST(hlModule, HandBesideCabinetAliasIsTrackedAgainNearItsPrediction)
 // 2.0 cm on its branch before the merge with changes 40 and 42; hot_eval
 // walking motionBlur 45 % of visible frames, 3.0 cm) with at most two frames
 // nearer the other hand's truth (none before change 44's distance bound,
-// one since, two since change 45's far depth, not traced; no swap the
-// promise counts: hot_eval walking motionBlur swap 0 ms).
+// one since, two since change 45's far depth and change 47's far head,
+// each alone: single frames, not traced; no swap the promise counts:
+// hot_eval walking motionBlur swap 0 ms).
 TEST(hlModule, FarWalkingHandIsLocatedAndMeasuredOnItsRegion)
 {
     hot::scene::SceneOptions options;
