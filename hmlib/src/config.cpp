@@ -117,6 +117,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handFaceGapPx", &m.handFaceGapPx},
           {"handEndBeforeFaceMaxWidthCm", &m.handEndBeforeFaceMaxWidthCm},
+          {"handEndRaisedBandCm", &m.handEndRaisedBandCm}, {"handEndRaisedMinSpanCm", &m.handEndRaisedMinSpanCm},
+          {"handEndRaisedMaxOffCm", &m.handEndRaisedMaxOffCm},
           {"handMaxSpeedCmS", &m.handMaxSpeedCmS}, {"handMaxSpeedAfterMiss", &m.handMaxSpeedAfterMiss},
           {"handSpeedDepthSlackPx", &m.handSpeedDepthSlackPx},
           {"handRetrackWinCm", &m.handRetrackWinCm},

@@ -2,6 +2,7 @@
 #include "hand_end.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace hlmodule {
@@ -17,6 +18,57 @@ std::size_t farthestOf(const ArmSkin &arm, std::vector<double> &order)
     const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1));
     std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
     return high;
+}
+
+// The raised hand of a wide end: of the arm's pixels within handEndBandCm
+// of `farthest` (the band, also when the arm's short extent made the end's
+// band narrower: the raised hand and its elbow span little distance from
+// the shoulder), the mean of those within handEndRaisedBandCm of the
+// band's top row (its 2nd percentile), when the band spans at least handEndRaisedMinSpanCm in
+// height (2nd to 98th percentile of its rows), that top lies above
+// arm.raisedBelowV and is no wider than a hand, and its mean lies between
+// arm.raisedMinU and raisedMaxU, not on the other hand. RETURN whether it
+// was found.
+bool raisedEndOf(const ArmSkin &arm, double farthest, double pixelCm, const hlModuleParams &p,
+                 std::vector<double> &order, double &u, double &v)
+{
+    if (!(p.handEndRaisedBandCm > 0.0) || arm.raisedBelowV < 0.0)
+        return false;
+    order.clear();
+    auto inBand = [&](std::size_t i) {
+        return arm.shoulderCm[i] >= farthest - p.handEndBandCm && arm.shoulderCm[i] <= farthest + 2.0;
+    };
+    for (std::size_t i = 0; i < arm.v.size(); ++i)
+        if (inBand(i))
+            order.push_back(arm.v[i]);
+    if (order.empty())
+        return false;
+    const std::size_t high = static_cast<std::size_t>(0.98 * (order.size() - 1));
+    const std::size_t low = static_cast<std::size_t>(0.02 * (order.size() - 1));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
+    const double bottom = order[high];
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
+    const double top = low < high ? order[low] : bottom;
+    if ((bottom - top) * pixelCm < p.handEndRaisedMinSpanCm || top >= arm.raisedBelowV)
+        return false;
+    const double topBandPx = p.handEndRaisedBandCm / pixelCm;
+    double sumU = 0.0, sumV = 0.0;
+    int inTop = 0;
+    for (std::size_t i = 0; i < arm.v.size(); ++i)
+        if (inBand(i) && arm.v[i] <= top + topBandPx) {
+            sumU += arm.u[i];
+            sumV += arm.v[i];
+            ++inTop;
+        }
+    if (inTop == 0 || inTop * pixelCm * pixelCm > p.handEndMaxWidthCm * p.handEndRaisedBandCm)
+        return false;
+    const double meanU = sumU / inTop, meanV = sumV / inTop;
+    if (meanU < arm.raisedMinU || meanU > arm.raisedMaxU ||
+        (arm.otherHandPx > 0.0 && std::hypot(meanU - arm.otherHandU, meanV - arm.otherHandV) < arm.otherHandPx))
+        return false;
+    u = meanU;
+    v = meanV;
+    return true;
 }
 
 } // namespace
@@ -52,9 +104,10 @@ HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, s
         }
     // A hand is narrow: an end wider on average than handEndMaxWidthCm is
     // skin-coloured furniture joined to the arm at its depth, whose far
-    // edge is no hand (typing in the hard room: 2 -> 19 cm without this).
+    // edge is no hand (typing in the hard room: 2 -> 19 cm without this),
+    // or a forearm raised from its elbow, both ends in the band.
     if (inBand == 0 || inBand * pixelArea > p.handEndMaxWidthCm * band)
-        return HandEnd::Wide;
+        return raisedEndOf(arm, farthest, pixelCm, p, order, u, v) ? HandEnd::Found : HandEnd::Wide;
     u = sumU / inBand;
     v = sumV / inBand;
     return HandEnd::Found;

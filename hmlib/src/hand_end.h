@@ -13,6 +13,15 @@ namespace hlmodule {
 struct ArmSkin {
     std::vector<float> u, v;
     std::vector<double> shoulderCm;
+    /// A raised end (handEndOf) must have its top above this image row
+    /// [px], the shoulder's (-1: no raised end is looked for), and lie
+    /// between the columns raisedMinU and raisedMaxU [px]
+    /// (handEndRaisedMaxOffCm each side of the tracked blob).
+    double raisedBelowV = -1.0;
+    double raisedMinU = 0.0, raisedMaxU = 0.0;
+    /// A raised end within otherHandPx [px] of (otherHandU, otherHandV) is
+    /// the other hand, the crossed arms' skin joined (otherHandPx 0: none).
+    double otherHandU = 0.0, otherHandV = 0.0, otherHandPx = 0.0;
 };
 
 /// What handEndOf found the arm's skin to be.
@@ -31,7 +40,13 @@ enum class HandEnd {
 /// the shoulder), when it covers forearmMinAreaCm2; the hand is the mean of
 /// the pixels within handEndBandCm (handEndShortBandCm when only the area
 /// said so) of the farthest, unless they are on average wider than
-/// handEndMaxWidthCm.
+/// handEndMaxWidthCm. Such a wide end spanning handEndRaisedMinSpanCm up
+/// and down with its top above the shoulder (raisedBelowV) is a forearm
+/// raised from its elbow (the elbow and the raised hand equally far from
+/// the shoulder, both in the band): its hand is the mean of the band's
+/// pixels within handEndRaisedBandCm of its top row, when they are not
+/// wider than a hand, lie above the blob (raisedMinU..MaxU) and not on
+/// the other hand.
 HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &params, std::vector<double> &order,
                   double &u, double &v);
 

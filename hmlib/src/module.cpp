@@ -92,8 +92,14 @@ bool onNeck(const hlModuleParams &p, const tlObject &object, const tlPoint &poin
            belowCm < faceBottomCm + p.handNeckCm && point.id - head.id < p.handNeckFrontPx;
 }
 
+// A hand's measured location (world members) while it is tracked, else NULL.
+const tlPoint *measuredHand(const hlObject &hand)
+{
+    return hand.present() && hand.trackerObject().status == TL_OK ? &hand.trackerObject().location : nullptr;
+}
+
 void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location,
-                     const tlPoint *head = nullptr)
+                     const tlPoint *head = nullptr, const tlPoint *otherHand = nullptr)
 {
     const hlModuleParams &p = state.params;
     tlRectified geometry;
@@ -119,7 +125,7 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             // arm (handFaceGapPx), and the end found before it is the hand.
             // A blob already before the face is the hand itself.
             const bool excludeFace = p.handFaceGapPx > 0.0 && !onFace(p, *location, *head);
-            end = findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured);
+            end = findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured, otherHand);
             tlImage2WorldGeom(&geometry, &measured, &measured);
             atArmEnd = end == HandEnd::Found;
             if (!excludeFace && onFace(p, measured, *head)) {
@@ -497,7 +503,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         for (const tlBox &volume : furnitureFound)
             memory.push_back({volume, now});
     if (status == TL_OK) {
-        correctLocation(state, tracker, object, location, &head);
+        correctLocation(state, tracker, object, location, &head, measuredHand(other));
         traceLine(state, "locate %s: located at (%.1f, %.1f) d %.2f px", name, location->ix, location->iy, location->id);
     }
     return status;
@@ -866,7 +872,8 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     if (other.present() && other.trackerObject().status == TL_OK &&
         imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm)
         return rejectTrack(state, object, before, "on the other hand");
-    correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr);
+    correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr,
+                    measuredHand(other));
     // A hand does not jump: a measured location farther from the last one
     // than handMaxSpeedCmS allows in the frame's time is another surface the
     // tracking window holds (crossing tilt: the right hand carried the left

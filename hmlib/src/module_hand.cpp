@@ -246,8 +246,30 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
     return median < found.id - p.handBehindBlobMaxPx;
 }
 
+// Sets the raised end's bounds of `arm` (handEndOf): the shoulder's image
+// row, handEndRaisedMaxOffCm each side of the tracked blob's column (a
+// raised forearm rises nearly upright; a skin-coloured cabinet joined to a
+// crossed arm beside the body has a top above the shoulder too: crossing
+// skinFurniture, the right hand 23 cm off for 9 frames without it), and
+// the other hand's image point with minSeparationCm around it.
+void setRaisedBounds(const hlModuleParams &p, const tlRectified &geometry, const tlPoint &blob, const tlPoint &shoulder,
+                     const tlPoint *otherHand, ArmSkin &arm)
+{
+    tlPoint at = shoulder;
+    arm.raisedBelowV = tlWorld2ImageGeom(&geometry, &shoulder, &at) == TL_SUCCESS ? at.iy : -1.0;
+    const double offPx = tlScaleWorld2Image(&geometry, p.handEndRaisedMaxOffCm, blob.id);
+    arm.raisedMinU = blob.ix - offPx;
+    arm.raisedMaxU = blob.ix + offPx;
+    arm.otherHandPx = 0.0;
+    if (otherHand && tlWorld2ImageGeom(&geometry, otherHand, &at) == TL_SUCCESS) {
+        arm.otherHandU = at.ix;
+        arm.otherHandV = at.iy;
+        arm.otherHandPx = tlScaleWorld2Image(&geometry, p.minSeparationCm, blob.id);
+    }
+}
+
 HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
-                 const tlRectified &geometry, bool excludeFace, tlPoint &measured)
+                 const tlRectified &geometry, bool excludeFace, tlPoint &measured, const tlPoint *otherHand)
 {
     const hlModuleParams &p = state.params;
     state.handPixelU.clear();
@@ -432,6 +454,7 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
         const double dz = z * c - camY * s - shoulder.wz;
         arm.shoulderCm.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
     }
+    setRaisedBounds(p, geometry, measured, shoulder, otherHand, arm);
     double u = 0.0, v = 0.0;
     // An arm that reached the face is a hand raised before it, often seen
     // flat, its forearm along the line of sight: its end is wider than a

@@ -254,8 +254,12 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
 // stray match does not decide), unless that end is too wide to be a hand.
 // Only `measured`'s image members change, and only when Found is returned
 // (Alone: the skin is a hand alone; Unjudged: no skin or match to judge).
+// A forearm raised from its elbow has its hand at its end band's top
+// (handEndRaisedBandCm), above the shoulder and not on `otherHand` (the
+// other hand's measured location, world members; NULL: not tracked).
 HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
-                    const tlRectified &geometry, bool excludeFace, tlPoint &measured);
+                    const tlRectified &geometry, bool excludeFace, tlPoint &measured,
+                    const tlPoint *otherHand = nullptr);
 
 } // namespace hlmodule
 

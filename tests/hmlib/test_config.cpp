@@ -81,6 +81,23 @@ TEST(hlParamsLoad, ReadsTheHandDepthKeys)
     EXPECT_DOUBLE_EQ(module.handDepthFrontPx, 4.0);
 }
 
+// The raised forearm's hand at the top of its end band (docs/CONFIG.md) is read by name.
+TEST(hlParamsLoad, ReadsTheRaisedForearmKeys)
+{
+    const std::string path =
+        writeYaml("hl_raised.yml", "module:\n  handEndRaisedBandCm: 0\n  handEndRaisedMinSpanCm: 25\n"
+                                   "  handEndRaisedMaxOffCm: 30\n");
+    hlModuleParams module;
+    EXPECT_DOUBLE_EQ(module.handEndRaisedBandCm, 8.0);
+    EXPECT_DOUBLE_EQ(module.handEndRaisedMinSpanCm, 20.0);
+    EXPECT_DOUBLE_EQ(module.handEndRaisedMaxOffCm, 12.0);
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(path, nullptr, &module, &error)) << error;
+    EXPECT_DOUBLE_EQ(module.handEndRaisedBandCm, 0.0);
+    EXPECT_DOUBLE_EQ(module.handEndRaisedMinSpanCm, 25.0);
+    EXPECT_DOUBLE_EQ(module.handEndRaisedMaxOffCm, 30.0);
+}
+
 TEST(hlParamsLoad, RejectsUnknownKeysAndChangesNothing)
 {
     hlParams params;

@@ -44,6 +44,26 @@ struct Mask {
                 }
         return out;
     }
+    // Every skin pixel with its distance from a shoulder beside the
+    // mask's middle row (the elbow at the bottom row and the hand at the
+    // top equally far, 36 cm, the forearm between nearer, 28 cm at row 20:
+    // a forearm raised from its elbow, seen from the front), the shoulder
+    // at row `shoulderV`, a raised end allowed in every column.
+    hlmodule::ArmSkin raisedArm(double shoulderV) const
+    {
+        hlmodule::ArmSkin out;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x)
+                if (skin[y * kWidth + x]) {
+                    out.u.push_back(static_cast<float>(x));
+                    out.v.push_back(static_cast<float>(y));
+                    out.shoulderCm.push_back(28.0 + 0.4 * std::abs(y - 20));
+                }
+        out.raisedBelowV = shoulderV;
+        out.raisedMinU = 0.0;
+        out.raisedMaxU = kWidth;
+        return out;
+    }
 };
 
 // The hand: 16 x 14 px (9.6 x 8.4 cm, 63 cm2) centred at (46, 20).
@@ -165,6 +185,41 @@ TEST(HandEnd, RaisedPalmNeedsTheBeforeFaceBound)
     ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
     EXPECT_NEAR(u, 56.0, 1.5); // the band's columns 49-63
     EXPECT_NEAR(v, 18.5, 0.5);
+}
+
+// A forearm raised from its elbow before the face (crossing hard): the
+// elbow and the hand are both 36 cm from the shoulder, so the end band
+// (the last 8 cm; the arm spans only 8 cm, so the short band's 3 cm
+// first) holds all of the forearm's 24 cm, wider than a hand; the hand was
+// measured down the forearm, 15-25 cm off. The band spans 23 cm in height
+// (>= handEndRaisedMinSpanCm) and its top is above the shoulder's row: its
+// top handEndRaisedBandCm is the hand, within 1.5 px of its centre. Off
+// (handEndRaisedBandCm 0), the end is Wide; with the top below the
+// shoulder (a hand resting), off to the side of the blob (a cabinet joined
+// to the arm) or on the other hand (the crossed arms' skin joined), too.
+TEST(HandEnd, RaisedForearmEndsInItsTopHand)
+{
+    hlModuleParams params;
+    std::vector<double> order;
+    double u = 0.0, v = 0.0;
+    Mask raised;
+    raised.rect(26, 0, 38, kHeight);     // the forearm, 12 px (7.2 cm) wide
+    raised.ellipse(32.0, 6.0, 8.0, 6.0); // the hand at its top
+    hlmodule::ArmSkin arm = raised.raisedArm(20.0);
+    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
+    EXPECT_NEAR(u, 32.0, 1.0);
+    EXPECT_NEAR(v, 6.0, 1.5);
+    params.handEndRaisedBandCm = 0.0;
+    EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Wide);
+    params = hlModuleParams{};
+    EXPECT_EQ(hlmodule::handEndOf(raised.raisedArm(0.0), kPixelCm, params, order, u, v), hlmodule::HandEnd::Wide);
+    hlmodule::ArmSkin aside = arm;
+    aside.raisedMinU = 40.0;
+    EXPECT_EQ(hlmodule::handEndOf(aside, kPixelCm, params, order, u, v), hlmodule::HandEnd::Wide);
+    arm.otherHandU = 33.0;
+    arm.otherHandV = 5.0;
+    arm.otherHandPx = 10.0;
+    EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Wide);
 }
 
 // The hand's own pixels (handPixelsOf) of the side-on arm: those within

@@ -216,6 +216,21 @@ struct hlModuleParams {
     /// bareForearms), where the desk joined to a typing hand under the
     /// lighting drift measures just over 12.
     double handEndBeforeFaceMaxWidthCm = 15.0;
+    /// A forearm raised from its elbow (crossing: the hand rising before
+    /// the face) has its elbow and its hand equally far from the shoulder,
+    /// both in the end band (handEndBandCm), which is then wider than a
+    /// hand: such a band spanning at least handEndRaisedMinSpanCm [cm] in
+    /// height, its top above the shoulder, has its hand in its top
+    /// handEndRaisedBandCm [cm] (crossing hard: read 15-25 cm down the
+    /// forearm before), when that is no wider than a hand, within
+    /// handEndRaisedMaxOffCm [cm] across of the tracked blob (a
+    /// skin-coloured cabinet joined to a crossed arm has a top above the
+    /// shoulder too: crossing skinFurniture, 23 cm off for 9 frames at 30)
+    /// and not within minSeparationCm of the other hand (the crossed arms'
+    /// skin joined). handEndRaisedBandCm 0: off.
+    double handEndRaisedBandCm = 8.0;
+    double handEndRaisedMinSpanCm = 20.0;
+    double handEndRaisedMaxOffCm = 12.0;
     /// A tracked hand whose measured location moved faster than this
     /// [cm/s] since the last frame is rejected (occluded, then lost and
     /// located again): the tracking window holds another surface. The
