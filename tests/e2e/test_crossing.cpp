@@ -175,3 +175,25 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
     EXPECT_LE(with.head.p95ErrorCm, 10.0);  // on the face, not the forearm (42 cm off)
     EXPECT_GT(without.head.p95ErrorCm, 20.0);
 }
+
+// In the hard room the right hand rising before the face was read 15-25 cm
+// down its bare forearm (frames 7-13 and 65-69): the elbow and the raised
+// hand are equally far from the shoulder, so the arm's end band held the
+// whole forearm and was too wide for a hand. Such a band, spanning 20 cm
+// or more in height with its top above the shoulder, now has its hand at
+// its top (hlModuleParams::handEndRaisedBandCm): the right hand 5.5 -> 3.8
+// cm and the head found in 91 instead of 89 of its 92 visible frames (the
+// hand measured before the face covers it). Off, both break again.
+TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
+{
+    const hot::eval::Metrics &with = runOnce("crossing", "hard");
+    hot::eval::EvalOptions options;
+    options.config.module.handEndRaisedBandCm = 0.0;
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
+    std::printf("crossing hard: right hand %.1f cm, head %d/%d; %.1f cm, %d/%d without the raised end\n",
+                with.rightHand.medianErrorCm, with.head.detectedFrames, with.head.visibleFrames,
+                without.rightHand.medianErrorCm, without.head.detectedFrames, without.head.visibleFrames);
+    hot::e2e::expectHolds(with, {"right hand median <= 4 cm", "head detected >= 98%", "head median <= 2 cm"});
+    EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
+    EXPECT_LT(without.head.detectionRate, 0.98);
+}
