@@ -159,12 +159,16 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 // jumped 42 cm onto the left forearm and stayed there 8 frames (head p95
 // 22.9 cm, 88 of 92 frames; now 5.4 cm, 89 of 92, the left hand 4.0 ->
 // 2.9 cm and the left arm within 5 deg; docs/BENCHMARKS.md "What changed"
-// 34 and 38).
+// 34 and 38). Since the raised forearm's hand is found at its top
+// (handEndRaisedBandCm, "What changed" 45) it covers the head, and either
+// rule keeps the head (91 of 92, p95 4.6 cm without the jump bound): the
+// counterfactual turns both off.
 TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 {
     const hot::eval::Metrics &with = runOnce("crossing", "hard");
     hot::eval::EvalOptions options;
     options.config.module.headMissedMaxJumpCm = 0.0;
+    options.config.module.handEndRaisedBandCm = 0.0;
     const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
     std::printf("crossing hard: head %d/%d, p95 %.1f cm; %d/%d, p95 %.1f cm when a missed head may jump\n",
                 with.head.detectedFrames, with.head.visibleFrames, with.head.p95ErrorCm,
