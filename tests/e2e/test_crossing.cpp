@@ -160,7 +160,7 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 // 22.9 cm, 88 of 92 frames; now 5.4 cm, 89 of 92, the left hand 4.0 ->
 // 2.9 cm and the left arm within 5 deg; docs/BENCHMARKS.md "What changed"
 // 34 and 38). Since the raised forearm's hand is found at its top
-// (handEndRaisedBandCm, "What changed" 45) it covers the head, and either
+// (handEndRaisedBandCm, "What changed" 48) it covers the head, and either
 // rule keeps the head (91 of 92, p95 4.6 cm without the jump bound): the
 // counterfactual turns both off.
 TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
