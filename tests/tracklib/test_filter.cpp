@@ -123,6 +123,66 @@ TEST(FilterColor, MatchesDefinitionOnRandomColours)
 // tlProcessImages: the object's window of the tracker's rectified left image
 // is colour-filtered, and disparity is computed there over the object's
 // range (around its disparity once tracked).
+namespace {
+
+// The filter's per-pixel loop before its vector path took one multiply-add
+// per bound (the old vector path computed the same products in 32-bit
+// lanes): the reference the rewrite must match to the bit.
+void oldFilterColor(const cv::Mat &bgr, const cv::Rect &roi, const tlColorBounds &bounds, cv::Mat &mask)
+{
+    const int nrLow = bounds.nrMin, nrHigh = bounds.nrMax + 1;
+    const int ngLow = bounds.ngMin, ngHigh = bounds.ngMax + 1;
+    for (int row = roi.y; row < roi.y + roi.height; ++row)
+        for (int col = roi.x; col < roi.x + roi.width; ++col) {
+            const cv::Vec3b pixel = bgr.at<cv::Vec3b>(row, col);
+            const int sum = pixel[0] + pixel[1] + pixel[2];
+            const int red255 = 255 * pixel[2], green255 = 255 * pixel[1];
+            const bool pass = sum >= 30 && nrLow * sum <= red255 && red255 < nrHigh * sum &&
+                              ngLow * sum <= green255 && green255 < ngHigh * sum;
+            mask.at<unsigned char>(row, col) = pass ? 255 : 0;
+        }
+}
+
+} // namespace
+
+// Random images (every colour, half of them near the box), random bounds
+// (0 and 255 among them, where the vector path's 16-bit pairs are at their
+// widest), windows at any offset and width (the vector steps and the
+// scalar tail), inside a larger strided image: the same mask as the old
+// loop, pixel for pixel.
+TEST(FilterColor, SameBitsAsTheOldLoopOnRandomInputs)
+{
+    cv::RNG rng(4545);
+    int checked = 0, passed = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        cv::Mat big(rng.uniform(10, 70), rng.uniform(40, 220), CV_8UC3);
+        rng.fill(big, cv::RNG::UNIFORM, 0, 256);
+        if (trial % 2 == 0)
+            for (int row = 0; row < big.rows; ++row)
+                for (int col = 0; col < big.cols; ++col)
+                    big.at<cv::Vec3b>(row, col) = toPixel(colourFromChromaticity(
+                        rng.uniform(70.0, 125.0), rng.uniform(60.0, 95.0), rng.uniform(10.0, 765.0)));
+        const int innerX = rng.uniform(0, 4), innerY = rng.uniform(0, 4);
+        cv::Mat bgr = big(cv::Rect(innerX, innerY, big.cols - innerX - rng.uniform(0, 4), big.rows - innerY));
+        const int x = rng.uniform(0, bgr.cols / 2), y = rng.uniform(0, bgr.rows / 2);
+        const cv::Rect window(x, y, rng.uniform(1, bgr.cols - x + 1), rng.uniform(1, bgr.rows - y + 1));
+        const int corners[] = {0, 255};
+        auto bound = [&](int k) { return trial % 7 == 0 ? corners[rng.uniform(0, 2)] : rng.uniform(k, k + 60); };
+        int nr0 = bound(60), nr1 = bound(80), ng0 = bound(50), ng1 = bound(70);
+        const tlColorBounds bounds{std::min(nr0, nr1), std::max(nr0, nr1), std::min(ng0, ng1), std::max(ng0, ng1)};
+        cv::Mat got(bgr.size(), CV_8U, cv::Scalar(99)), expected(bgr.size(), CV_8U, cv::Scalar(99));
+        tlImage bgrView = tlImageView(bgr), maskView = tlImageView(got);
+        const tlWindow tlWin{window.x, window.y, window.width, window.height};
+        ASSERT_EQ(tlFilterColor(&bgrView, &tlWin, &bounds, &maskView), TL_SUCCESS);
+        oldFilterColor(bgr, window, bounds, expected);
+        ASSERT_EQ(cv::countNonZero(got != expected), 0) << "trial " << trial;
+        checked += window.area();
+        passed += cv::countNonZero(expected(window) == 255);
+    }
+    EXPECT_GT(checked, 50000);
+    EXPECT_GT(passed, checked / 20); // both outcomes well represented
+}
+
 TEST(ProcessImages, FiltersTheWindowAndComputesItsDisparity)
 {
     hot_test::LayeredScene scene;
