@@ -198,3 +198,120 @@ TEST(FindBlob, ObjectLargerThanTheBlobIsMeasuredWhole)
     EXPECT_NEAR(location.iy, 87.5, 1e-9);
     EXPECT_NEAR(confidence, 100.0, 1e-9);
 }
+
+namespace {
+
+// tlFindBlob by its definition, every placement's count summed pixel by
+// pixel over the whole window: the best count, ties to the placement
+// nearest the window centre, then the first in row order; the region of the
+// placements within 2 % of the blob's area of the best along its row and
+// column; the centroid and the median (element pixels / 2 in order) of the
+// plane's pixels there. RETURN false when no placement reaches `threshold`.
+bool referenceFindBlob(const cv::Mat &mask, const cv::Mat &disp, int blobWidth, int blobHeight, double dispCenter,
+                       double tolerance, double threshold, const cv::Rect &window, tlPoint &location,
+                       double &confidence)
+{
+    const int blobW = std::min(blobWidth, window.width), blobH = std::min(blobHeight, window.height);
+    const float low = static_cast<float>(dispCenter - tolerance), high = static_cast<float>(dispCenter + tolerance);
+    auto inPlane = [&](int x, int y) {
+        const float d = disp.at<float>(y, x);
+        return mask.at<unsigned char>(y, x) != 0 && d >= low && d <= high;
+    };
+    const int placementsX = window.width - blobW + 1, placementsY = window.height - blobH + 1;
+    cv::Mat counts(placementsY, placementsX, CV_32S, cv::Scalar(0));
+    for (int y = 0; y < placementsY; ++y)
+        for (int x = 0; x < placementsX; ++x)
+            for (int v = 0; v < blobH; ++v)
+                for (int u = 0; u < blobW; ++u)
+                    counts.at<int>(y, x) += inPlane(window.x + x + u, window.y + y + v);
+    int bestCount = -1, bestX = 0, bestY = 0;
+    long bestDistance = 0;
+    for (int y = 0; y < placementsY; ++y)
+        for (int x = 0; x < placementsX; ++x) {
+            const int count = counts.at<int>(y, x);
+            const long dx = 2L * x - (window.width - blobW), dy = 2L * y - (window.height - blobH);
+            if (count > bestCount || (count == bestCount && dx * dx + dy * dy < bestDistance)) {
+                bestCount = count;
+                bestX = x;
+                bestY = y;
+                bestDistance = dx * dx + dy * dy;
+            }
+        }
+    confidence = 100.0 * bestCount / (static_cast<double>(blobW) * blobH);
+    if (bestCount <= 0 || confidence < threshold)
+        return false;
+    const double nearBest = bestCount - 0.02 * blobW * blobH;
+    int firstX = bestX, lastX = bestX, firstY = bestY, lastY = bestY;
+    while (firstX > 0 && counts.at<int>(bestY, firstX - 1) >= nearBest)
+        --firstX;
+    while (lastX + 1 < placementsX && counts.at<int>(bestY, lastX + 1) >= nearBest)
+        ++lastX;
+    while (firstY > 0 && counts.at<int>(firstY - 1, bestX) >= nearBest)
+        --firstY;
+    while (lastY + 1 < placementsY && counts.at<int>(lastY + 1, bestX) >= nearBest)
+        ++lastY;
+    double sumU = 0.0, sumV = 0.0;
+    std::vector<float> disparities;
+    for (int y = window.y + firstY; y < window.y + lastY + blobH; ++y)
+        for (int x = window.x + firstX; x < window.x + lastX + blobW; ++x)
+            if (inPlane(x, y)) {
+                sumU += x;
+                sumV += y;
+                disparities.push_back(disp.at<float>(y, x));
+            }
+    std::sort(disparities.begin(), disparities.end());
+    location.ix = sumU / disparities.size();
+    location.iy = sumV / disparities.size();
+    location.id = disparities[disparities.size() / 2];
+    return true;
+}
+
+} // namespace
+
+// Random masks of blocks and speckle (plateaus and ties among equally full
+// placements), disparities in and out of the plane, random blobs, windows
+// and thresholds (some at or under 2 %, where the search is not narrowed to
+// the plane): tlFindBlob gives the definition's answer, to the bit.
+TEST(FindBlob, SameAnswerAsTheDefinitionOnRandomMaps)
+{
+    cv::RNG rng(4546);
+    int found = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        Maps maps = makeMaps(rng.uniform(20, 90), rng.uniform(20, 70));
+        const int blocks = rng.uniform(1, 5);
+        for (int k = 0; k < blocks; ++k) {
+            const cv::Rect rect(rng.uniform(0, maps.mask.cols), rng.uniform(0, maps.mask.rows), rng.uniform(2, 30),
+                                rng.uniform(2, 30));
+            paintBlob(maps, rect & cv::Rect(0, 0, maps.mask.cols, maps.mask.rows),
+                      static_cast<float>(rng.uniform(8.0, 14.0)), rng.uniform(0.5, 1.0));
+        }
+        for (int k = rng.uniform(0, 60); k > 0; --k) { // speckle at random depths, some invalid
+            const int x = rng.uniform(0, maps.mask.cols), y = rng.uniform(0, maps.mask.rows);
+            maps.mask.at<unsigned char>(y, x) = 255;
+            maps.disp.at<float>(y, x) = k % 5 == 0 ? TL_DISP_INVALID : static_cast<float>(rng.uniform(5.0, 16.0));
+        }
+        const int x = rng.uniform(0, maps.mask.cols / 2), y = rng.uniform(0, maps.mask.rows / 2);
+        const cv::Rect window(x, y, rng.uniform(1, maps.mask.cols - x + 1), rng.uniform(1, maps.mask.rows - y + 1));
+        const tlWindow tlWin{window.x, window.y, window.width, window.height};
+        const int blobW = rng.uniform(1, 25), blobH = rng.uniform(1, 25);
+        const double centre = rng.uniform(9.0, 13.0), tolerance = rng.uniform(0.0, 3.0);
+        const double threshold = trial % 4 == 0 ? rng.uniform(0.0, 2.0) : rng.uniform(2.0, 90.0);
+        tlPoint expected{}, got{};
+        double expectedFill = 0.0, gotFill = 0.0;
+        const bool want =
+            referenceFindBlob(maps.mask, maps.disp, blobW, blobH, centre, tolerance, threshold, window, expected,
+                              expectedFill);
+        const int status = tlFindBlob(&maps.dispView, &maps.maskView, blobW, blobH, centre, tolerance, threshold,
+                                      &tlWin, &got, &gotFill);
+        ASSERT_EQ(status, want ? TL_SUCCESS : TL_ENOTFOUND) << "trial " << trial;
+        if (!want)
+            continue;
+        ++found;
+        // the same integer sums, divided from another origin
+        EXPECT_NEAR(got.ix, expected.ix, 1e-9) << "trial " << trial;
+        EXPECT_NEAR(got.iy, expected.iy, 1e-9) << "trial " << trial;
+        EXPECT_EQ(got.id, expected.id) << "trial " << trial;
+        EXPECT_EQ(gotFill, expectedFill) << "trial " << trial;
+    }
+    EXPECT_GT(found, 120);
+}

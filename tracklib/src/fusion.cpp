@@ -117,6 +117,39 @@ static tlWindow _tlQualifyingExtent(const cv::Mat &sums, int blobW, int blobH, i
     return tlWindow{roi.x + x0, roi.y + y0, x1 + blobW - x0, y1 + blobH - y0};
 }
 
+/* Compiled for SSE2 and AVX2 (target_clones picks at load time), as the
+ * matchers' vector loops are: two loops of the blob search, over every
+ * pixel and every placement of its box. */
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define _TL_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define _TL_VECTOR_CLONES
+#endif
+
+/* out[i] = 1 where mask[i] is set and low <= disp[i] <= high, else 0. */
+_TL_VECTOR_CLONES
+static void _tlPlaneRow(const unsigned char *mask, const float *disp, float low, float high, int n,
+                        unsigned char *out)
+{
+    /* bitwise &: no branches, so the loop vectorises */
+    for (int i = 0; i < n; ++i)
+        out[i] = static_cast<unsigned char>((mask[i] != 0) & (disp[i] >= low) & (disp[i] <= high));
+}
+
+/* counts[x] = the plane pixels of the blobW-wide placement at x between
+ * the integral image's rows `top` and `bottom`, for x < n. RETURN the
+ * largest (-1 when n is 0). */
+_TL_VECTOR_CLONES
+static int _tlPlacementCounts(const int *top, const int *bottom, int blobW, int n, int *counts)
+{
+    int best = -1;
+    for (int x = 0; x < n; ++x) {
+        counts[x] = bottom[x + blobW] - bottom[x] - top[x + blobW] + top[x];
+        best = std::max(best, counts[x]);
+    }
+    return best;
+}
+
 int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidth, int blobHeight,
                       double dispCenter, double tolerance, double threshold, const tlWindow *window,
                       tlPoint *location, double *confidence, tlWindow *extent)
@@ -160,12 +193,7 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
         const unsigned char *maskRow =
             mask->data + static_cast<size_t>(sub.y + row) * mask->stride + sub.x;
         const float *dispRow = _tlDispRow(disp, sub.y + row) + sub.x;
-        unsigned char *planeRow = plane.ptr<unsigned char>(row);
-        /* bitwise &: no branches, so the loop vectorises */
-        for (int col = 0; col < sub.width; ++col) {
-            const float d = dispRow[col];
-            planeRow[col] = static_cast<unsigned char>((maskRow[col] != 0) & (d >= low) & (d <= high));
-        }
+        _tlPlaneRow(maskRow, dispRow, low, high, sub.width, plane.ptr<unsigned char>(row));
     }
 
     /* With a threshold above 2 % every placement that can win, extend the
@@ -200,11 +228,18 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
     const long offsetX = sub.x - roi.x, offsetY = sub.y - roi.y;
     int bestCount = -1, bestX = 0, bestY = 0;
     long bestDistance = 0;
+    /* A row's counts first, in one loop that vectorises, and its maximum:
+     * a row whose best is under the best so far changes nothing (most
+     * rows once the object's row was passed). */
+    std::vector<int> rowCounts(static_cast<size_t>(placementsX));
     for (int y = 0; y < placementsY; ++y) {
         const int *top = sums.ptr<int>(y);
         const int *bottom = sums.ptr<int>(y + blobH);
+        int *counts = rowCounts.data();
+        if (_tlPlacementCounts(top, bottom, blobW, placementsX, counts) < bestCount)
+            continue;
         for (int x = 0; x < placementsX; ++x) {
-            const int count = bottom[x + blobW] - bottom[x] - top[x + blobW] + top[x];
+            const int count = counts[x];
             if (count < bestCount)
                 continue;
             const long dx = 2L * (x + offsetX) - centreX2, dy = 2L * (y + offsetY) - centreY2;
