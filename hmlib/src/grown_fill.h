@@ -31,10 +31,12 @@ inline cv::Rect fillFrom(const cv::Mat &image, cv::Point seed, cv::Mat &marks)
 /// each such edge and `match(rect)` prepares each new part (false: give
 /// up). A fill that reaches no inner edge of the region is the fill of all
 /// of `box`, so the result is the same as preparing all of it first.
-/// `mask`: box-sized scratch. RETURN false when `match` gave up.
+/// `mask`: box-sized scratch; `filled` (may be NULL) receives the marked
+/// pixels' bounding box (image coordinates: no mark lies outside it).
+/// RETURN false when `match` gave up.
 template <typename Inside, typename Match>
 bool grownFill(const cv::Rect &box, cv::Point seed, cv::Rect region, Inside inside, Match match, cv::Mat &mask,
-               cv::Mat &marks)
+               cv::Mat &marks, cv::Rect *filled = nullptr)
 {
     mask.create(box.height, box.width, CV_8U);
     for (;;) {
@@ -54,8 +56,11 @@ bool grownFill(const cv::Rect &box, cv::Point seed, cv::Rect region, Inside insi
         const cv::Point to(right ? region.br().x + region.width : region.br().x,
                            bottom ? region.br().y + region.height : region.br().y);
         const cv::Rect grown = cv::Rect(from, to) & box;
-        if (grown == region)
+        if (grown == region) {
+            if (filled)
+                *filled = reached;
             return true;
+        }
         // The new parts: above and below across the grown width, then left
         // and right of the old rows.
         if (!match(cv::Rect(grown.x, grown.y, grown.width, region.y - grown.y)) ||

@@ -331,6 +331,9 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     int label = 0, markX = 0, markY = 0;
     tlWindow box{};
     bool filled = false;
+    // The arm's pixels lie in armRect (the fill's bounding box when filled,
+    // else `box`): a small part of `box` (the cabinet joined to the skin).
+    cv::Rect armRect;
     if (centreInWindow && skinAt(centreX, centreY)) {
         const cv::Mat skin(window.height, window.width, CV_8U,
                            colour.data + static_cast<std::size_t>(window.y) * colour.stride + window.x,
@@ -360,7 +363,8 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
         if (!match(region))
             return HandEnd::Unjudged;
         if (atDepth(centreX, centreY)) {
-            if (!grownFill(boxRect, cv::Point(centreX, centreY), region, atDepth, match, state.handEndMask, marks))
+            if (!grownFill(boxRect, cv::Point(centreX, centreY), region, atDepth, match, state.handEndMask, marks,
+                           &armRect))
                 return HandEnd::Unjudged;
             // The face's skin is counted over all of `box` (below, the end
             // may then be wider): its pixels near the head's box are matched
@@ -413,18 +417,19 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
         }
         markX = box.x;
         markY = box.y;
+        armRect = cv::Rect(box.x, box.y, box.width, box.height);
     }
-    // The arm's pixels and their disparities.
+    // The arm's pixels and their disparities, in row order.
     ArmSkin &arm = state.handEndArm;
     std::vector<float> &armDisp = state.handEndDisp;
     arm.u.clear();
     arm.v.clear();
     arm.shoulderCm.clear();
     armDisp.clear();
-    for (int y = box.y; y < box.y + box.height; ++y) {
+    for (int y = armRect.y; y < armRect.y + armRect.height; ++y) {
         const unsigned char *marked = filled ? marks.ptr<unsigned char>(y - markY + 1) + 1 - markX : nullptr;
         const int *labelled = filled ? nullptr : labels.ptr<int>(y - markY) - markX;
-        for (int x = box.x; x < box.x + box.width; ++x) {
+        for (int x = armRect.x; x < armRect.x + armRect.width; ++x) {
             if (filled ? !marked[x] : labelled[x] != label)
                 continue;
             const float d = dispAt(x, y);

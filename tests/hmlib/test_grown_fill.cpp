@@ -65,10 +65,14 @@ TEST(GrownFill, EqualsTheFillOfTheWholeBox)
             return true;
         };
         cv::Mat mask, marks;
-        ASSERT_TRUE(grownFill(box, seed, region, inside, match, mask, marks));
+        cv::Rect filled;
+        ASSERT_TRUE(grownFill(box, seed, region, inside, match, mask, marks, &filled));
         EXPECT_FALSE(askedUnprepared) << "trial " << trial;
         ASSERT_EQ(marks.size(), expected.size());
         EXPECT_EQ(cv::norm(marks, expected, cv::NORM_INF), 0.0) << "trial " << trial;
+        // the marks' bounding box (inside floodFill's 1 px frame, which it sets)
+        const cv::Mat inner = marks(cv::Rect(1, 1, box.width, box.height));
+        EXPECT_EQ(filled, cv::boundingRect(inner) + box.tl()) << "trial " << trial;
         grew += parts > 0;
     }
     EXPECT_GT(grew, 60); // the growth itself was exercised, not just the first region
