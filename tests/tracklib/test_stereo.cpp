@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -694,4 +695,185 @@ TEST(Stereo, TrackerDisparityIsComputedOncePerFrame)
     outside(cv::Rect(window.x, window.y, window.width, window.height)).setTo(0);
     EXPECT_EQ(cv::countNonZero((fresh != TL_DISP_INVALID) & outside), 0);
     tlTrackerDestroy(tracker);
+}
+
+/* The matcher's rules one pixel at a time, written for clarity rather than
+ * speed (stereo.cpp has three matchers that must give exactly this: the
+ * lane matcher, the narrow one and the narrow one with the range guard in
+ * the same pass): the x-Sobel prefilter clipped to +-31 (cv::Sobel,
+ * BORDER_REFLECT_101), SAD over the block, the first of equal minima over
+ * d in [minDisp, min(maxDisp, x - radius)], the texture, uniqueness and
+ * edge rejections, the equiangular sub-pixel fit and the range guard. */
+class ReferenceMatcher {
+public:
+    ReferenceMatcher(const cv::Mat &left, const cv::Mat &right, const tlStereoParams &params)
+        : left_(prefiltered(left)), right_(prefiltered(right)), params_(params), radius_(params.blockSize / 2)
+    {
+    }
+
+    /* The disparity of pixel (x, y) searched over [minDisp, maxDisp]. */
+    float at(int x, int y, int minDisp, int maxDisp) const
+    {
+        if (x < radius_ || x >= left_.cols - radius_ || y < radius_ || y >= left_.rows - radius_)
+            return TL_DISP_INVALID;
+        const int numDisp = maxDisp - minDisp + 1, usable = std::min(numDisp, x - radius_ - minDisp + 1);
+        if (usable <= 0 || texture(x, y) < params_.textureThreshold)
+            return TL_DISP_INVALID;
+        std::vector<int> costs(usable);
+        int lane = 0;
+        for (int k = 0; k < usable; ++k) {
+            costs[k] = cost(x, y, minDisp + k);
+            lane = costs[k] < costs[lane] ? k : lane;
+        }
+        const int best = costs[lane];
+        const int threshold = std::min(best + best * params_.uniquenessRatio / 100, kExcluded - 1);
+        for (int k = 0; k < usable; ++k)
+            if (params_.uniquenessRatio > 0 && std::abs(k - lane) > 1 && costs[k] <= threshold)
+                return TL_DISP_INVALID;
+        if (numDisp > 1 && ((lane == 0 && minDisp > 0) || lane == usable - 1))
+            return TL_DISP_INVALID;
+        if (guardRejects(x, y, minDisp, maxDisp, best))
+            return TL_DISP_INVALID;
+        float offset = 0.0f;
+        if (params_.subpixel && lane > 0) {
+            const int before = costs[lane - 1], after = costs[lane + 1];
+            const int rise = std::max(before, after) - best;
+            if (rise > 0)
+                offset = static_cast<float>(before - after) / (2.0f * static_cast<float>(rise));
+        }
+        return static_cast<float>(minDisp + lane) + offset;
+    }
+
+private:
+    static constexpr int kCap = 31, kExcluded = 0x7FFF;
+
+    static cv::Mat prefiltered(const cv::Mat &gray)
+    {
+        cv::Mat sobel, wide;
+        cv::Sobel(gray, sobel, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REFLECT_101);
+        sobel.convertTo(wide, CV_32S);
+        return cv::min(cv::max(wide, -kCap), kCap) + kCap;
+    }
+
+    int cost(int x, int y, int d) const
+    {
+        int sum = 0;
+        for (int v = y - radius_; v <= y + radius_; ++v)
+            for (int u = x - radius_; u <= x + radius_; ++u)
+                sum += std::abs(left_.at<int>(v, u) - right_.at<int>(v, u - d));
+        return sum;
+    }
+
+    int texture(int x, int y) const
+    {
+        int sum = 0;
+        for (int v = y - radius_; v <= y + radius_; ++v)
+            for (int u = x - radius_; u <= x + radius_; ++u)
+                sum += std::abs(left_.at<int>(v, u) - kCap);
+        return sum;
+    }
+
+    /* The best cost past the range (rangeGuard each side, from 0, only for
+     * a range from above 0), 6 times better than `inside` or as good within
+     * the ratio while `inside` is a good match for the block's texture. */
+    bool guardRejects(int x, int y, int minDisp, int maxDisp, int inside) const
+    {
+        if (minDisp == 0 || params_.rangeGuard == 0)
+            return false;
+        const int searchMin = std::max(0, minDisp - params_.rangeGuard);
+        const int searchMax = std::min(maxDisp + params_.rangeGuard, searchMin + 1023);
+        int past = kExcluded;
+        for (int d = searchMin; d <= std::min(searchMax, x - radius_); ++d)
+            if (d < minDisp || d > maxDisp)
+                past = std::min(past, cost(x, y, d));
+        const bool muchBetter = 6 * past < inside;
+        const bool periodic = params_.uniquenessRatio > 0 && past <= inside + inside * params_.uniquenessRatio / 100 &&
+                              4 * inside <= texture(x, y);
+        return muchBetter || periodic;
+    }
+
+    cv::Mat left_, right_; /* CV_32S, 0 .. 2 cap */
+    tlStereoParams params_;
+    int radius_;
+};
+
+/* A random pair for the equivalence test: a textured wall, a nearer
+ * textured patch, a striped patch (aliases) and a flat one (texture). */
+static void randomPair(cv::RNG &rng, cv::Mat &left, cv::Mat &right)
+{
+    const cv::Size size(rng.uniform(50, 130), rng.uniform(30, 80));
+    const cv::Mat wall = randomTexture(size, rng.next()), patch = randomTexture(size, rng.next());
+    const double wallDisp = rng.uniform(0.0, 30.0), patchDisp = wallDisp + rng.uniform(1.0, 25.0);
+    const cv::Rect near(rng.uniform(0, size.width / 2), rng.uniform(0, size.height / 2), size.width / 2,
+                        size.height / 2);
+    cv::Mat leftFloat = wall.clone(), rightFloat = seenFromTheRight(wall, wallDisp);
+    patch(near).copyTo(leftFloat(near));
+    const cv::Mat rightPatch = seenFromTheRight(patch, patchDisp);
+    for (int y = near.y; y < near.y + near.height; ++y)
+        for (int x = 0; x < size.width; ++x)
+            if (x + patchDisp >= near.x && x + patchDisp < near.x + near.width)
+                rightFloat.at<float>(y, x) = rightPatch.at<float>(y, x);
+    const int period = rng.uniform(3, 7), stripeX = rng.uniform(0, size.width / 2);
+    for (int y = size.height / 2; y < size.height; ++y)
+        for (int x = stripeX; x < std::min(size.width, stripeX + 30); ++x) {
+            leftFloat.at<float>(y, x) = static_cast<float>(128.0 + 90.0 * std::sin(2.0 * CV_PI * x / period));
+            const int seen = x - static_cast<int>(std::lround(wallDisp));
+            if (seen >= 0)
+                rightFloat.at<float>(y, seen) = leftFloat.at<float>(y, x);
+        }
+    const cv::Rect flat(rng.uniform(0, size.width / 2), rng.uniform(0, size.height / 2), 20, 12);
+    leftFloat(flat & cv::Rect(cv::Point(), size)).setTo(100.0);
+    rightFloat(flat & cv::Rect(cv::Point(), size)).setTo(100.0);
+    cv::Mat noise(size, CV_32F);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.5);
+    cv::Mat(leftFloat + noise).convertTo(left, CV_8U);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.5);
+    cv::Mat(rightFloat + noise).convertTo(right, CV_8U);
+}
+
+/* Every matcher (lane, narrow, narrow with the guard in one pass) gives the
+ * reference's value to the bit on random pairs, windows (some at the image's
+ * edges, some the whole frame), ranges of 1-56 disparities (some from 0),
+ * block sizes, texture and uniqueness thresholds, guards and sub-pixel on or
+ * off; outside the window nothing is written. */
+TEST(Stereo, EveryMatcherGivesTheReferenceBits)
+{
+    cv::RNG rng(4501);
+    int compared = 0, valid = 0;
+    for (int trial = 0; trial < 160; ++trial) {
+        cv::Mat left, right;
+        randomPair(rng, left, right);
+        tlStereoParams params = defaultParams();
+        params.blockSize = 2 * rng.uniform(1, 11) + 1;
+        params.textureThreshold = std::vector<int>{0, 10, 10, 200, 1500}[rng.uniform(0, 5)];
+        params.uniquenessRatio = std::vector<int>{0, 5, 10, 10, 25}[rng.uniform(0, 5)];
+        params.rangeGuard = std::vector<int>{0, 3, 8, 8, 16}[rng.uniform(0, 5)];
+        params.subpixel = rng.uniform(0, 4) != 0;
+        const int minDisp = rng.uniform(0, 3) == 0 ? 0 : rng.uniform(1, 30);
+        const int maxDisp = minDisp + std::vector<int>{0, 2, 5, 6, 12, 30, 39, 40, 55}[rng.uniform(0, 9)];
+        tlWindow window{rng.uniform(-5, left.cols / 2), rng.uniform(-5, left.rows / 2), 0, 0};
+        window.width = rng.uniform(1, left.cols - std::max(window.x, 0) + 8);
+        window.height = rng.uniform(1, left.rows - std::max(window.y, 0) + 8);
+        const bool whole = rng.uniform(0, 8) == 0;
+        const cv::Mat ours = ourDisparity(left, right, minDisp, maxDisp, params, whole ? nullptr : &window);
+        const cv::Rect inside = whole ? cv::Rect(cv::Point(), left.size())
+                                      : cv::Rect(window.x, window.y, window.width, window.height) &
+                                            cv::Rect(cv::Point(), left.size());
+        const ReferenceMatcher reference(left, right, params);
+        for (int y = 0; y < left.rows; ++y)
+            for (int x = 0; x < left.cols; ++x) {
+                const float expected = inside.contains(cv::Point(x, y)) ? reference.at(x, y, minDisp, maxDisp)
+                                                                         : TL_DISP_INVALID;
+                const float got = ours.at<float>(y, x);
+                ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0)
+                    << "trial " << trial << " pixel (" << x << ", " << y << "): " << got << " against " << expected
+                    << "; range [" << minDisp << ", " << maxDisp << "], block " << params.blockSize << ", texture "
+                    << params.textureThreshold << ", ratio " << params.uniquenessRatio << ", guard "
+                    << params.rangeGuard << ", subpixel " << params.subpixel;
+                ++compared;
+                valid += expected != TL_DISP_INVALID;
+            }
+    }
+    /* the cases are not all rejections */
+    EXPECT_GT(valid, compared / 20);
 }

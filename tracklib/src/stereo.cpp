@@ -591,6 +591,28 @@ inline __attribute__((always_inline)) I16x16 guardBandBest(const int16_t *blockC
     return past;
 }
 
+/* Half `h` (pixels 8h .. 8h+7) of 16 pixels' disparities: whole + slope /
+ * (2 rise) where `refine`, whole alone elsewhere, TL_DISP_INVALID where
+ * `invalid`. In 8-wide halves: one AVX2 register of float each (GCC split
+ * a 16-wide float select into scalar branches, 390 instructions). */
+typedef float F32x8 __attribute__((vector_size(32)));
+typedef int32_t I32x8 __attribute__((vector_size(32)));
+inline __attribute__((always_inline)) I32x8 halfOf(I16x16 v, int h)
+{
+    const I16x8 half = h == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7)
+                              : __builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15);
+    return __builtin_convertvector(half, I32x8);
+}
+inline __attribute__((always_inline)) void subpixelHalf(I16x16 slope, I16x16 rise, I16x16 refine, I16x16 whole,
+                                                        I16x16 invalid, int h, F32x8 &out)
+{
+    const F32x8 riseF = __builtin_convertvector(halfOf(rise, h), F32x8);
+    const F32x8 quotient = __builtin_convertvector(halfOf(slope, h), F32x8) / (2.0f * riseF);
+    const F32x8 offset = halfOf(refine, h) ? quotient : F32x8{};
+    const F32x8 disparity = __builtin_convertvector(halfOf(whole, h), F32x8) + offset;
+    out = halfOf(invalid, h) ? F32x8{} + TL_DISP_INVALID : disparity;
+}
+
 __attribute__((target_clones("avx2", "default")))
 void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, const MatchGeometry &g,
                    int searchMin, const tlStereoParams &params, cv::Mat &out, cv::Mat *bestCost,
@@ -649,7 +671,6 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
     I16x16 laneX; /* 0 .. 15 */
     for (int i = 0; i < kNarrowWidth; ++i)
         laneX[i] = static_cast<int16_t>(i);
-    std::vector<int16_t> candidates(static_cast<size_t>(numDisp) * kNarrowWidth);
     /* block texture sums stay below 21 * 21 * 31: a larger threshold rejects all */
     const int16_t textureThreshold = static_cast<int16_t>(std::min(params.textureThreshold, 32767));
     /* the guard's rule in int16 when no real cost's threshold clamps */
@@ -683,26 +704,33 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             /* lanes a pixel may use: k <= x - radius - minDisp (the right block in the image) */
             const I16x16 lastUsable = laneX + static_cast<int16_t>(g.firstX + j - radius - minDisp);
             const bool border = g.firstX + j - radius - minDisp < numDisp - 1;
-            I16x16 best = excludedCost, bestLane = I16x16{} - 1;
-            for (int k = 0; k < numDisp; ++k) {
+            /* One pass over the lanes: the winner (the first of equal
+             * costs), its neighbours' costs and the lowest cost more than
+             * one lane from it. When lane k becomes the winner, that is the
+             * lowest of lanes 0 .. k-2 (`farBefore`); later lanes add to it
+             * unless they are the winner's right neighbour. The same values
+             * as a second pass over the stored costs. */
+            I16x16 best = excludedCost, bestLane = I16x16{} - 1, before = {}, after = {};
+            I16x16 far = excludedCost, farBefore = excludedCost, previous = excludedCost;
+            I16x16 lane = I16x16{}, laneBefore = I16x16{} - 1; /* k and k - 1 */
+            for (int k = 0; k < numDisp; ++k, lane += 1, laneBefore += 1) {
                 I16x16 cost = loadVec<I16x16>(blockCost.data() + static_cast<size_t>(rangeLo + k) * padded + j);
                 if (border)
-                    cost = static_cast<int16_t>(k) > lastUsable ? excludedCost : cost;
-                storeVec(candidates.data() + static_cast<size_t>(k) * kNarrowWidth, cost);
+                    cost = lane > lastUsable ? excludedCost : cost;
                 const I16x16 lower = cost < best;
+                const I16x16 next = bestLane == laneBefore;
+                const I16x16 farther = cost < far ? cost : far;
+                far = lower ? farBefore : next ? far : farther;
+                after = lower ? I16x16{} : next ? cost : after;
+                before = lower ? previous : before;
                 best = lower ? cost : best;
-                bestLane = lower ? I16x16{} + static_cast<int16_t>(k) : bestLane;
+                bestLane = lower ? lane : bestLane;
+                farBefore = previous < farBefore ? previous : farBefore;
+                previous = cost;
             }
             /* threshold = best + best * ratio / 100, as the lane matcher rounds it */
             const I16x16 threshold = uniquenessThreshold(best, static_cast<unsigned>(params.uniquenessRatio));
-            I16x16 ambiguous = {}, before = {}, after = {};
-            for (int k = 0; k < numDisp; ++k) {
-                const I16x16 cost = loadVec<I16x16>(candidates.data() + static_cast<size_t>(k) * kNarrowWidth);
-                const int16_t lane = static_cast<int16_t>(k);
-                ambiguous |= (cost <= threshold) & ((lane < bestLane - 1) | (lane > bestLane + 1));
-                before = lane == bestLane - 1 ? cost : before;
-                after = lane == bestLane + 1 ? cost : after;
-            }
+            I16x16 ambiguous = far <= threshold;
             if (params.uniquenessRatio <= 0)
                 ambiguous = I16x16{};
             /* usable lanes: min(numDisp, x - radius - minDisp + 1) */
@@ -714,22 +742,17 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
                 onEdge = I16x16{};
             const I16x16 textured = loadVec<I16x16>(blockTexture.data() + j) >= textureThreshold;
             const I16x16 valid = ~ambiguous & ~onEdge & textured;
-            const F32x16 bestF = __builtin_convertvector(best, F32x16);
-            const F32x16 beforeF = __builtin_convertvector(before, F32x16);
-            const F32x16 afterF = __builtin_convertvector(after, F32x16);
-            /* the equiangular fit, as the lane matcher does it */
-            const F32x16 rise = __builtin_convertvector(before > after ? before : after, F32x16) - bestF;
-            const I32x16 laneWide = __builtin_convertvector(bestLane, I32x16);
-            const I32x16 refine = (laneWide > 0) & (rise > 0.0f) & (I32x16{} + (params.subpixel ? -1 : 0));
-            const F32x16 offset = refine ? (beforeF - afterF) / (2.0f * rise) : F32x16{};
-            const F32x16 disparity = __builtin_convertvector(laneWide + minDisp, F32x16) + offset;
-            const F32x16 result = __builtin_convertvector(valid, I32x16) ? disparity : F32x16{} + TL_DISP_INVALID;
+            /* the equiangular fit, as the lane matcher does it; the integer
+             * differences are exact in int16 and in float */
+            const I16x16 slope = before - after, rise = (before > after ? before : after) - best;
+            const I16x16 refine = params.subpixel ? I16x16((bestLane > 0) & (rise > 0)) : I16x16{};
+            const I16x16 whole = bestLane + static_cast<int16_t>(minDisp);
             const int n = std::min(kNarrowWidth, outputs - j);
             if (costRow) {
                 const I16x16 kept = textured ? best : excludedCost;
                 std::memcpy(costRow + j, &kept, static_cast<size_t>(n) * sizeof(int16_t));
             }
-            F32x16 written = result;
+            I16x16 invalid = ~valid;
             if (guard) {
                 const I16x16 texture = loadVec<I16x16>(blockTexture.data() + j);
                 auto rule = [&](I16x16 past) {
@@ -760,9 +783,15 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
                 /* invalid too: no usable lane in the range (a guarded pass
                  * starts left of the range's first pixel) */
                 reject |= bestLane < 0;
-                written = __builtin_convertvector(reject, I32x16) ? F32x16{} + TL_DISP_INVALID : written;
+                invalid |= reject;
             }
-            std::memcpy(outRow + j, &written, static_cast<size_t>(n) * sizeof(float));
+            F32x8 written[2];
+            subpixelHalf(slope, rise, refine, whole, invalid, 0, written[0]);
+            subpixelHalf(slope, rise, refine, whole, invalid, 1, written[1]);
+            if (n == kNarrowWidth)
+                std::memcpy(outRow + j, written, sizeof written);
+            else
+                std::memcpy(outRow + j, written, static_cast<size_t>(n) * sizeof(float));
         }
     }
 }
