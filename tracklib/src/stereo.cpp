@@ -626,10 +626,29 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
     const int numDisp = guard ? guard->rangeHi - guard->rangeLo + 1 : searched;
     const int minDisp = searchMin + rangeLo;
     const int outputs = g.outX1 - g.firstX; /* block j covers columns j .. j + blockSize - 1 */
-    const int padded = (columns + 2 * kNarrowWidth + blockSize + kNarrowWidth - 1) / kNarrowWidth * kNarrowWidth;
-    std::vector<int16_t> columnCost(static_cast<size_t>(searched) * padded, 0);
-    std::vector<int16_t> columnTexture(padded, 0), work(static_cast<size_t>(5) * padded, 0);
-    std::vector<int16_t> blockCost(static_cast<size_t>(searched) * padded, 0), blockTexture(padded, 0);
+    /* a row's sums are read 16 at a time up to the row's columns (rounded
+     * up): past that, the next row's, which no kept sum depends on */
+    const int padded = (columns + kNarrowWidth - 1) / kNarrowWidth * kNarrowWidth;
+    /* Column sums, one row of `padded` per lane and the texture's, laid
+     * out so that the rows boxed along x are contiguous and one boxSums
+     * call takes them all (the per-row set-up of 8 calls cost as much as
+     * their sums): the range's lanes, the texture, the guard's band minimum,
+     * then the bands' lanes. */
+    const int boxed = numDisp + (guard ? 2 : 1);
+    std::vector<int16_t> columnSums(static_cast<size_t>(searched + 2) * padded + padded, 0);
+    auto laneColumn = [&](int k) {
+        const int row = k < rangeLo ? numDisp + 2 + k : k < rangeLo + numDisp ? k - rangeLo : k + 2;
+        return columnSums.data() + static_cast<size_t>(row) * padded;
+    };
+    int16_t *const columnTexture = columnSums.data() + static_cast<size_t>(numDisp) * padded;
+    int16_t *const bandColumnMin = columnTexture + padded;
+    const int workStride = (boxed * padded + blockSize + 2 * kNarrowWidth) / kNarrowWidth * kNarrowWidth;
+    std::vector<int16_t> work(static_cast<size_t>(5) * workStride, 0);
+    /* their box sums: the range's lanes, the texture, the band bound */
+    std::vector<int16_t> blockSums(static_cast<size_t>(boxed) * padded + padded, 0);
+    const int16_t *const blockCost = blockSums.data();
+    const int16_t *const blockTexture = blockSums.data() + static_cast<size_t>(numDisp) * padded;
+    const int16_t *const bandBound = blockTexture + padded;
     /* The guard's bands: per column the lowest column cost over the bands'
      * lanes, and its box sums, a lower bound of every band lane's block
      * cost (a sum of minima is at most the minimum of the sums). Where that
@@ -637,7 +656,6 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
      * lie past the object's own disparity), the bands' block costs are never
      * summed; elsewhere they are, for those 16 pixels only. The output is
      * the same to the bit. */
-    std::vector<int16_t> bandColumnMin(guard ? padded : 0), bandBound(guard ? padded : 0);
     std::vector<int16_t> groupCost(guard ? static_cast<size_t>(searched) * kNarrowWidth : 0);
 
     /* one row of |L - R| entering (and one leaving) the column sums */
@@ -649,7 +667,7 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             const int offset = searched - 1 - k; /* right column x' - d in the padded row */
             const uint8_t *rIn = rightPadded.ptr<uint8_t>(enterRow) + offset;
             const uint8_t *rOut = lOut ? rightPadded.ptr<uint8_t>(leaveRow) + offset : nullptr;
-            int16_t *cost = columnCost.data() + static_cast<size_t>(k) * padded;
+            int16_t *cost = laneColumn(k);
             for (int c = 0; c < columns; c += kNarrowWidth) {
                 I16x16 v = loadVec<I16x16>(cost + c) + absDiffWide(loadVec<U8x16>(lIn + c), loadVec<U8x16>(rIn + c));
                 if (lOut)
@@ -658,10 +676,10 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             }
         }
         for (int c = 0; c < columns; c += kNarrowWidth) {
-            I16x16 t = loadVec<I16x16>(columnTexture.data() + c) + absDiffWide(loadVec<U8x16>(lIn + c), cap);
+            I16x16 t = loadVec<I16x16>(columnTexture + c) + absDiffWide(loadVec<U8x16>(lIn + c), cap);
             if (lOut)
                 t -= absDiffWide(loadVec<U8x16>(lOut + c), cap);
-            storeVec(columnTexture.data() + c, t);
+            storeVec(columnTexture + c, t);
         }
     };
     for (int row = 0; row < blockSize; ++row)
@@ -679,25 +697,23 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
     for (int y = g.outY0; y < g.outY1; ++y) {
         if (y > g.outY0)
             slide(y + radius - g.ya, y - radius - 1 - g.ya);
-        for (int k = rangeLo; k < rangeLo + numDisp; ++k)
-            boxSums(columnCost.data() + static_cast<size_t>(k) * padded, outputs, blockSize, work.data(), padded,
-                    blockCost.data() + static_cast<size_t>(k) * padded);
         if (guard) {
             auto bandMin = [&](int from, int to) {
                 for (int k = from; k < to; ++k) {
-                    const int16_t *cost = columnCost.data() + static_cast<size_t>(k) * padded;
+                    const int16_t *cost = laneColumn(k);
                     for (int c = 0; c < padded; c += kNarrowWidth) {
-                        const I16x16 v = loadVec<I16x16>(cost + c), low = loadVec<I16x16>(bandColumnMin.data() + c);
-                        storeVec(bandColumnMin.data() + c, v < low ? v : low);
+                        const I16x16 v = loadVec<I16x16>(cost + c), low = loadVec<I16x16>(bandColumnMin + c);
+                        storeVec(bandColumnMin + c, v < low ? v : low);
                     }
                 }
             };
-            std::fill(bandColumnMin.begin(), bandColumnMin.end(), kCostExcluded);
+            std::fill_n(bandColumnMin, padded, kCostExcluded);
             bandMin(0, guard->rangeLo);
             bandMin(guard->rangeHi + 1, searched);
-            boxSums(bandColumnMin.data(), outputs, blockSize, work.data(), padded, bandBound.data());
         }
-        boxSums(columnTexture.data(), outputs, blockSize, work.data(), padded, blockTexture.data());
+        /* every boxed row at once: sums across a row's end are never read */
+        boxSums(columnSums.data(), (boxed - 1) * padded + outputs, blockSize, work.data(), workStride,
+                blockSums.data());
         float *outRow = out.ptr<float>(y) + g.firstX;
         int16_t *costRow = bestCost ? bestCost->ptr<int16_t>(y) + g.firstX : nullptr;
         for (int j = 0; j < outputs; j += kNarrowWidth) {
@@ -714,7 +730,7 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             I16x16 far = excludedCost, farBefore = excludedCost, previous = excludedCost;
             I16x16 lane = I16x16{}, laneBefore = I16x16{} - 1; /* k and k - 1 */
             for (int k = 0; k < numDisp; ++k, lane += 1, laneBefore += 1) {
-                I16x16 cost = loadVec<I16x16>(blockCost.data() + static_cast<size_t>(rangeLo + k) * padded + j);
+                I16x16 cost = loadVec<I16x16>(blockCost + static_cast<size_t>(k) * padded + j);
                 if (border)
                     cost = lane > lastUsable ? excludedCost : cost;
                 const I16x16 lower = cost < best;
@@ -740,7 +756,7 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             I16x16 onEdge = lowEdge | I16x16(bestLane == usable - 1);
             if (numDisp == 1)
                 onEdge = I16x16{};
-            const I16x16 textured = loadVec<I16x16>(blockTexture.data() + j) >= textureThreshold;
+            const I16x16 textured = loadVec<I16x16>(blockTexture + j) >= textureThreshold;
             const I16x16 valid = ~ambiguous & ~onEdge & textured;
             /* the equiangular fit, as the lane matcher does it; the integer
              * differences are exact in int16 and in float */
@@ -754,7 +770,7 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             }
             I16x16 invalid = ~valid;
             if (guard) {
-                const I16x16 texture = loadVec<I16x16>(blockTexture.data() + j);
+                const I16x16 texture = loadVec<I16x16>(blockTexture + j);
                 auto rule = [&](I16x16 past) {
                     return narrowRule ? guardRuleNarrow(past, best, threshold, texture, params.uniquenessRatio)
                                       : __builtin_convertvector(guardRule(past, best, texture, params.uniquenessRatio),
@@ -763,14 +779,14 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
                 /* Only a valid pixel's rejection shows; where the bound keeps
                  * them all, so would the bands' own costs. */
                 I16x16 reject = I16x16{};
-                if (!isZero(rule(loadVec<I16x16>(bandBound.data() + j)) & valid &
+                if (!isZero(rule(loadVec<I16x16>(bandBound + j)) & valid &
                             (laneX < static_cast<int16_t>(n)))) {
                     for (int k = 0; k < searched; ++k) {
                         if (k == guard->rangeLo)
                             k = guard->rangeHi + 1;
                         if (k >= searched)
                             break;
-                        const int16_t *column = columnCost.data() + static_cast<size_t>(k) * padded + j;
+                        const int16_t *column = laneColumn(k) + j;
                         I16x16 sum = loadVec<I16x16>(column);
                         for (int i = 1; i < blockSize; ++i)
                             sum += loadVec<I16x16>(column + i);
