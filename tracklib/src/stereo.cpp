@@ -640,6 +640,9 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
         const int row = k < rangeLo ? numDisp + 2 + k : k < rangeLo + numDisp ? k - rangeLo : k + 2;
         return columnSums.data() + static_cast<size_t>(row) * padded;
     };
+    std::vector<int16_t *> laneRows(searched);
+    for (int k = 0; k < searched; ++k)
+        laneRows[k] = laneColumn(k);
     int16_t *const columnTexture = columnSums.data() + static_cast<size_t>(numDisp) * padded;
     int16_t *const bandColumnMin = columnTexture + padded;
     const int workStride = (boxed * padded + blockSize + 2 * kNarrowWidth) / kNarrowWidth * kNarrowWidth;
@@ -663,11 +666,13 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
         const uint8_t *lIn = leftFiltered.ptr<uint8_t>(enterRow);
         const uint8_t *lOut = leaveRow >= 0 ? leftFiltered.ptr<uint8_t>(leaveRow) : nullptr;
         const U8x16 cap = U8x16{} + static_cast<uint8_t>(kPrefilterCap);
+        const uint8_t *rInRow = rightPadded.ptr<uint8_t>(enterRow);
+        const uint8_t *rOutRow = lOut ? rightPadded.ptr<uint8_t>(leaveRow) : nullptr;
         for (int k = 0; k < searched; ++k) {
             const int offset = searched - 1 - k; /* right column x' - d in the padded row */
-            const uint8_t *rIn = rightPadded.ptr<uint8_t>(enterRow) + offset;
-            const uint8_t *rOut = lOut ? rightPadded.ptr<uint8_t>(leaveRow) + offset : nullptr;
-            int16_t *cost = laneColumn(k);
+            const uint8_t *rIn = rInRow + offset;
+            const uint8_t *rOut = lOut ? rOutRow + offset : nullptr;
+            int16_t *cost = laneRows[k];
             for (int c = 0; c < columns; c += kNarrowWidth) {
                 I16x16 v = loadVec<I16x16>(cost + c) + absDiffWide(loadVec<U8x16>(lIn + c), loadVec<U8x16>(rIn + c));
                 if (lOut)
