@@ -437,10 +437,11 @@ constexpr int kGuardedNarrowMax = 72;
  * (16 pixels of one disparity): column sums, box sums, winner, uniqueness
  * and sub-pixel are all done 16 pixels at a time, and the work per pixel is
  * proportional to the number of disparities. Same costs and the same rules
- * as the lane matcher, so the same output to the bit (checked on 3000
- * random windows, ranges, block sizes and thresholds of the books pair when
- * it was written). GCC vector extensions: one source, compiled for SSE2 and
- * AVX2 (target_clones picks at load time). */
+ * as the lane matcher, so the same output to the bit (test_stereo's
+ * EveryMatcherGivesTheReferenceBits checks both against a per-pixel
+ * reference on random pairs, windows, ranges and settings). GCC vector
+ * extensions: one source, compiled for SSE2 and AVX2 (target_clones picks
+ * at load time). */
 constexpr int kNarrowWidth = 16; /* pixels per vector */
 /* Ranges up to this many disparities take the narrow matcher: a 120x115
  * window costs 123 us at 4 disparities, 139 at 6, 215 at 16 against the lane
