@@ -234,10 +234,12 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
     tlWindow box;
     if (!handSkin(tracker, state, object, found, geometry, colour, box))
         return false;
+    // From the full range's far end to handDepthFrontPx in front of the
+    // blob, the same front bound as the hand's own depth (refineHandDepth).
     int minDisp, maxDisp;
     fullRange(tracker, minDisp, maxDisp);
     const tlDispImage disp = narrowDisparity(tracker, state, box, minDisp,
-                                             static_cast<int>(std::ceil(found.id + 6.0)), p.handBlockPx);
+                                             static_cast<int>(std::ceil(found.id + p.handDepthFrontPx)), p.handBlockPx);
     if (!disp.data)
         return false;
     double median = 0.0;

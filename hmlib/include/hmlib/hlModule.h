@@ -85,7 +85,8 @@ struct hlModuleParams {
     /// in front of the shirt the big block saw (still bareForearms: the
     /// blob 18.8 px, the hand's skin 20.0-20.8), a little behind in case
     /// the block read the hand itself. The literals the module had, made
-    /// settings unchanged (not re-tuned).
+    /// settings unchanged (not re-tuned). handDepthFrontPx also bounds the
+    /// full-range match of handBehindBlobMaxPx in front.
     double handDepthBehindPx = 2.0;
     double handDepthFrontPx = 6.0;
     /// A located hand is refused when its skin, matched again with
