@@ -737,8 +737,20 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     if (state.params.headRecheckMs > 0.0 && now - state.lastHeadCheckMs >= state.params.headRecheckMs) {
         state.lastHeadCheckMs = now;
         tlRectified geometry;
-        if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS && !torsoBelow(tracker, state, *location, geometry))
-            return rejectTrack(state, object, before, "no torso below (recheck)");
+        if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS && !torsoBelow(tracker, state, *location, geometry)) {
+            // A head tracked last frame at the same depth gets one more
+            // frame: the recheck runs again then (walking jpeg at 2.6 m).
+            const bool sameDepth = std::abs(location->id - before.location.id) < state.params.headRecheckGraceDispPx;
+            if (!(before.status == TL_OK && sameDepth && !state.headRecheckDeferred)) {
+                state.headRecheckDeferred = false;
+                return rejectTrack(state, object, before, "no torso below (recheck)");
+            }
+            state.headRecheckDeferred = true;
+            state.lastHeadCheckMs = now - state.params.headRecheckMs;
+            traceLine(state, "no torso below (recheck): deferred a frame");
+        } else {
+            state.headRecheckDeferred = false;
+        }
     }
     rememberWholeHead(state, *object);
     correctLocation(state, tracker, object, location);

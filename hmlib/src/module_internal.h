@@ -41,6 +41,7 @@ struct hlModule::State {
     std::vector<float> handPixelU, handPixelV;
     cv::Mat extentJoined, extentLabels; // planeExtentPx's scratch: the plane with gaps closed, its components
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
+    bool headRecheckDeferred = false; // the last torso recheck failed and was deferred a frame
     // The head's blob area [px] and disparity [px] when it was last seen
     // whole (located, or tracked with a fill of at least locateHeadFillPct):
     // the size the shape rule compares a regrowing face with (0: none yet).

@@ -102,11 +102,20 @@ TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
 
 // jpeg's head median holds since the far head is placed on its face's own
 // depth (hlModuleParams::headFarPlaceBandPx: 2.0 -> 1.9 cm, the track no
-// longer slides off the face at 3 m); its head is found in 117 of 120
-// frames, one short (docs/BENCHMARKS.md "What changed" 47).
-TEST(WalkingE2E, JpegHeadMedian)
+// longer slides off the face at 3 m); its head is found in 118 of 120
+// frames since a head tracked last frame that fails the torso recheck at
+// the same depth is rechecked once more (headRecheckGraceDispPx; 117
+// without: frame 90 at 2.6 m; docs/BENCHMARKS.md "What changed" 47, 51).
+TEST(WalkingE2E, JpegEveryPromise)
 {
-    hot::e2e::expectHolds(runOnce("walking", "jpeg"), {"head median <= 2 cm"});
+    hot::e2e::expectAllHoldBut(runOnce("walking", "jpeg"), {});
+}
+
+TEST(WalkingE2E, JpegHeadMissedWithoutTheRecheckGrace)
+{
+    hot::eval::EvalOptions options;
+    options.config.module.headRecheckGraceDispPx = 0.0;
+    EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("walking", "jpeg", options), "head detected >= 98%"));
 }
 
 // The head walking to 3 m (Z 210-310 cm, a 15x20 px face at the far end):

@@ -301,6 +301,11 @@ struct hlModuleParams {
     /// A tracked head is checked for a torso below it this often [ms]
     /// (0: never); failing, it is a miss (occluded, then located again).
     double headRecheckMs = 1000.0;
+    /// A tracked head (tracked last frame) failing the torso recheck within
+    /// this disparity [px] of last frame is rechecked once more the next
+    /// frame before it is refused: walking jpeg's head at 2.6 m, placed
+    /// 3 cm off its truth, moved 0.53 px nearer and failed it once. 0: off.
+    double headRecheckGraceDispPx = 0.6;
     double locateHeadDispPx = 4.0, locateHeadFillPct = 80.0;
     double locateTorsoDispPx = 4.0;
     /// The torso's fill: the share of the chest's (upper half of the torso
