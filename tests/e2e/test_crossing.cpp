@@ -169,6 +169,7 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
     hot::eval::EvalOptions options;
     options.config.module.headMissedMaxJumpCm = 0.0;
     options.config.module.handEndRaisedBandCm = 0.0;
+    options.config.module.headRecheckGraceDispPx = 0.0; // the recheck catches the jump at once, as before change 51
     const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
     std::printf("crossing hard: head %d/%d, p95 %.1f cm; %d/%d, p95 %.1f cm when a missed head may jump\n",
                 with.head.detectedFrames, with.head.visibleFrames, with.head.p95ErrorCm,
