@@ -32,7 +32,8 @@ TEST_P(CrossingLabelsE2E, NoSwap)
 INSTANTIATE_TEST_SUITE_P(Variants, CrossingLabelsE2E, testing::Values("noise", "realLens", "tilt", "bareForearms"),
                          hot::e2e::variantName);
 
-// Every promise, the head's detection and the swaps included.
+// Every promise, the head's detection and the swaps included; the hard
+// room too since changes 45, 46 and 48 together (docs/BENCHMARKS.md).
 class CrossingAllE2E : public testing::TestWithParam<std::string> {};
 
 TEST_P(CrossingAllE2E, AllPromises)
@@ -41,9 +42,9 @@ TEST_P(CrossingAllE2E, AllPromises)
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
-                         testing::Values("clean", "skinFurniture", "beigeShirt", "lightingChanges", "jpeg",
-                                         "noise", "motionBlur", "realLens", "secondPerson", "weakTexture", "tilt",
-                                         "bareForearms"),
+                         testing::Values("clean", "hard", "skinFurniture", "beigeShirt", "lightingChanges",
+                                         "jpeg", "noise", "motionBlur", "realLens", "secondPerson", "weakTexture",
+                                         "tilt", "bareForearms"),
                          hot::e2e::variantName);
 
 // A tracked hand does not jump (hlModuleParams::handMaxSpeedCmS): with the
@@ -187,8 +188,9 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 // whole forearm and was too wide for a hand. Such a band, spanning 20 cm
 // or more in height with its top above the shoulder, now has its hand at
 // its top (hlModuleParams::handEndRaisedBandCm): the right hand 5.5 -> 3.8
-// cm and the head found in 91 instead of 89 of its 92 visible frames (the
-// hand measured before the face covers it). Off, both break again.
+// cm on its branch (3.2 merged with changes 45 and 46) and the head found
+// in 91 instead of 89 of its 92 visible frames (the hand measured before
+// the face covers it). Off, both break again.
 TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 {
     const hot::eval::Metrics &with = runOnce("crossing", "hard");
