@@ -139,12 +139,13 @@ std::optional<double> handDisparity(tlTracker *tracker, hlModule::State &state, 
 // the blocks (farther off it is noise on a region of 20-40 pixels). The
 // region errs too (too far under blur, noise and a bare wrist in its
 // window), apart from the blocks: its depth is the two's weighted mean
-// (handFarRegionWeight).
+// (handFarRegionWeight). `blocks` returns the blocks' percentile, for the
+// caller's window depth when the region is refused.
 std::optional<double> farHandDisparity(tlTracker *tracker, hlModule::State &state, const tlImage &colour,
-                                       const tlWindow &box, double blobDisp)
+                                       const tlWindow &box, double blobDisp, std::optional<double> &blocks)
 {
     const hlModuleParams &p = state.params;
-    const std::optional<double> blocks = handDisparity(tracker, state, colour, box, blobDisp, false);
+    blocks = handDisparity(tracker, state, colour, box, blobDisp, false);
     if (!blocks)
         return std::nullopt;
     const int minDisp = std::max(0, static_cast<int>(std::floor(blobDisp - p.handDepthBehindPx)));
@@ -171,11 +172,16 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     tlWindow box;
     if (!handSkin(tracker, state, object, location, geometry, colour, box))
         return;
-    if (p.handRegionCostCap > 0 && isFarHand(p, object, location.id, geometry))
-        if (const std::optional<double> far = farHandDisparity(tracker, state, colour, box, location.id)) {
+    // The window's blocks' percentile, when the far hand's depth took it.
+    bool blocksTaken = false;
+    std::optional<double> farBlocks;
+    if (p.handRegionCostCap > 0 && isFarHand(p, object, location.id, geometry)) {
+        if (const std::optional<double> far = farHandDisparity(tracker, state, colour, box, location.id, farBlocks)) {
             moveToDisparity(geometry, *far, location);
             return;
         }
+        blocksTaken = true;
+    }
     std::optional<double> measured;
     const std::vector<float> &us = state.handPixelU, &vs = state.handPixelV;
     auto inBox = [&](std::size_t i) {
@@ -213,7 +219,9 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     // hard, taking them either way, lost its hands: 2.1 -> 19.0 cm), and
     // by at most handDepthBandMaxGapPx (crossing hard: bands 1.0-2.7 px
     // nearer, the other hand passing in front, made a 733 ms swap).
-    if (const std::optional<double> window = handDisparity(tracker, state, colour, box, location.id, asRegion);
+    if (const std::optional<double> window = blocksTaken && !asRegion
+                                                 ? farBlocks
+                                                 : handDisparity(tracker, state, colour, box, location.id, asRegion);
         window && (!measured || *window > *measured || *measured - *window > p.handDepthBandMaxGapPx))
         measured = window;
     if (!measured)
