@@ -2,6 +2,7 @@
 #include "module_internal.h"
 
 #include <tracklib/tlFilter.h>
+#include <tracklib/tlTrack.h>
 #include <tracklib/tlUtility.h>
 
 #include <algorithm>
@@ -11,10 +12,6 @@
 namespace hlmodule {
 
 namespace {
-
-// trackLib's weight of a newly measured image velocity (track.cpp): the
-// velocity the tracker computed from its own blob is corrected by as much.
-constexpr double kTrackVelocityWeight = 0.7;
 
 // The share of `window`'s pixels in trackLib's skin box (0 when the
 // window cannot be filtered).
@@ -172,13 +169,13 @@ bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &be
     traceLine(state, "far head: placed (%.1f, %.1f) on its face's %.2f px, tracked at (%.1f, %.1f) d %.2f px", found.ix,
               found.iy, faceDisp, location.ix, location.iy, location.id);
     const bool placedLast = state.headFarPlacedMs == before.timeMs;
-    state.headFarDispRatePx = placedLast ? kTrackVelocityWeight * (found.id - state.headFarDispPx) / dtSeconds +
-                                               (1.0 - kTrackVelocityWeight) * state.headFarDispRatePx
+    state.headFarDispRatePx = placedLast ? TL_TRACK_VELOCITY_NEW_WEIGHT * (found.id - state.headFarDispPx) / dtSeconds +
+                                               (1.0 - TL_TRACK_VELOCITY_NEW_WEIGHT) * state.headFarDispRatePx
                                          : 0.0;
     state.headFarDispPx = found.id;
     state.headFarPlacedMs = object.timeMs;
-    object.velocity[0] += kTrackVelocityWeight * (found.ix - location.ix) / dtSeconds;
-    object.velocity[1] += kTrackVelocityWeight * (found.iy - location.iy) / dtSeconds;
+    object.velocity[0] += TL_TRACK_VELOCITY_NEW_WEIGHT * (found.ix - location.ix) / dtSeconds;
+    object.velocity[1] += TL_TRACK_VELOCITY_NEW_WEIGHT * (found.iy - location.iy) / dtSeconds;
     location.ix = found.ix;
     location.iy = found.iy;
     if (tlImage2WorldGeom(&geometry, &location, &location) != TL_SUCCESS)

@@ -7,11 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-/* Weight of the newly measured image velocity against the previous estimate:
- * a light damping that follows a change of motion within two or three
- * frames but does not amplify one noisy displacement. */
-static const double kVelocityNewWeight = 0.7;
-
 /* Histogram resolution in the tracking window [px of disparity]. */
 static const double kTrackBinPx = 1.0;
 
@@ -178,8 +173,8 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
                                     (found.iy - object->location.iy) / dtSeconds,
                                     (found.id - object->location.id) / dtSeconds};
         for (int axis = 0; axis < 3; ++axis)
-            object->velocity[axis] = kVelocityNewWeight * measured[axis] +
-                                     (1.0 - kVelocityNewWeight) * object->velocity[axis];
+            object->velocity[axis] = TL_TRACK_VELOCITY_NEW_WEIGHT * measured[axis] +
+                                     (1.0 - TL_TRACK_VELOCITY_NEW_WEIGHT) * object->velocity[axis];
     }
     object->shapeChange = object->areaPx > 0.0 ? 100.0 * std::abs(area - object->areaPx) / object->areaPx : 0.0;
     object->lastLocation = object->location;

@@ -8,6 +8,13 @@
 extern "C" {
 #endif
 
+/* Weight of a newly measured image velocity against the previous estimate
+ * in standard tracking: a light damping that follows a change of motion
+ * within two or three frames but does not amplify one noisy displacement.
+ * A module that moves a tracked object's location corrects its velocity by
+ * as much, as the tracker would have. */
+#define TL_TRACK_VELOCITY_NEW_WEIGHT 0.7
+
 /* Main tracking entry: calls the routine registered for `type`, TL_STD's
  * being tlTrackStdObject. `object` must have been located (status TL_OK or
  * TL_OCCLUDED). On return `object->status` says what happened and
