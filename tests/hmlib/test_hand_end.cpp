@@ -34,15 +34,7 @@ struct Mask {
     // side on gains kPixelCm a pixel; bent towards the camera, much less).
     hlmodule::ArmSkin arm(double cmPerPx) const
     {
-        hlmodule::ArmSkin out;
-        for (int y = 0; y < kHeight; ++y)
-            for (int x = 0; x < kWidth; ++x)
-                if (skin[y * kWidth + x]) {
-                    out.u.push_back(static_cast<float>(x));
-                    out.v.push_back(static_cast<float>(y));
-                    out.shoulderCm.push_back(20.0 + cmPerPx * x);
-                }
-        return out;
+        return skinAt([cmPerPx](int x, int) { return 20.0 + cmPerPx * x; });
     }
     // Every skin pixel with its distance from a shoulder beside the
     // mask's middle row (the elbow at the bottom row and the hand at the
@@ -51,17 +43,24 @@ struct Mask {
     // at row `shoulderV`, a raised end allowed in every column.
     hlmodule::ArmSkin raisedArm(double shoulderV) const
     {
+        hlmodule::ArmSkin out = skinAt([](int, int y) { return 28.0 + 0.4 * std::abs(y - 20); });
+        out.raisedBelowV = shoulderV;
+        out.raisedMinU = 0.0;
+        out.raisedMaxU = kWidth;
+        return out;
+    }
+    // Every skin pixel with its distance from the shoulder,
+    // `shoulderCmAt(x, y)` [cm].
+    template <typename ShoulderCmAt> hlmodule::ArmSkin skinAt(ShoulderCmAt shoulderCmAt) const
+    {
         hlmodule::ArmSkin out;
         for (int y = 0; y < kHeight; ++y)
             for (int x = 0; x < kWidth; ++x)
                 if (skin[y * kWidth + x]) {
                     out.u.push_back(static_cast<float>(x));
                     out.v.push_back(static_cast<float>(y));
-                    out.shoulderCm.push_back(28.0 + 0.4 * std::abs(y - 20));
+                    out.shoulderCm.push_back(shoulderCmAt(x, y));
                 }
-        out.raisedBelowV = shoulderV;
-        out.raisedMinU = 0.0;
-        out.raisedMaxU = kWidth;
         return out;
     }
 };
