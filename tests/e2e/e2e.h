@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -93,6 +94,52 @@ inline hot::eval::Metrics runWith(const std::string &scenario, const std::string
     hot::eval::Metrics metrics = hot::eval::evaluate(scene, options);
     EXPECT_TRUE(metrics.error.empty()) << metrics.error;
     return metrics;
+}
+
+// One measure of a run that a counterfactual prints: its name, its unit and
+// how it is read from the metrics.
+struct Measure {
+    const char *name;
+    const char *unit;
+    double (*of)(const hot::eval::Metrics &);
+};
+
+namespace measure {
+using hot::eval::Metrics;
+inline const Measure longestSwap{"longest swap", "ms", [](const Metrics &m) { return m.swaps.longestMs; }};
+inline const Measure headDetected{"head detected", "frames",
+                                  [](const Metrics &m) { return 1.0 * m.head.detectedFrames; }};
+inline const Measure headP95{"head p95", "cm", [](const Metrics &m) { return m.head.p95ErrorCm; }};
+inline const Measure rightHand{"right hand", "cm", [](const Metrics &m) { return m.rightHand.medianErrorCm; }};
+inline const Measure rightHandP95{"right hand p95", "cm", [](const Metrics &m) { return m.rightHand.p95ErrorCm; }};
+inline const Measure leftHand{"left hand", "cm", [](const Metrics &m) { return m.leftHand.medianErrorCm; }};
+inline const Measure rightArmHor{"right arm hor", "deg", [](const Metrics &m) { return m.pose.right.horDeg; }};
+inline const Measure leftArmHor{"left arm hor", "deg", [](const Metrics &m) { return m.pose.left.horDeg; }};
+} // namespace measure
+
+// A counterfactual, what a rule does: the run as kept (runOnce) and the run
+// with the rule's setting changed (runWith).
+struct Counterfactual {
+    const hot::eval::Metrics &with;
+    hot::eval::Metrics without;
+};
+
+// The counterfactual of `scenario` with scene `variant`: `change` sets the
+// module's settings of the run without the rule, from the defaults (e.g.
+// [](hlModuleParams &m) { m.handMaxSpeedCmS = 0.0; }). Prints each of
+// `measures` on both runs; the test asserts on them.
+inline Counterfactual counterfactual(const std::string &scenario, const std::string &variant,
+                                     const std::function<void(hlModuleParams &)> &change,
+                                     const std::vector<Measure> &measures)
+{
+    hot::eval::EvalOptions options;
+    change(options.config.module);
+    Counterfactual run{runOnce(scenario, variant), runWith(scenario, variant, options)};
+    std::printf("%s/%s:", scenario.c_str(), variant.c_str());
+    for (const Measure &m : measures)
+        std::printf(" %s %.4g %s, %.4g without the rule;", m.name, m.of(run.with), m.unit, m.of(run.without), m.unit);
+    std::printf("\n");
+    return run;
 }
 
 // Whether the promise `name` applies to the run and holds.

@@ -1,7 +1,9 @@
 // test_crossing.cpp - end-to-end promises on hands crossing in front of the body and the face.
 #include "e2e.h"
 
+using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
+namespace measure = hot::e2e::measure;
 
 // While the hands cross and uncross, each hand is within 4 cm median of its
 // centroid and the arm angles within 5 degrees (bounds: the promises).
@@ -54,12 +56,8 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // left one's label for 1667 ms. Rejected, the hand is lost and located again.
 TEST(CrossingRule, TrackedHandDoesNotJump)
 {
-    const hot::eval::Metrics &with = runOnce("crossing", "tilt");
-    hot::eval::EvalOptions options;
-    options.config.module.handMaxSpeedCmS = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "tilt", options);
-    std::printf("crossing tilt: longest swap %.0f ms, %.0f ms with jumps allowed\n", with.swaps.longestMs,
-                without.swaps.longestMs);
+    const auto [with, without] = counterfactual(
+        "crossing", "tilt", [](hlModuleParams &m) { m.handMaxSpeedCmS = 0.0; }, {measure::longestSwap});
     EXPECT_LE(with.swaps.longestMs, 500.0);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
 }
@@ -77,24 +75,14 @@ TEST(CrossingRule, TrackedHandDoesNotJump)
 // realLens' head: the counterfactual turns both off.
 TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 {
-    hot::scene::SceneOptions noise, realLens;
-    noise.scenario = realLens.scenario = "crossing";
-    ASSERT_TRUE(hot::eval::applyVariant("noise", noise));
-    ASSERT_TRUE(hot::eval::applyVariant("realLens", realLens));
-    const hot::eval::Metrics &withNoise = runOnce("crossing", "noise");
-    const hot::eval::Metrics &withRealLens = runOnce("crossing", "realLens");
-    hot::eval::EvalOptions options;
-    options.config.module.headRegrowWhole = false;
-    options.config.module.headCoverBelowCm = 0.0;
-    const hot::eval::Metrics noRegrow = hot::eval::evaluate(realLens, options);
-    options.config.module.headRegrowWhole = true;
-    options.config.module.headCoverBelowCm = hot::eval::EvalOptions{}.config.module.headCoverBelowCm;
-    options.config.module.trackCoveredHeadFillPct = 0.0;
-    const hot::eval::Metrics noCoveredFill = hot::eval::evaluate(noise, options);
-    std::printf("crossing: head %d/%d (noise), %d/%d (realLens); %d without regrowing (realLens), %d without the "
-                "covered fill (noise)\n",
-                withNoise.head.detectedFrames, withNoise.head.visibleFrames, withRealLens.head.detectedFrames,
-                withRealLens.head.visibleFrames, noRegrow.head.detectedFrames, noCoveredFill.head.detectedFrames);
+    const auto [withRealLens, noRegrow] = counterfactual("crossing", "realLens",
+                                                         [](hlModuleParams &m) {
+                                                             m.headRegrowWhole = false;
+                                                             m.headCoverBelowCm = 0.0;
+                                                         },
+                                                         {measure::headDetected});
+    const auto [withNoise, noCoveredFill] = counterfactual(
+        "crossing", "noise", [](hlModuleParams &m) { m.trackCoveredHeadFillPct = 0.0; }, {measure::headDetected});
     EXPECT_GE(withNoise.head.detectionRate, 0.98);
     EXPECT_LE(withNoise.head.medianErrorCm, 2.0);
     EXPECT_GE(withRealLens.head.detectionRate, 0.98);
@@ -112,13 +100,9 @@ TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 // docs/BENCHMARKS.md "What changed" 33), the left hand 4.0 cm.
 TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 {
-    const hot::eval::Metrics &with = runOnce("crossing", "hard");
-    hot::eval::EvalOptions options;
-    options.config.module.handRetrackWinCm = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
-    std::printf("crossing hard: left hand %.1f cm, longest swap %.0f ms; without retracking %.1f cm, %.0f ms\n",
-                with.leftHand.medianErrorCm, with.swaps.longestMs, without.leftHand.medianErrorCm,
-                without.swaps.longestMs);
+    const auto [with, without] =
+        counterfactual("crossing", "hard", [](hlModuleParams &m) { m.handRetrackWinCm = 0.0; },
+                       {measure::leftHand, measure::longestSwap});
     hot::e2e::expectHolds(with, {"left hand median <= 4 cm", "no swap > 500 ms"});
     // Since the arms' tiles (change 33) the run without the retrack holds
     // too (left hand 3.4 cm, longest swap 467 ms): its counterfactual is
@@ -137,13 +121,12 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 // counterfactual turns both off.
 TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 {
-    const hot::eval::Metrics &with = runOnce("crossing", "bareForearms");
-    hot::eval::EvalOptions options;
-    options.config.module.handFaceGapPx = 0.0;
-    options.config.module.headCoverBelowCm = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "bareForearms", options);
-    std::printf("crossing bareForearms: head %d/%d, %d with the face in the arm\n", with.head.detectedFrames,
-                with.head.visibleFrames, without.head.detectedFrames);
+    const auto [with, without] = counterfactual("crossing", "bareForearms",
+                                                [](hlModuleParams &m) {
+                                                    m.handFaceGapPx = 0.0;
+                                                    m.headCoverBelowCm = 0.0;
+                                                },
+                                                {measure::headDetected});
     EXPECT_GE(with.head.detectionRate, 0.98);
     EXPECT_LT(without.head.detectionRate, 0.98);
 }
@@ -166,15 +149,14 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 // counterfactual turns both off.
 TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 {
-    const hot::eval::Metrics &with = runOnce("crossing", "hard");
-    hot::eval::EvalOptions options;
-    options.config.module.headMissedMaxJumpCm = 0.0;
-    options.config.module.handEndRaisedBandCm = 0.0;
-    options.config.module.headRecheckGraceDispPx = 0.0; // the recheck catches the jump at once, as before change 51
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
-    std::printf("crossing hard: head %d/%d, p95 %.1f cm; %d/%d, p95 %.1f cm when a missed head may jump\n",
-                with.head.detectedFrames, with.head.visibleFrames, with.head.p95ErrorCm,
-                without.head.detectedFrames, without.head.visibleFrames, without.head.p95ErrorCm);
+    const auto [with, without] = counterfactual("crossing", "hard",
+                                                [](hlModuleParams &m) {
+                                                    m.headMissedMaxJumpCm = 0.0;
+                                                    m.handEndRaisedBandCm = 0.0;
+                                                    // the recheck catches the jump at once, as before change 51
+                                                    m.headRecheckGraceDispPx = 0.0;
+                                                },
+                                                {measure::headDetected, measure::headP95});
     hot::e2e::expectHolds(with, {"head median <= 2 cm", "left hand median <= 4 cm", "left arm angles median <= 5 deg",
                                  "no swap > 500 ms"});
     EXPECT_GE(with.head.detectedFrames, 89);
@@ -193,13 +175,9 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 // the face covers it). Off, both break again.
 TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 {
-    const hot::eval::Metrics &with = runOnce("crossing", "hard");
-    hot::eval::EvalOptions options;
-    options.config.module.handEndRaisedBandCm = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", options);
-    std::printf("crossing hard: right hand %.1f cm, head %d/%d; %.1f cm, %d/%d without the raised end\n",
-                with.rightHand.medianErrorCm, with.head.detectedFrames, with.head.visibleFrames,
-                without.rightHand.medianErrorCm, without.head.detectedFrames, without.head.visibleFrames);
+    const auto [with, without] =
+        counterfactual("crossing", "hard", [](hlModuleParams &m) { m.handEndRaisedBandCm = 0.0; },
+                       {measure::rightHand, measure::headDetected});
     hot::e2e::expectHolds(with, {"right hand median <= 4 cm", "head detected >= 98%", "head median <= 2 cm"});
     EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
     EXPECT_LT(without.head.detectionRate, 0.98);

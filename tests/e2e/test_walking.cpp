@@ -1,7 +1,9 @@
 // test_walking.cpp - end-to-end promises on the person walking a figure of eight in the room.
 #include "e2e.h"
 
+using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
+namespace measure = hot::e2e::measure;
 
 // Walking is hand motion with body motion and no agitation: table 4.6
 // gives a low priority threshold, at the end of the run and in every frame
@@ -57,13 +59,9 @@ TEST(WalkingE2E, HardLeftHand)
 // 3's 5 cm for the hand, and the weight's gain on hand and arms.
 TEST(WalkingE2E, HardRightHandWeightedFarDepth)
 {
-    const hot::eval::Metrics &with = runOnce("walking", "hard");
-    hot::eval::EvalOptions options;
-    options.config.module.handFarRegionWeight = 1.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("walking", "hard", options);
-    std::printf("walking hard: right hand %.1f cm, arm hor %.1f deg; %.1f cm, %.1f deg from the region alone\n",
-                with.rightHand.medianErrorCm, with.pose.right.horDeg, without.rightHand.medianErrorCm,
-                without.pose.right.horDeg);
+    const auto [with, without] =
+        counterfactual("walking", "hard", [](hlModuleParams &m) { m.handFarRegionWeight = 1.0; },
+                       {measure::rightHand, measure::rightArmHor, measure::leftArmHor});
     EXPECT_LT(with.rightHand.medianErrorCm, 5.0);
     EXPECT_GT(without.rightHand.medianErrorCm, 5.0);
     EXPECT_LT(with.pose.right.horDeg, without.pose.right.horDeg - 0.5);
@@ -82,13 +80,11 @@ TEST(WalkingE2E, HardRightHandWeightedFarDepth)
 // hand's depth is the mean of its region's and blocks' (change 45).
 TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 {
-    const hot::eval::Metrics &m = runOnce("walking", "motionBlur");
-    hot::e2e::expectAllHold(m);
-    EXPECT_LT(m.rightHand.medianErrorCm, 2.5);
-    EXPECT_LT(m.rightHand.p95ErrorCm, 40.0); // the neck frames made it 69.6 cm
-    hot::eval::EvalOptions withoutNeckRule;
-    withoutNeckRule.config.module.handNeckCm = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("walking", "motionBlur", withoutNeckRule);
+    const auto [with, without] = counterfactual("walking", "motionBlur", [](hlModuleParams &m) { m.handNeckCm = 0.0; },
+                                                {measure::rightHand, measure::rightHandP95});
+    hot::e2e::expectAllHold(with);
+    EXPECT_LT(with.rightHand.medianErrorCm, 2.5);
+    EXPECT_LT(with.rightHand.p95ErrorCm, 40.0); // the neck frames made it 69.6 cm
     EXPECT_GT(without.rightHand.p95ErrorCm, 40.0);
 }
 
