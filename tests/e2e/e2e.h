@@ -137,7 +137,8 @@ inline Counterfactual counterfactual(const std::string &scenario, const std::str
     Counterfactual run{runOnce(scenario, variant), runWith(scenario, variant, options)};
     std::printf("%s/%s:", scenario.c_str(), variant.c_str());
     for (const Measure &m : measures)
-        std::printf(" %s %.4g %s, %.4g without the rule;", m.name, m.of(run.with), m.unit, m.of(run.without), m.unit);
+        std::printf(" %s %.4g %s, %.4g %s without the rule;", m.name, m.of(run.with), m.unit, m.of(run.without),
+                    m.unit);
     std::printf("\n");
     return run;
 }
