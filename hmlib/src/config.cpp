@@ -131,6 +131,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
           {"handNeckCm", &m.handNeckCm}, {"handNeckFrontPx", &m.handNeckFrontPx},
           {"handNeckMaxSidePx", &m.handNeckMaxSidePx},
+          {"handFarMinBelowHeadCm", &m.handFarMinBelowHeadCm},
           {"handMaxExtentCm", &m.handMaxExtentCm}, {"handExtentDispPx", &m.handExtentDispPx},
           {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"trackCoveredHeadFillPct", &m.trackCoveredHeadFillPct},
           {"headCoveredWinCm", &m.headCoveredWinCm}, {"headCoveredMaxJumpCm", &m.headCoveredMaxJumpCm},

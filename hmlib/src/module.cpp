@@ -92,6 +92,23 @@ bool onNeck(const hlModuleParams &p, const tlObject &object, const tlPoint &poin
            belowCm < faceBottomCm + p.handNeckCm && point.id - head.id < p.handNeckFrontPx;
 }
 
+// Whether a hand candidate (world, cm; its blob's disparity) is a far
+// person's shoulders or neck (hlModuleParams::handFarMinBelowHeadCm): the
+// head beyond handFarBeyondCm, the candidate below the head's centre by
+// less than handFarMinBelowHeadCm, less than handNeckFrontPx nearer than
+// the head's blob.
+bool onFarShoulders(const hlModuleParams &p, const tlPoint &point, const tlPoint &head,
+                    const tlRectified &geometry)
+{
+    if (p.handFarMinBelowHeadCm <= 0.0 || head.id <= 0.0)
+        return false;
+    const double headDistanceCm = geometry.focalPx * geometry.baselineCm / head.id;
+    if (p.handFarBeyondCm > 0.0 && headDistanceCm <= p.handFarBeyondCm)
+        return false;
+    const double belowCm = head.wy - point.wy;
+    return belowCm > 0.0 && belowCm < p.handFarMinBelowHeadCm && point.id - head.id < p.handNeckFrontPx;
+}
+
 // A hand's measured location (world members) while it is tracked, else NULL.
 const tlPoint *measuredHand(const hlObject &hand)
 {
@@ -482,6 +499,8 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
             return judged(Verdict::Face, "refused: the face");
         if (onNeck(p, *object, found, head))
             return judged(Verdict::Face, "refused: the neck");
+        if (onFarShoulders(p, found, head, geometry))
+            return judged(Verdict::Face, "refused: a far person's shoulders");
         // Two objects cannot occupy one place. Compared in the image (at the
         // candidate's depth): the candidate's depth is the blob's, not yet
         // refined on the hand's skin as the other hand's was, and reads up

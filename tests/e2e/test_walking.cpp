@@ -55,17 +55,44 @@ TEST(WalkingE2E, HardLeftHand)
 // hor 7.5 -> 5 deg (docs/BENCHMARKS.md "What changed" 45); merged with
 // the far head's placement (47), which loses walking hard's head in frames
 // 15-32, the right hand reads 4.6 cm and the arms hor 6 and 7 deg, 5.3
-// cm and 7.5 deg each with the region alone (weight 1). Asserted: issue
-// 3's 5 cm for the hand, and the weight's gain on hand and arms.
+// cm and 7.5 deg each with the region alone (weight 1). Since the far
+// person's shoulders are not a hand (change 52) the right hand reads 3.7
+// cm and its arm hor 4.8 deg, 4.6 cm and 5.2 deg with weight 1. Asserted:
+// the hand's and the right arm's promises hold with the weight and break
+// without it, and the weight's gain on the left arm.
 TEST(WalkingE2E, HardRightHandWeightedFarDepth)
 {
     const auto [with, without] =
         counterfactual("walking", "hard", [](hlModuleParams &m) { m.handFarRegionWeight = 1.0; },
                        {measure::rightHand, measure::rightArmHor, measure::leftArmHor});
-    EXPECT_LT(with.rightHand.medianErrorCm, 5.0);
-    EXPECT_GT(without.rightHand.medianErrorCm, 5.0);
-    EXPECT_LT(with.pose.right.horDeg, without.pose.right.horDeg - 0.5);
+    EXPECT_LT(with.rightHand.medianErrorCm, 4.0);
+    EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
+    EXPECT_LE(with.pose.right.horDeg, 5.0);
+    EXPECT_GT(without.pose.right.horDeg, 5.0);
     EXPECT_LT(with.pose.left.horDeg, without.pose.left.horDeg);
+}
+
+// A far person's shoulders are not a hand (hlModuleParams::
+// handFarMinBelowHeadCm): at 2.2-3.3 m walking hard's right shoulder (or a
+// skin-coloured piece beside the face) is a hand-sized blob at the head's
+// disparity, 10-20 cm below the head's centre; the right hand was located
+// on it in frames 33-35 (57 cm off) and, after the placed far head was
+// lost in frames 78-85 and found again, in frames 86-88 (80-88 cm off,
+// the arm 61-76 deg off), with the true hand 1.7 px in front of it never
+// searched. Refused as the face, the hand in front is found (1-3 cm off):
+// the right hand 4.6 -> 3.7 cm (p95 68.7 -> 15.4), its arm hor 6.0 -> 5
+// deg (docs/BENCHMARKS.md "What changed" 52).
+TEST(WalkingE2E, HardRightHandNotOnItsShoulder)
+{
+    const hot::eval::Metrics &m = runOnce("walking", "hard");
+    hot::e2e::expectHolds(m, {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
+    EXPECT_LT(m.rightHand.p95ErrorCm, 30.0);
+    hot::eval::EvalOptions options;
+    options.config.module.handFarMinBelowHeadCm = 0.0;
+    const hot::eval::Metrics without = hot::e2e::runWith("walking", "hard", options);
+    EXPECT_FALSE(hot::e2e::promiseHeld(without, "right hand median <= 4 cm"));
+    EXPECT_FALSE(hot::e2e::promiseHeld(without, "right arm angles median <= 5 deg"));
+    EXPECT_GT(without.rightHand.p95ErrorCm, 30.0);
 }
 
 // motionBlur's right hand, never found before, is found (45 % of the
@@ -76,11 +103,17 @@ TEST(WalkingE2E, HardRightHandWeightedFarDepth)
 // off). The neck is refused as the face (hlModuleParams::handNeckCm,
 // handNeckFrontPx): every promise holds (hor 4 deg, the hand 3.0 -> 1.7
 // cm, p95 69.6 -> 21.0 cm), and without the rule the neck frames are back
-// in the hand's p95. The arm alone holds without it too since the far
-// hand's depth is the mean of its region's and blocks' (change 45).
+// in the hand's p95 (with the far shoulders' rule off too: it refuses
+// the neck as well, p95 21.3 cm with the neck rule alone off; change 52).
+// The arm alone holds without it too since the far hand's depth is the
+// mean of its region's and blocks' (change 45).
 TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 {
-    const auto [with, without] = counterfactual("walking", "motionBlur", [](hlModuleParams &m) { m.handNeckCm = 0.0; },
+    const auto [with, without] = counterfactual("walking", "motionBlur",
+                                                [](hlModuleParams &m) {
+                                                    m.handNeckCm = 0.0;
+                                                    m.handFarMinBelowHeadCm = 0.0;
+                                                },
                                                 {measure::rightHand, measure::rightHandP95});
     hot::e2e::expectAllHold(with);
     EXPECT_LT(with.rightHand.medianErrorCm, 2.5);

@@ -98,6 +98,17 @@ TEST(hlParamsLoad, ReadsTheRaisedForearmKeys)
     EXPECT_DOUBLE_EQ(module.handEndRaisedMaxOffCm, 30.0);
 }
 
+// The far person's shoulders refused as a hand (docs/CONFIG.md) are read by name.
+TEST(hlParamsLoad, ReadsTheFarShouldersKey)
+{
+    const std::string path = writeYaml("hl_far_shoulders.yml", "module:\n  handFarMinBelowHeadCm: 0\n");
+    hlModuleParams module;
+    EXPECT_DOUBLE_EQ(module.handFarMinBelowHeadCm, 40.0);
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(path, nullptr, &module, &error)) << error;
+    EXPECT_DOUBLE_EQ(module.handFarMinBelowHeadCm, 0.0);
+}
+
 TEST(hlParamsLoad, RejectsUnknownKeysAndChangesNothing)
 {
     hlParams params;

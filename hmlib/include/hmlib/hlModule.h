@@ -416,6 +416,19 @@ struct hlModuleParams {
     double handNeckCm = 10.0;
     double handNeckFrontPx = 1.0;
     double handNeckMaxSidePx = 8.0;
+    /// A far person's shoulders and neck are not a hand: with the head
+    /// beyond handFarBeyondCm, a hand candidate less than
+    /// handFarMinBelowHeadCm [cm] below the head's centre and less than
+    /// handNeckFrontPx nearer than the head's blob is refused as the face
+    /// (and searched past in front of it). At 2.2-3.3 m the shoulders, the
+    /// neck and skin-coloured pieces beside the face separate into
+    /// hand-sized blobs at the head's disparity (-1.2 to +0.2 px): in the 13
+    /// walking runs 9 hands were located 9-28 cm below the head's centre,
+    /// each 57-88 cm off (walking hard: the right hand on its shoulder in
+    /// frames 33-35 and 86-88); every correct first location lay 55-80 cm
+    /// below it. The hands crossing before the face (crossing, 2 m) are
+    /// nearer than handFarBeyondCm. 0: off.
+    double handFarMinBelowHeadCm = 40.0;
 
     // tracking (TL_HL_TRACK_*)
     double trackHeadDispPx = 2.0, trackHeadFillPct = 50.0;
