@@ -84,12 +84,11 @@ TEST(WalkingE2E, HardRightHandWeightedFarDepth)
 // deg (docs/BENCHMARKS.md "What changed" 52).
 TEST(WalkingE2E, HardRightHandNotOnItsShoulder)
 {
-    const hot::eval::Metrics &m = runOnce("walking", "hard");
-    hot::e2e::expectHolds(m, {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
-    EXPECT_LT(m.rightHand.p95ErrorCm, 30.0);
-    hot::eval::EvalOptions options;
-    options.config.module.handFarMinBelowHeadCm = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("walking", "hard", options);
+    const auto [with, without] =
+        counterfactual("walking", "hard", [](hlModuleParams &m) { m.handFarMinBelowHeadCm = 0.0; },
+                       {measure::rightHand, measure::rightHandP95, measure::rightArmHor});
+    hot::e2e::expectHolds(with, {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
+    EXPECT_LT(with.rightHand.p95ErrorCm, 30.0);
     EXPECT_FALSE(hot::e2e::promiseHeld(without, "right hand median <= 4 cm"));
     EXPECT_FALSE(hot::e2e::promiseHeld(without, "right arm angles median <= 5 deg"));
     EXPECT_GT(without.rightHand.p95ErrorCm, 30.0);
