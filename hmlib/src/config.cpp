@@ -84,6 +84,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headFarBeyondCm", &m.headFarBeyondCm}, {"headFarBlockPx", &m.headFarBlockPx},
           {"headFarMinShiftPx", &m.headFarMinShiftPx}, {"headFarMaxShiftPx", &m.headFarMaxShiftPx},
           {"headFarPlaceBandPx", &m.headFarPlaceBandPx},
+          {"headFarPlaceFallback", &m.headFarPlaceFallback}, {"headFarPlaceDepth", &m.headFarPlaceDepth},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
           {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},
           {"headErodeCoeff", &m.headErodeCoeff}, {"headDilateCoeff", &m.headDilateCoeff},

@@ -682,6 +682,41 @@ bool trackAgainInWindow(tlObject retry, double marginCm, tlPoint start, Track &&
     return true;
 }
 
+// A tracked head whose disparity changed by more than this [px] jumped.
+constexpr double kHeadJumpDispPx = 1.0;
+
+// The jump rule of a tracked head (trackHeadRules): RETURN why `object` at
+// `location` is refused (it jumped too far, or jumped onto a blob without a
+// head's shape), or nullptr when it holds. `hidden` says whether it jumped.
+const char *jumpRefusal(tlTracker *tracker, hlModule::State &state, const tlObject &before, bool covered,
+                        const tlRectified &geometry, const tlObject &object, const tlPoint &location, bool &hidden)
+{
+    const double movedPx = std::hypot(location.ix - before.location.ix, location.iy - before.location.iy);
+    const double halfHeadPx = tlScaleWorld2Image(&geometry, state.params.headWidthCm / 2.0, location.id);
+    const bool jumped = movedPx > halfHeadPx || std::abs(location.id - before.location.id) > kHeadJumpDispPx;
+    // A jumped blob without a head's shape is what a covering arm
+    // leaves the track (crossing: the forearm below the hidden
+    // face): a hidden head, as a miss of the tracker's is.
+    hidden = jumped;
+    // A covered head does not move farther than that in a frame
+    // either: a blob that far away is the covering arm, however
+    // head-like its shape (crossing hard: 66 px onto the forearm).
+    const auto movedFarther = [&](double boundCm) {
+        return boundCm > 0.0 && movedPx > tlScaleWorld2Image(&geometry, boundCm, location.id);
+    };
+    // Nor does a head missed last frame, covered or not: its
+    // doubled window reaches the resting forearm below the face
+    // (crossing hard: the hand rising before the face, measured
+    // 15 cm below it, did not cover it; the track jumped 42 cm).
+    const bool tooFar = (covered && movedFarther(state.params.headCoveredMaxJumpCm)) ||
+                        (before.status == TL_OCCLUDED && movedFarther(state.params.headMissedMaxJumpCm));
+    if (!jumped)
+        return nullptr;
+    if (tooFar)
+        return "jumped too far";
+    return headShapeOk(tracker, state, object, location, geometry) ? nullptr : "jumped, no head's shape";
+}
+
 // The head's tracking rules; RETURN TL_OK, a miss or a tlError. `hidden`:
 // the miss is the tracker's, the shape rule's or a jump onto a blob without
 // a head's shape (what a covering hand and its arm cause), not a rule that
@@ -697,10 +732,15 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         traceLine(state, "track head: trackLib found no blob in its window");
         return status;
     }
+    // The tracker's own blob, before a far head is placed on its face's
+    // depth: what the jump rule falls back to when the placed one fails it.
+    const tlObject tracked = *object;
+    const tlPoint trackedAt = *location;
+    bool placed = false;
     {
         tlRectified geometry;
         if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS)
-            placeFarHead(tracker, state, before, geometry, *object, *location);
+            placed = placeFarHead(tracker, state, before, geometry, *object, *location);
     }
     // The head's size cannot change suddenly (a hand passing in front of it
     // doubles the blob); a hand-sized blob is not the head either. A blob
@@ -727,28 +767,21 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     {
         tlRectified geometry;
         if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS) {
-            const double halfHeadPx = tlScaleWorld2Image(&geometry, state.params.headWidthCm / 2.0, location->id);
-            const bool jumped = std::hypot(location->ix - before.location.ix, location->iy - before.location.iy) > halfHeadPx ||
-                                std::abs(location->id - before.location.id) > 1.0;
-            // A jumped blob without a head's shape is what a covering arm
-            // leaves the track (crossing: the forearm below the hidden
-            // face): a hidden head, as a miss of the tracker's is.
-            hidden = jumped;
-            // A covered head does not move farther than that in a frame
-            // either: a blob that far away is the covering arm, however
-            // head-like its shape (crossing hard: 66 px onto the forearm).
-            const double movedPx = std::hypot(location->ix - before.location.ix, location->iy - before.location.iy);
-            const auto movedFarther = [&](double boundCm) {
-                return boundCm > 0.0 && movedPx > tlScaleWorld2Image(&geometry, boundCm, location->id);
-            };
-            // Nor does a head missed last frame, covered or not: its
-            // doubled window reaches the resting forearm below the face
-            // (crossing hard: the hand rising before the face, measured
-            // 15 cm below it, did not cover it; the track jumped 42 cm).
-            const bool tooFar = (covered && movedFarther(state.params.headCoveredMaxJumpCm)) ||
-                                (before.status == TL_OCCLUDED && movedFarther(state.params.headMissedMaxJumpCm));
-            if (jumped && (tooFar || !headShapeOk(tracker, state, *object, *location, geometry)))
-                return rejectTrack(state, object, before, tooFar ? "jumped too far" : "jumped, no head's shape");
+            const char *refusal = jumpRefusal(tracker, state, before, covered, geometry, *object, *location, hidden);
+            // A far head placed on its face's depth that the rule refuses
+            // keeps the tracker's own blob when that one passes
+            // (headFarPlaceFallback; walking hard: the placement lagged the
+            // face walking past the cabinet, moved the blob more than half
+            // a head and its shape took the cabinet beside it).
+            if (refusal && placed && state.params.headFarPlaceFallback &&
+                !jumpRefusal(tracker, state, before, covered, geometry, tracked, trackedAt, hidden)) {
+                traceLine(state, "far head: placed blob refused (%s), the tracker's kept", refusal);
+                *object = tracked;
+                *location = trackedAt;
+                refusal = nullptr;
+            }
+            if (refusal)
+                return rejectTrack(state, object, before, refusal);
         }
     }
     hidden = false;

@@ -178,6 +178,11 @@ bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &be
     object.velocity[1] += TL_TRACK_VELOCITY_NEW_WEIGHT * (found.iy - location.iy) / dtSeconds;
     location.ix = found.ix;
     location.iy = found.iy;
+    // The tracker's plane slid behind the face onto what lies beside it
+    // (walking hard: 0.8 px back onto the cabinet while the face came
+    // nearer): the face's own disparity is taken (headFarPlaceDepth).
+    if (p.headFarPlaceDepth && found.id - location.id > p.headFarMaxShiftPx)
+        location.id = found.id;
     if (tlImage2WorldGeom(&geometry, &location, &location) != TL_SUCCESS)
         return false;
     object.location = location;

@@ -42,10 +42,12 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
 // bare forearm a 6 cm band (handEndFarBandCm): weakTexture's right hand was
 // never found (now 2.1 cm), bareForearms' hands 4.0/4.4 -> 3.5/3.6 cm
 // (docs/BENCHMARKS.md, "What changed" 43). In the hard room the left hand
-// holds too (5.0 -> 3.7 cm).
-TEST(WalkingE2E, HardLeftHand)
+// holds too (5.0 -> 3.7 cm), and the right hand since the far head keeps
+// the tracker's blob when its placed one is refused (4.6 -> 3.7 cm, "What
+// changed" 52: the head found in frames 13-25, the arm's shoulder with it).
+TEST(WalkingE2E, HardHands)
 {
-    hot::e2e::expectHolds(runOnce("walking", "hard"), {"left hand median <= 4 cm"});
+    hot::e2e::expectHolds(runOnce("walking", "hard"), {"left hand median <= 4 cm", "right hand median <= 4 cm"});
 }
 
 // In the hard room the far right hand's depth is the weighted mean of its

@@ -527,6 +527,41 @@ TEST(hlModule, FarHeadPlacedOnItsFaceBesideTheCabinet)
     EXPECT_GT(worst(tracked.head), 10.0);
 }
 
+// The same far end in the hard room (walking hard, its first 1.7 s: the
+// face walks past the skin-coloured cabinet at 3.1 m under JPEG and
+// noise). The placement lags the face by 5 px, so the next placed blob
+// moves more than half a head, and its shape takes the cabinet beside
+// it: refused, the head was located on the cabinet (30 cm off) and lost.
+// (These 25 frames are rendered for this length, not hot_eval's 120.)
+// The tracker's own blob, which did not jump, is kept instead
+// (headFarPlaceFallback); where the tracker's plane slid 0.8 px back onto
+// the cabinet, the placed blob's own disparity is taken
+// (headFarPlaceDepth).
+TEST(hlModule, FarHeadPlacementFallsBackToTheTrackersBlob)
+{
+    hot::scene::SceneOptions options;
+    options.scenario = "walking";
+    options.setHard();
+    options.seconds = 1.7;
+    const RunErrors kept = runScene(options);
+    report("walking far end, hard", kept);
+    hlModuleParams refused;
+    refused.headFarPlaceFallback = false;
+    refused.headFarPlaceDepth = false;
+    const RunErrors lost = runScene(options, refused);
+    report("walking far end, hard, placed blob refused", lost);
+    const auto within = [](const std::vector<double> &errors, double boundCm) {
+        return std::count_if(errors.begin(), errors.end(), [&](double e) { return e < boundCm; });
+    };
+    std::printf("head found %d / %d of %d frames, within 10 cm %ld / %ld (fallback / refused)\n", kept.headOk,
+                lost.headOk, kept.frames, long(within(kept.head, 10.0)), long(within(lost.head, 10.0)));
+    // Measured: 25 and 19 of 25 found, 16 and 15 within 10 cm (the frames
+    // kept are found, not yet precise: the far face's depth under JPEG).
+    EXPECT_EQ(kept.headOk, kept.frames);
+    EXPECT_LE(lost.headOk, lost.frames - 5);
+    EXPECT_GE(within(kept.head, 10.0), within(lost.head, 10.0));
+}
+
 // The shape plane's far side is headShapeDepthCm converted at the
 // candidate's disparity (d^2 x cm / (f B)), between headShapeMinDispPx and
 // locateHeadDispPx: with f B = 3600 px cm (the rendered rig at 320x240),

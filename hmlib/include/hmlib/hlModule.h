@@ -72,6 +72,18 @@ struct hlModuleParams {
     /// whose plane fills its blob better than the face does, and the track
     /// slid onto the cabinet (walking skinFurniture and hard). 0: off.
     double headFarPlaceBandPx = 0.5;
+    /// A far head placed on its face's depth that the jump rule refuses
+    /// (it moved more than half a head, and its shape took what lies
+    /// beside the face) keeps the tracker's own blob when that one passes
+    /// the rule (walking hard: the placement lagged the face by 5 px near
+    /// the cabinet, the head was refused, located on the cabinet and lost
+    /// in frames 13-32). false: the head is refused.
+    bool headFarPlaceFallback = true;
+    /// A far head placed more than headFarMaxShiftPx in front of the
+    /// tracker's plane takes the placed blob's disparity (the tracker's
+    /// slid back onto the cabinet beside the face: walking hard, 0.8 px,
+    /// 52 cm off). false: the tracker's disparity stays.
+    bool headFarPlaceDepth = true;
     /// Likewise a hand's centroid lies behind its visible surface (about
     /// half a hand's 4 cm thickness; measured -2.1 cm in depth).
     double handCentreBehindSurfaceCm = 2.0;
