@@ -85,6 +85,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headFarMinShiftPx", &m.headFarMinShiftPx}, {"headFarMaxShiftPx", &m.headFarMaxShiftPx},
           {"headFarPlaceBandPx", &m.headFarPlaceBandPx},
           {"headFarPlaceFallback", &m.headFarPlaceFallback}, {"headFarPlaceDepth", &m.headFarPlaceDepth},
+          {"headFarPlaceFillPct", &m.headFarPlaceFillPct},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
           {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},
           {"headErodeCoeff", &m.headErodeCoeff}, {"headDilateCoeff", &m.headDilateCoeff},

@@ -37,6 +37,16 @@ bool isFarHead(const hlModuleParams &p, const tlRectified &geometry, double disp
            geometry.focalPx * geometry.baselineCm / disparityPx > p.headFarBeyondCm;
 }
 
+// The fill [%] a far head's placed blob needs: trackHeadFillPct, or
+// headFarPlaceFillPct when the tracker's plane lies more than
+// headFarPlaceBandPx behind the face's disparity `faceDisp` (it slid onto
+// what lies behind the face, and the face's blob is what is left).
+double placeFillPct(const hlModuleParams &p, double faceDisp, double trackerDisp)
+{
+    const bool slid = faceDisp - trackerDisp > p.headFarPlaceBandPx;
+    return slid && p.headFarPlaceFillPct > 0.0 ? p.headFarPlaceFillPct : p.trackHeadFillPct;
+}
+
 } // namespace
 
 bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
@@ -164,7 +174,7 @@ bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &be
     tlPoint found = location;
     double fill = 0.0;
     if (!disp.data || tlFindBlob(&disp, &colour, static_cast<int>(object.sizePx[0]), static_cast<int>(object.sizePx[1]),
-                                 faceDisp, p.headFarPlaceBandPx, p.trackHeadFillPct, &window, &found, &fill) != TL_SUCCESS)
+                                 faceDisp, p.headFarPlaceBandPx, placeFillPct(p, faceDisp, location.id), &window, &found, &fill) != TL_SUCCESS)
         return false;
     traceLine(state, "far head: placed (%.1f, %.1f) on its face's %.2f px, tracked at (%.1f, %.1f) d %.2f px", found.ix,
               found.iy, faceDisp, location.ix, location.iy, location.id);

@@ -42,12 +42,15 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
 // bare forearm a 6 cm band (handEndFarBandCm): weakTexture's right hand was
 // never found (now 2.1 cm), bareForearms' hands 4.0/4.4 -> 3.5/3.6 cm
 // (docs/BENCHMARKS.md, "What changed" 43). In the hard room the left hand
-// holds too (5.0 -> 3.7 cm), and the right hand since the far head keeps
-// the tracker's blob when its placed one is refused (4.6 -> 3.7 cm, "What
-// changed" 52: the head found in frames 13-25, the arm's shoulder with it).
-TEST(WalkingE2E, HardHands)
+// holds too (5.0 -> 3.7 cm), and since the far head keeps the tracker's
+// blob when its placed one is refused and is placed on a face whose
+// tracker's plane slid behind it ("What changed" 52) the head is found in
+// 119 of 120 frames (93 before: lost on the cabinet in frames 13-32) and
+// the right hand holds too (4.6 -> 3.7 cm).
+TEST(WalkingE2E, HardHandsAndHeadFound)
 {
-    hot::e2e::expectHolds(runOnce("walking", "hard"), {"left hand median <= 4 cm", "right hand median <= 4 cm"});
+    hot::e2e::expectHolds(runOnce("walking", "hard"),
+                          {"left hand median <= 4 cm", "right hand median <= 4 cm", "head detected >= 98%"});
 }
 
 // In the hard room the far right hand's depth is the weighted mean of its

@@ -536,7 +536,8 @@ TEST(hlModule, FarHeadPlacedOnItsFaceBesideTheCabinet)
 // The tracker's own blob, which did not jump, is kept instead
 // (headFarPlaceFallback); where the tracker's plane slid 0.8 px back onto
 // the cabinet, the placed blob's own disparity is taken
-// (headFarPlaceDepth).
+// (headFarPlaceDepth), and the face's blob left there needs only
+// headFarPlaceFillPct of its box (47 % in hot_eval's frame 26).
 TEST(hlModule, FarHeadPlacementFallsBackToTheTrackersBlob)
 {
     hot::scene::SceneOptions options;
@@ -548,6 +549,7 @@ TEST(hlModule, FarHeadPlacementFallsBackToTheTrackersBlob)
     hlModuleParams refused;
     refused.headFarPlaceFallback = false;
     refused.headFarPlaceDepth = false;
+    refused.headFarPlaceFillPct = 0.0;
     const RunErrors lost = runScene(options, refused);
     report("walking far end, hard, placed blob refused", lost);
     const auto within = [](const std::vector<double> &errors, double boundCm) {

@@ -84,6 +84,12 @@ struct hlModuleParams {
     /// slid back onto the cabinet beside the face: walking hard, 0.8 px,
     /// 52 cm off). false: the tracker's disparity stays.
     bool headFarPlaceDepth = true;
+    /// The fill [%] of its box a far head's placed blob needs when the
+    /// tracker's plane lies more than headFarPlaceBandPx behind the face's
+    /// disparity (it slid onto the cabinet; the face's blob left in the
+    /// band filled 47 %: walking hard frame 26, then 8 frames on the
+    /// cabinet). Otherwise trackHeadFillPct. 0: trackHeadFillPct always.
+    double headFarPlaceFillPct = 40.0;
     /// Likewise a hand's centroid lies behind its visible surface (about
     /// half a hand's 4 cm thickness; measured -2.1 cm in depth).
     double handCentreBehindSurfaceCm = 2.0;
