@@ -106,7 +106,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handBehindBlobAfterMiss", &m.handBehindBlobAfterMiss}, {"handNearPercentile", &m.handNearPercentile},
           {"handRegionCostCap", &m.handRegionCostCap}, {"handRegionMaxGapPx", &m.handRegionMaxGapPx},
           {"handFarRegionSidePx", &m.handFarRegionSidePx}, {"handFarRegionMaxGapPx", &m.handFarRegionMaxGapPx},
-          {"handFarRegionWeight", &m.handFarRegionWeight},
+          {"handFarRegionWeight", &m.handFarRegionWeight}, {"handFarRegionBehindPx", &m.handFarRegionBehindPx},
           {"handFarBeyondCm", &m.handFarBeyondCm},
           {"handEndTilePx", &m.handEndTilePx}, {"handEndTileMinPx", &m.handEndTileMinPx},
           {"handEndTileMaxGapPx", &m.handEndTileMaxGapPx},

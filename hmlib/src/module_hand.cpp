@@ -156,7 +156,10 @@ std::optional<double> farHandDisparity(tlTracker *tracker, hlModule::State &stat
         std::abs(regionDisp - *blocks) > p.handFarRegionMaxGapPx)
         return std::nullopt;
     traceLine(state, "far hand: depth from its region, %.2f px (blocks %.2f px)", regionDisp, *blocks);
-    const double weight = std::clamp(p.handFarRegionWeight, 0.0, 1.0);
+    // A hand swung behind the body: its blocks take the body's disparity in
+    // front of it, the region reads the hand far behind them.
+    const bool behindBody = p.handFarRegionBehindPx > 0.0 && *blocks - regionDisp >= p.handFarRegionBehindPx;
+    const double weight = behindBody ? 1.0 : std::clamp(p.handFarRegionWeight, 0.0, 1.0);
     return weight * regionDisp + (1.0 - weight) * *blocks;
 }
 

@@ -157,6 +157,13 @@ struct hlModuleParams {
     /// broke realLens' right arm (5.2 deg), 0.7 left hard's right hand at
     /// 4.0 cm.
     double handFarRegionWeight = 0.65;
+    /// A far hand whose region reads it at least this [px] behind its
+    /// blocks takes the region's alone: the hand swung behind the body is
+    /// partly hidden and its blocks read the body in front of it (walking
+    /// skinFurniture frames 25-26: region 12.0 px, blocks 12.9-13.0 px,
+    /// truth 11.8-11.9 px). 0.4 left walking hard's right hand at 4.6 cm.
+    /// 0: off.
+    double handFarRegionBehindPx = 0.6;
     /// A hand is far (the three rules of handFarRegionSidePx) only beyond
     /// handFarBeyondCm [cm] as well: the still person's hands at 2 m are
     /// 7-8 px blobs too, and still hard's right arm read 5.0 deg with them
