@@ -83,7 +83,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handCentreBehindSurfaceCm", &m.handCentreBehindSurfaceCm},
           {"headFarBeyondCm", &m.headFarBeyondCm}, {"headFarBlockPx", &m.headFarBlockPx},
           {"headFarMinShiftPx", &m.headFarMinShiftPx}, {"headFarMaxShiftPx", &m.headFarMaxShiftPx},
-          {"headFarPlaceBandPx", &m.headFarPlaceBandPx},
+          {"headFarPlaceBandPx", &m.headFarPlaceBandPx}, {"headFarJumpBandPx", &m.headFarJumpBandPx},
           {"headFarPlaceFallback", &m.headFarPlaceFallback}, {"headFarPlaceDepth", &m.headFarPlaceDepth},
           {"headFarPlaceFillPct", &m.headFarPlaceFillPct},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},

@@ -39,6 +39,10 @@ constexpr int kMaxHandSearches = 6;
 // pixels.
 constexpr double kExcludedDispPx = 2.0;
 
+// A tracked head farther in disparity [px] from its last place than this
+// jumped (15 cm at 2 m).
+constexpr double kHeadMaxJumpDispPx = 1.0;
+
 // What tlLocateStdObjectExcluding searches for a box: its image window and
 // disparity range as that function rounds them, and the volumes left out.
 struct SearchKey {
@@ -682,8 +686,14 @@ bool trackAgainInWindow(tlObject retry, double marginCm, tlPoint start, Track &&
     return true;
 }
 
-// A tracked head whose disparity changed by more than this [px] jumped.
-constexpr double kHeadJumpDispPx = 1.0;
+// Whether the head tracked at `location` jumped from `last`: by more than
+// half a head's width in the image or by more than a pixel of disparity.
+bool headJumped(const hlModuleParams &p, const tlRectified &geometry, const tlPoint &location, const tlPoint &last)
+{
+    const double halfHeadPx = tlScaleWorld2Image(&geometry, p.headWidthCm / 2.0, location.id);
+    return std::hypot(location.ix - last.ix, location.iy - last.iy) > halfHeadPx ||
+           std::abs(location.id - last.id) > kHeadMaxJumpDispPx;
+}
 
 // The jump rule of a tracked head (trackHeadRules): RETURN why `object` at
 // `location` is refused (it jumped too far, or jumped onto a blob without a
@@ -692,8 +702,7 @@ const char *jumpRefusal(tlTracker *tracker, hlModule::State &state, const tlObje
                         const tlRectified &geometry, const tlObject &object, const tlPoint &location, bool &hidden)
 {
     const double movedPx = std::hypot(location.ix - before.location.ix, location.iy - before.location.iy);
-    const double halfHeadPx = tlScaleWorld2Image(&geometry, state.params.headWidthCm / 2.0, location.id);
-    const bool jumped = movedPx > halfHeadPx || std::abs(location.id - before.location.id) > kHeadJumpDispPx;
+    const bool jumped = headJumped(state.params, geometry, location, before.location);
     // A jumped blob without a head's shape is what a covering arm
     // leaves the track (crossing: the forearm below the hidden
     // face): a hidden head, as a miss of the tracker's is.
@@ -736,11 +745,17 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // depth: what the jump rule falls back to when the placed one fails it.
     const tlObject tracked = *object;
     const tlPoint trackedAt = *location;
-    bool placed = false;
+    bool placed = false, trackJumped = false;
     {
         tlRectified geometry;
-        if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS)
-            placed = placeFarHead(tracker, state, before, geometry, *object, *location);
+        if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS) {
+            // A far face placed again after its track jumped (onto the
+            // cabinet behind it) takes the placed blob's depth too: the
+            // tracker's is the cabinet's.
+            trackJumped = headJumped(state.params, geometry, *location, before.location);
+            placed = placeFarHead(tracker, state, before, geometry, state.params.headFarPlaceBandPx,
+                                  trackJumped && state.params.headFarJumpBandPx > 0.0, *object, *location);
+        }
     }
     // The head's size cannot change suddenly (a hand passing in front of it
     // doubles the blob); a hand-sized blob is not the head either. A blob
@@ -767,6 +782,14 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     {
         tlRectified geometry;
         if (tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS) {
+            // A far head's track that jumped onto the skin-coloured cabinet
+            // behind it, its face not placed in the narrow band (the face
+            // nearing at 2.9 m read 0.5 px short), is placed again in the
+            // wider headFarJumpBandPx around the face's disparity, then
+            // judged where it lands (walking skinFurniture frame 25).
+            if (!placed && state.params.headFarJumpBandPx > 0.0 &&
+                headJumped(state.params, geometry, *location, before.location))
+                placeFarHead(tracker, state, before, geometry, state.params.headFarJumpBandPx, true, *object, *location);
             const char *refusal = jumpRefusal(tracker, state, before, covered, geometry, *object, *location, hidden);
             // A far head placed on its face's depth that the rule refuses
             // keeps the tracker's own blob when that one passes

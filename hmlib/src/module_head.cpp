@@ -152,11 +152,11 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
 }
 
 bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, const tlRectified &geometry,
-                  tlObject &object, tlPoint &location)
+                  double bandPx, bool takeDepth, tlObject &object, tlPoint &location)
 {
     const hlModuleParams &p = state.params;
     const double dtSeconds = (object.timeMs - before.timeMs) / 1000.0;
-    if (p.headFarPlaceBandPx <= 0.0 || state.headFarDispPx <= 0.0 || dtSeconds <= 0.0 ||
+    if (bandPx <= 0.0 || state.headFarDispPx <= 0.0 || dtSeconds <= 0.0 ||
         !isFarHead(p, geometry, before.location.id))
         return false;
     // The face's disparity when last measured, moved on at its rate: the
@@ -168,16 +168,16 @@ bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &be
     tlImage colour;
     if (window.width <= 0 || window.height <= 0 || !skinInWindow(tracker, state, window, object.color, geometry, colour))
         return false;
-    const double reachPx = p.headFarPlaceBandPx + 0.5;
+    const double reachPx = bandPx + 0.5;
     const tlDispImage disp = narrowDisparity(tracker, state, window, static_cast<int>(std::floor(faceDisp - reachPx)),
                                              static_cast<int>(std::ceil(faceDisp + reachPx)), p.headFarBlockPx);
     tlPoint found = location;
     double fill = 0.0;
     if (!disp.data || tlFindBlob(&disp, &colour, static_cast<int>(object.sizePx[0]), static_cast<int>(object.sizePx[1]),
-                                 faceDisp, p.headFarPlaceBandPx, placeFillPct(p, faceDisp, location.id), &window, &found, &fill) != TL_SUCCESS)
+                                 faceDisp, bandPx, placeFillPct(p, faceDisp, location.id), &window, &found, &fill) != TL_SUCCESS)
         return false;
-    traceLine(state, "far head: placed (%.1f, %.1f) on its face's %.2f px, tracked at (%.1f, %.1f) d %.2f px", found.ix,
-              found.iy, faceDisp, location.ix, location.iy, location.id);
+    traceLine(state, "far head: placed (%.1f, %.1f) d %.2f px on its face's %.2f +- %.2f px, tracked at (%.1f, %.1f) d %.2f px",
+              found.ix, found.iy, found.id, faceDisp, bandPx, location.ix, location.iy, location.id);
     const bool placedLast = state.headFarPlacedMs == before.timeMs;
     state.headFarDispRatePx = placedLast ? TL_TRACK_VELOCITY_NEW_WEIGHT * (found.id - state.headFarDispPx) / dtSeconds +
                                                (1.0 - TL_TRACK_VELOCITY_NEW_WEIGHT) * state.headFarDispRatePx
@@ -188,11 +188,15 @@ bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &be
     object.velocity[1] += TL_TRACK_VELOCITY_NEW_WEIGHT * (found.iy - location.iy) / dtSeconds;
     location.ix = found.ix;
     location.iy = found.iy;
-    // The tracker's plane slid behind the face onto what lies beside it
-    // (walking hard: 0.8 px back onto the cabinet while the face came
-    // nearer): the face's own disparity is taken (headFarPlaceDepth).
-    if (p.headFarPlaceDepth && found.id - location.id > p.headFarMaxShiftPx)
+    if (takeDepth) {
+        object.velocity[2] += TL_TRACK_VELOCITY_NEW_WEIGHT * (found.id - location.id) / dtSeconds;
         location.id = found.id;
+    } else if (p.headFarPlaceDepth && found.id - location.id > p.headFarMaxShiftPx) {
+        // The tracker's plane slid behind the face onto what lies beside it
+        // (walking hard: 0.8 px back onto the cabinet while the face came
+        // nearer): the face's own disparity is taken (headFarPlaceDepth).
+        location.id = found.id;
+    }
     if (tlImage2WorldGeom(&geometry, &location, &location) != TL_SUCCESS)
         return false;
     object.location = location;

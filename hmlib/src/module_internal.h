@@ -169,14 +169,14 @@ void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindC
 bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
                         tlPoint &face);
 // A far tracked head placed again on its face's own depth
-// (hlModuleParams::headFarPlaceBandPx): in `object`'s tracking window, the
-// blob of its size filling trackHeadFillPct of the skin matched with
-// headFarBlockPx blocks within the band around State::headFarDispPx.
-// `object` and `location` (image members, world recomputed at the
-// tracker's disparity, velocity corrected) move there. RETURN true when
-// it moved.
+// (hlModuleParams::headFarPlaceBandPx, headFarJumpBandPx): in `object`'s
+// tracking window, the blob of its size filling trackHeadFillPct of the
+// skin matched with headFarBlockPx blocks within `bandPx` around
+// State::headFarDispPx. `object` and `location` (image members, world
+// recomputed at the tracker's disparity or, with `takeDepth`, at the
+// blob's; velocity corrected) move there. RETURN true when it moved.
 bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, const tlRectified &geometry,
-                  tlObject &object, tlPoint &location);
+                  double bandPx, bool takeDepth, tlObject &object, tlPoint &location);
 // A torso below the head: in the chest (the upper half of the torso's
 // window: the lower half holds a desk or the lap when seated, and more of
 // the floor when the camera looks down), the share of the pixels with a

@@ -134,12 +134,32 @@ TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 // In front of the skin-coloured cabinet at 3 m the head's shape is measured
 // on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):
 // the head median holds (2.3 -> 1.9 cm), and the right hand is not taken on
-// the cabinet's edge (handBehindBlobMaxPx). The head is still missed in 3
-// of 120 frames (117/120, 113 before the far head was placed on its
-// face's depth; docs/BENCHMARKS.md, "What changed" 24, 35 and 47).
-TEST(WalkingE2E, SkinFurnitureEveryPromiseButTheHeadDetection)
+// the cabinet's edge (handBehindBlobMaxPx). The head is found in every
+// frame (113/120 before the far head was placed on its face's depth, 117
+// before a track that jumped onto the cabinet was placed again in the
+// wider headFarJumpBandPx, frames 25-27); the left hand swung behind the
+// body in those frames takes its region's depth (handFarRegionBehindPx),
+// else its arm breaks (hor 5.5 deg; docs/BENCHMARKS.md, "What changed" 24,
+// 35, 47 and 52).
+TEST(WalkingE2E, SkinFurnitureEveryPromise)
 {
-    hot::e2e::expectAllHoldBut(runOnce("walking", "skinFurniture"), {"head detected >= 98%"});
+    hot::e2e::expectAllHoldBut(runOnce("walking", "skinFurniture"), {});
+}
+
+TEST(WalkingE2E, SkinFurnitureHeadMissedWithoutTheJumpBand)
+{
+    hot::eval::EvalOptions options;
+    options.config.module.headFarJumpBandPx = 0.0;
+    EXPECT_FALSE(
+        hot::e2e::promiseHeld(hot::e2e::runWith("walking", "skinFurniture", options), "head detected >= 98%"));
+}
+
+TEST(WalkingE2E, SkinFurnitureLeftArmBrokenWithoutTheHandBehindTheBody)
+{
+    hot::eval::EvalOptions options;
+    options.config.module.handFarRegionBehindPx = 0.0;
+    EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("walking", "skinFurniture", options),
+                                       "left arm angles median <= 5 deg"));
 }
 
 // jpeg's head median holds since the far head is placed on its face's own

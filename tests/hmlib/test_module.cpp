@@ -399,6 +399,7 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     // on its face's depth (headFarPlaceBandPx), which since change 45 keeps
     // the head on the face with the +- 4 px shape plane too (median 2.3 cm).
     eightPx.headFarPlaceBandPx = 0.0;
+    eightPx.headFarJumpBandPx = 0.0; // nor placed again after a jump
     const RunErrors banded = runScene(options, eightPx);
     report("walking, skin furniture", banded);
     // The shape rule's own effect: without the chest's skin rule
@@ -448,6 +449,7 @@ TEST(hlModule, SkinColouredCabinetIsNoTorso)
     // cabinet, so that no cabinet piece is located as the head either way.
     hlModuleParams tracked;
     tracked.headFarPlaceBandPx = 0.0;
+    tracked.headFarJumpBandPx = 0.0; // nor placed again after a jump
     const RunErrors clothed = runScene(options, tracked);
     report("walking, skin furniture, 1.6 s", clothed);
     hlModuleParams anyChest = tracked;
@@ -479,6 +481,7 @@ TEST(hlModule, FarFaceDepthFromSmallBlocks)
     // its image point.
     hlModuleParams depthOnly;
     depthOnly.headFarPlaceBandPx = 0.0;
+    depthOnly.headFarJumpBandPx = 0.0; // nor placed again after a jump
     const RunErrors refined = runScene(options, depthOnly);
     report("walking far end, jpeg 85", refined);
     hlModuleParams off;
@@ -514,6 +517,7 @@ TEST(hlModule, FarHeadPlacedOnItsFaceBesideTheCabinet)
     report("walking far end, skin furniture", placed);
     hlModuleParams off;
     off.headFarPlaceBandPx = 0.0;
+    off.headFarJumpBandPx = 0.0; // nor placed again after a jump
     const RunErrors tracked = runScene(options, off);
     report("walking far end, skin furniture, the tracker's blob", tracked);
     const auto worst = [](const std::vector<double> &errors) {

@@ -90,6 +90,16 @@ struct hlModuleParams {
     /// band filled 47 %: walking hard frame 26, then 8 frames on the
     /// cabinet). Otherwise trackHeadFillPct. 0: trackHeadFillPct always.
     double headFarPlaceFillPct = 40.0;
+    /// A far head whose track jumped (by half a head or a pixel of
+    /// disparity) and was not placed within headFarPlaceBandPx is placed
+    /// again within this band [px] around the face's last disparity before
+    /// the jump is judged; a far head placed after its track jumped takes
+    /// the placed blob's disparity too (the tracker's is the cabinet's).
+    /// Walking skinFurniture frame 25: the face read 0.5 px short the
+    /// frame before, the track jumped onto the cabinet 1.2 px behind, and
+    /// the face filled the 0.5 px band 23 %, 1 px 73 % (head 117 -> 120 of
+    /// 120). 0: off.
+    double headFarJumpBandPx = 1.0;
     /// Likewise a hand's centroid lies behind its visible surface (about
     /// half a hand's 4 cm thickness; measured -2.1 cm in depth).
     double handCentreBehindSurfaceCm = 2.0;
