@@ -281,8 +281,18 @@ void setRaisedBounds(const hlModuleParams &p, const tlRectified &geometry, const
     }
 }
 
+double armJoinRetryPx(const hlModuleParams &p, const tlObject &object, const tlRectified &geometry,
+                      double disparityPx)
+{
+    if (!(p.handEndArmDepthCm > 0.0) || disparityPx <= 0.0 || !isFarHand(p, object, disparityPx, geometry))
+        return 0.0;
+    const double bandPx = disparityPx * disparityPx * p.handEndArmDepthCm / (geometry.focalPx * geometry.baselineCm);
+    return bandPx < kArmJoinPx ? bandPx : 0.0;
+}
+
 HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
-                 const tlRectified &geometry, bool excludeFace, tlPoint &measured, const tlPoint *otherHand)
+                 const tlRectified &geometry, bool excludeFace, tlPoint &measured, const tlPoint *otherHand,
+                 double joinPx)
 {
     const hlModuleParams &p = state.params;
     state.handPixelU.clear();
@@ -309,8 +319,8 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     const bool centreInWindow = centreX >= window.x && centreX < window.x + window.width && centreY >= window.y &&
                                 centreY < window.y + window.height;
     tlDispImage disp;
-    const int nearDisp = static_cast<int>(std::ceil(measured.id + 6.0));
-    const int farDisp = std::max(0, static_cast<int>(std::floor(measured.id - 6.0)));
+    const int nearDisp = static_cast<int>(std::ceil(measured.id + kArmJoinPx));
+    const int farDisp = std::max(0, static_cast<int>(std::floor(measured.id - kArmJoinPx)));
     auto skinAt = [&](int x, int y) { return colour.data[static_cast<std::size_t>(y) * colour.stride + x] != 0; };
     auto dispAt = [&](int x, int y) {
         return reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
@@ -335,7 +345,7 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
         if (!skinAt(x, y))
             return false;
         const float d = dispAt(x, y);
-        return d != TL_DISP_INVALID && std::abs(d - measured.id) <= 6.0 && !onFace(x, y, d);
+        return d != TL_DISP_INVALID && std::abs(d - measured.id) <= joinPx && !onFace(x, y, d);
     };
     // The arm's pixels: where marks(y - markY + 1, x - markX + 1) is set
     // (fillFrom's frame) or labels(y - markY, x - markX) == label.

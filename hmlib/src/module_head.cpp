@@ -47,6 +47,14 @@ double placeFillPct(const hlModuleParams &p, double faceDisp, double trackerDisp
     return slid && p.headFarPlaceFillPct > 0.0 ? p.headFarPlaceFillPct : p.trackHeadFillPct;
 }
 
+// Whether a face at `disparityPx` lies between headFarNearerBeyondCm and
+// headFarBeyondCm, where its skin's depth is taken only when nearer.
+bool isNearerOnlyHead(const hlModuleParams &p, const tlRectified &geometry, double disparityPx)
+{
+    return p.headFarNearerBeyondCm > 0.0 && p.headFarBlockPx > 0 && disparityPx > 0.0 &&
+           geometry.focalPx * geometry.baselineCm / disparityPx > p.headFarNearerBeyondCm;
+}
+
 } // namespace
 
 bool torsoBelow(tlTracker *tracker, hlModule::State &state, const tlPoint &head,
@@ -126,10 +134,12 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
                         tlPoint &face)
 {
     const hlModuleParams &p = state.params;
-    if (!isFarHead(p, geometry, face.id)) {
+    const bool far = isFarHead(p, geometry, face.id);
+    const bool nearerOnly = !far && isNearerOnlyHead(p, geometry, face.id);
+    if (!far)
         state.headFarDispPx = 0.0;
+    if (!far && !nearerOnly)
         return false;
-    }
     const tlWindow box = centredWindow(face.ix, face.iy, head.sizePx[0], head.sizePx[1], geometry.width, geometry.height);
     tlImage colour;
     if (box.width <= 0 || box.height <= 0 || !skinInWindow(tracker, state, box, head.color, geometry, colour))
@@ -141,11 +151,11 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
     if (!disp.data || !skinDisparityAt(disp, colour, box, 0.5, state.handDepths, faceDisp))
         return false;
     const double shift = std::abs(faceDisp - face.id);
-    if (shift < p.headFarMaxShiftPx && state.headFarPlacedMs != tlTrackerTime(tracker)) {
+    if (far && shift < p.headFarMaxShiftPx && state.headFarPlacedMs != tlTrackerTime(tracker)) {
         state.headFarDispPx = faceDisp;
         state.headFarDispRatePx = 0.0;
     }
-    const bool taken = shift >= p.headFarMinShiftPx && shift < p.headFarMaxShiftPx;
+    const bool taken = shift >= p.headFarMinShiftPx && shift < p.headFarMaxShiftPx && (far || faceDisp > face.id);
     traceLine(state, "far face: d %.2f px, its skin's %.2f px from %d px blocks%s", face.id, faceDisp, p.headFarBlockPx,
               taken ? ", taken" : "");
     return taken && moveToDisparity(geometry, faceDisp, face);

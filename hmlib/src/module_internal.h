@@ -258,9 +258,18 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
 // A forearm raised from its elbow has its hand at its end band's top
 // (handEndRaisedBandCm), above the shoulder and not on `otherHand` (the
 // other hand's measured location, world members; NULL: not tracked).
+// `joinPx` [px]: the skin within this disparity of the blob's is joined
+// (kArmJoinPx; a narrower band for a far hand's retry, armJoinRetryPx).
+constexpr double kArmJoinPx = 6.0;
 HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                     const tlRectified &geometry, bool excludeFace, tlPoint &measured,
-                    const tlPoint *otherHand = nullptr);
+                    const tlPoint *otherHand = nullptr, double joinPx = kArmJoinPx);
+// The narrower join band [px] (handEndArmDepthCm at `disparityPx`) with
+// which a far hand's arm whose end findHandEnd found too wide (furniture
+// joined to it) is judged again; 0 when no retry is made (the hand is not
+// far, the key is off, or the band is no narrower than kArmJoinPx).
+double armJoinRetryPx(const hlModuleParams &p, const tlObject &object, const tlRectified &geometry,
+                      double disparityPx);
 
 } // namespace hlmodule
 

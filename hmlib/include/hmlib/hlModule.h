@@ -60,6 +60,12 @@ struct hlModuleParams {
     /// headFarMaxShiftPx (more is another surface). 0 (beyond): off.
     /// docs/BENCHMARKS.md "What changed" 40 has the sweep.
     double headFarBeyondCm = 250.0;
+    /// A face between this distance [cm] and headFarBeyondCm is matched
+    /// on its skin as a far one is, and its skin's depth is taken only when
+    /// nearer than the tracker's (the face is the nearest part of what the
+    /// tracker's blocks mix): at 2.1 m under JPEG and noise the tracker
+    /// read the face 3-7 cm too deep for 8 frames (walking hard). 0: off.
+    double headFarNearerBeyondCm = 200.0;
     int headFarBlockPx = 7;
     double headFarMinShiftPx = 0.15;
     double headFarMaxShiftPx = 1.0;
@@ -230,6 +236,14 @@ struct hlModuleParams {
     /// medians); 6 cm: 3.5/3.6, 4 cm: 3.3/3.2 but walking hard's left hand
     /// 4.1 (6: 3.7). 0: handEndBandCm for every hand.
     double handEndFarBandCm = 6.0;
+    /// A far hand's (handFarRegionSidePx) arm whose end is too wide for a
+    /// hand (handEndMaxWidthCm) is judged again on the skin within this
+    /// depth [cm] of the blob (d^2 x cm / (f B), when narrower than the
+    /// +-6 px that join an arm): at 2.6 m the +-6 px reach 2 m behind the
+    /// hand, and a skin-coloured cabinet 3 px behind joined the hanging
+    /// arm, whose end then read as furniture (walking hard's left hand
+    /// left on its bare forearm, 10-15 cm too high). 0: off.
+    double handEndArmDepthCm = 40.0;
     /// A forearm bent towards the camera spans less than forearmMinExtentCm
     /// from the shoulder (the resting left arm of the rendered scenes: 12-13
     /// cm); skin joined to the hand covering more than this [cm2] is still
