@@ -53,6 +53,27 @@ TEST(WalkingE2E, HardHandsAndHeadFound)
                           {"left hand median <= 4 cm", "right hand median <= 4 cm", "head detected >= 98%"});
 }
 
+// In the hard room the left arm's horizontal angle holds (6.6 -> under 5
+// deg median) by two rules (docs/BENCHMARKS.md, "What changed" 52): the
+// face at 2-2.5 m takes its skin's 7 px blocks' depth when that is nearer
+// than the tracker's (headFarNearerBeyondCm: the head read 3-7 cm too deep
+// in frames 99-106, the arm 6-15 deg off), and a far hand's arm whose end
+// read as furniture (a skin-coloured cabinet 3 px behind it joined within
+// the +-6 px) is judged again on the skin within 40 cm of its depth
+// (handEndArmDepthCm: the left hand left on its bare forearm, 10-15 cm too
+// high, in frames 0-7 and 117-119). Without either the promise breaks.
+TEST(WalkingE2E, HardLeftArmAngle)
+{
+    const std::string name = "left arm angles median <= 5 deg";
+    EXPECT_TRUE(hot::e2e::promiseHeld(runOnce("walking", "hard"), name));
+    hot::eval::EvalOptions noNearerFace;
+    noNearerFace.config.module.headFarNearerBeyondCm = 0.0;
+    EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("walking", "hard", noNearerFace), name));
+    hot::eval::EvalOptions noArmRetry;
+    noArmRetry.config.module.handEndArmDepthCm = 0.0;
+    EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("walking", "hard", noArmRetry), name));
+}
+
 // In the hard room the far right hand's depth is the weighted mean of its
 // skin's region match and its blocks' percentile (handFarRegionWeight
 // 0.65): the region alone read the far hands' skin 3.0 cm too far
