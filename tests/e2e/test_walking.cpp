@@ -44,7 +44,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
 // (docs/BENCHMARKS.md, "What changed" 43). In the hard room the left hand
 // holds too (5.0 -> 3.7 cm), and since the far head keeps the tracker's
 // blob when its placed one is refused and is placed on a face whose
-// tracker's plane slid behind it ("What changed" 52) the head is found in
+// tracker's plane slid behind it ("What changed" 53) the head is found in
 // 119 of 120 frames (93 before: lost on the cabinet in frames 13-32) and
 // the right hand holds too (4.6 -> 3.7 cm).
 TEST(WalkingE2E, HardHandsAndHeadFound)
@@ -54,7 +54,7 @@ TEST(WalkingE2E, HardHandsAndHeadFound)
 }
 
 // In the hard room the left arm's horizontal angle holds (6.6 -> under 5
-// deg median) by two rules (docs/BENCHMARKS.md, "What changed" 52): the
+// deg median) by two rules (docs/BENCHMARKS.md, "What changed" 55): the
 // face at 2-2.5 m takes its skin's 7 px blocks' depth when that is nearer
 // than the tracker's (headFarNearerBeyondCm: the head read 3-7 cm too deep
 // in frames 99-106, the arm 6-15 deg off), and a far hand's arm whose end
@@ -161,7 +161,7 @@ TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 // wider headFarJumpBandPx, frames 25-27); the left hand swung behind the
 // body in those frames takes its region's depth (handFarRegionBehindPx),
 // else its arm breaks (hor 5.5 deg; docs/BENCHMARKS.md, "What changed" 24,
-// 35, 47 and 52).
+// 35, 47 and 54).
 TEST(WalkingE2E, SkinFurnitureEveryPromise)
 {
     hot::e2e::expectAllHoldBut(runOnce("walking", "skinFurniture"), {});

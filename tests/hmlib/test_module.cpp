@@ -486,7 +486,7 @@ TEST(hlModule, FarFaceDepthFromSmallBlocks)
     report("walking far end, jpeg 85", refined);
     hlModuleParams off;
     off.headFarBeyondCm = 0.0;
-    off.headFarNearerBeyondCm = 0.0; // nor taken when nearer (change 52)
+    off.headFarNearerBeyondCm = 0.0; // nor taken when nearer (change 55)
     const RunErrors tracker = runScene(options, off);
     report("walking far end, jpeg 85, tracker's depth", tracker);
     auto p90 = [](std::vector<double> v) {
