@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -69,6 +70,47 @@ constexpr int kGuardCostFactor = 6;
  * own match 0.2): those pixels stay. */
 constexpr int kGuardGoodMatchFactor = 4;
 
+/* GCC vector types for the prefilter's interior (the matchers' own follow
+ * below). */
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef uint8_t PrefilterBytes __attribute__((vector_size(16)));
+typedef uint8_t PrefilterWideBytes __attribute__((vector_size(32)));
+typedef int16_t PrefilterWords __attribute__((vector_size(32)));
+constexpr int kPrefilterStep = 16;
+
+/* 16 bytes from `p` as int16 (zero-extended: one vpmovzxbw on AVX2) */
+inline __attribute__((always_inline)) PrefilterWords widenBytes(const uint8_t *p)
+{
+    PrefilterBytes bytes;
+    std::memcpy(&bytes, p, sizeof bytes);
+    const PrefilterWideBytes wide = __builtin_shufflevector(bytes, PrefilterBytes{}, 0, 16, 1, 16, 2, 16, 3, 16, 4, 16,
+                                                            5, 16, 6, 16, 7, 16, 8, 16, 9, 16, 10, 16, 11, 16, 12,
+                                                            16, 13, 16, 14, 16, 15, 16);
+    PrefilterWords words;
+    std::memcpy(&words, &wide, sizeof words);
+    return words;
+}
+
+/* The prefilter of the 16 interior pixels x .. x+15 of one row (`above`,
+ * `row`, `below` its rows; x - 1 >= 0 and x + 16 < the image's width),
+ * written to out[0 .. 15]: the scalar formula below, 16 at a time. */
+inline __attribute__((always_inline)) void filtered16(const uint8_t *above, const uint8_t *row, const uint8_t *below,
+                                                      int x, uint8_t *out)
+{
+    PrefilterWords v = (widenBytes(above + x + 1) - widenBytes(above + x - 1)) +
+                       2 * (widenBytes(row + x + 1) - widenBytes(row + x - 1)) +
+                       (widenBytes(below + x + 1) - widenBytes(below + x - 1));
+    const PrefilterWords low = PrefilterWords{} - kPrefilterCap, high = PrefilterWords{} + kPrefilterCap;
+    v = v < low ? low : v;
+    v = v > high ? high : v;
+    v += kPrefilterCap;
+    PrefilterWideBytes bytes;
+    std::memcpy(&bytes, &v, sizeof bytes);
+    const PrefilterBytes narrow = __builtin_shufflevector(bytes, bytes, 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24,
+                                                         26, 28, 30);
+    std::memcpy(out, &narrow, sizeof narrow);
+}
+
 /* x-Sobel of `gray` over `roi` (3x3: [-1 0 1] across, [1 2 1] down),
  * clipped to [-cap, cap] and shifted by cap (so 0..2cap in a uint8),
  * written to `out` (roi.height rows of roi.width bytes, `outStride` apart).
@@ -79,8 +121,8 @@ constexpr int kGuardGoodMatchFactor = 4;
  * four OpenCV calls and their temporaries cost more than the filter itself
  * on a tracking window. */
 /* Compiled for SSE2 and AVX2 (target_clones picks at load time): the
- * interior's auto-vectorised loop takes 32 pixels a step on AVX2 instead
- * of 16, integer arithmetic either way, so the same bytes. */
+ * interior's 16 pixels a step are one AVX2 register of int16 (two SSE2
+ * ones), integer arithmetic either way, so the same bytes. */
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 __attribute__((target_clones("avx2", "default")))
 #endif
@@ -102,7 +144,17 @@ void prefilter(const cv::Mat &gray, const cv::Rect &roi, uint8_t *out, size_t ou
         const int inner0 = std::max(x0, 1), inner1 = std::min(x1, cols - 1);
         for (int x = x0; x < std::min(inner0, x1); ++x)
             dst[x] = filtered(reflect(x - 1, cols), reflect(x + 1, cols));
-        for (int x = inner0; x < inner1; ++x) /* the vectorised interior */
+        /* the interior 16 pixels a step, the last step overlapping the one
+         * before (the same bytes again) rather than a scalar tail */
+        int x = inner0;
+        if (inner1 - inner0 >= kPrefilterStep) {
+            for (; x + kPrefilterStep <= inner1; x += kPrefilterStep)
+                filtered16(above, row, below, x, dst + x);
+            if (x < inner1)
+                filtered16(above, row, below, inner1 - kPrefilterStep, dst + inner1 - kPrefilterStep);
+            x = inner1;
+        }
+        for (; x < inner1; ++x)
             dst[x] = filtered(x - 1, x + 1);
         for (int x = std::max(inner1, x0); x < x1; ++x)
             dst[x] = filtered(reflect(x - 1, cols), reflect(x + 1, cols));
@@ -149,6 +201,24 @@ inline __attribute__((always_inline)) I16x16 absDiffWide(U8x16 a, U8x16 b)
     return words;
 }
 
+/* |a - b| of 32 bytes widened to two vectors of 16 words (bytes 0-15 in
+ * `low`, 16-31 in `high`): the byte arithmetic once for 32 values on AVX2
+ * (one register), where absDiffWide on each half takes it twice. */
+inline __attribute__((always_inline)) void absDiffWide32(U8x32 a, U8x32 b, I16x16 &low, I16x16 &high)
+{
+    const U8x32 diff = (a > b ? a : b) - (a < b ? a : b);
+    const U8x16 lowBytes = __builtin_shufflevector(diff, diff, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const U8x16 highBytes =
+        __builtin_shufflevector(diff, diff, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31);
+    const U8x32 lowWide = __builtin_shufflevector(lowBytes, U8x16{}, 0, 16, 1, 16, 2, 16, 3, 16, 4, 16, 5, 16, 6, 16,
+                                                  7, 16, 8, 16, 9, 16, 10, 16, 11, 16, 12, 16, 13, 16, 14, 16, 15, 16);
+    const U8x32 highWide = __builtin_shufflevector(highBytes, U8x16{}, 0, 16, 1, 16, 2, 16, 3, 16, 4, 16, 5, 16, 6,
+                                                   16, 7, 16, 8, 16, 9, 16, 10, 16, 11, 16, 12, 16, 13, 16, 14, 16, 15,
+                                                   16);
+    std::memcpy(&low, &lowWide, sizeof low);
+    std::memcpy(&high, &highWide, sizeof high);
+}
+
 /* Slides the column costs down one row: adds the absolute differences of
  * the row entering the block and removes those of the row leaving it (or,
  * with `leaveLeft` NULL, only adds). `*Left` hold the left prefiltered values
@@ -176,7 +246,15 @@ inline __attribute__((always_inline)) void slideColumns(int16_t *__restrict colu
             const uint8_t *out = leaveRight + (columns - 1 - c);
             const __m128i lOut = _mm_set1_epi8(static_cast<char>(leaveLeft[c]));
             const U8x16 lOutWide = U8x16{} + leaveLeft[c];
+            const U8x32 lIn32 = U8x32{} + enterLeft[c], lOut32 = U8x32{} + leaveLeft[c];
             int k = 0;
+            for (; k + 32 <= lanes; k += 32) {
+                I16x16 inLow, inHigh, outLow, outHigh;
+                absDiffWide32(lIn32, loadVec<U8x32>(in + k), inLow, inHigh);
+                absDiffWide32(lOut32, loadVec<U8x32>(out + k), outLow, outHigh);
+                storeVec(cost + k, loadVec<I16x16>(cost + k) + inLow - outLow);
+                storeVec(cost + k + 16, loadVec<I16x16>(cost + k + 16) + inHigh - outHigh);
+            }
             for (; k + 16 <= lanes; k += 16)
                 storeVec(cost + k, loadVec<I16x16>(cost + k) + absDiffWide(lInWide, loadVec<U8x16>(in + k)) -
                                        absDiffWide(lOutWide, loadVec<U8x16>(out + k)));
@@ -188,7 +266,14 @@ inline __attribute__((always_inline)) void slideColumns(int16_t *__restrict colu
                 _mm_storeu_si128(reinterpret_cast<__m128i *>(cost + k), v);
             }
         } else {
+            const U8x32 lIn32 = U8x32{} + enterLeft[c];
             int k = 0;
+            for (; k + 32 <= lanes; k += 32) {
+                I16x16 inLow, inHigh;
+                absDiffWide32(lIn32, loadVec<U8x32>(in + k), inLow, inHigh);
+                storeVec(cost + k, loadVec<I16x16>(cost + k) + inLow);
+                storeVec(cost + k + 16, loadVec<I16x16>(cost + k + 16) + inHigh);
+            }
             for (; k + 16 <= lanes; k += 16)
                 storeVec(cost + k, loadVec<I16x16>(cost + k) + absDiffWide(lInWide, loadVec<U8x16>(in + k)));
             for (; k < lanes; k += kLanes) {
@@ -662,25 +747,74 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
      * the same to the bit. */
     std::vector<int16_t> groupCost(guard ? static_cast<size_t>(searched) * kNarrowWidth : 0);
 
-    /* one row of |L - R| entering (and one leaving) the column sums */
-    auto slide = [&](int enterRow, int leaveRow) {
+    /* Where a band lane's new column costs go with `band` (the guard's
+     * per-column minimum, taken as the lanes slide rather than in a pass of
+     * its own over their stored costs): not at all, stored (the first band
+     * lane), or folded in with min (the others). */
+    enum BandFold { kNoBand, kFirstBand, kMoreBand };
+    /* one row of |L - R| entering (and one leaving) the column sums; with
+     * `band`, bandColumnMin is the bands' lowest column cost after it */
+    /* always inlined: a lambda outlined from a target_clones function is
+     * compiled for the default target (without AVX2), which took twice the
+     * matcher's instructions when this one was */
+    auto slide = [&](int enterRow, int leaveRow, bool band) __attribute__((always_inline)) {
         const uint8_t *lIn = leftFiltered.ptr<uint8_t>(enterRow);
         const uint8_t *lOut = leaveRow >= 0 ? leftFiltered.ptr<uint8_t>(leaveRow) : nullptr;
         const U8x16 cap = U8x16{} + static_cast<uint8_t>(kPrefilterCap);
         const uint8_t *rInRow = rightPadded.ptr<uint8_t>(enterRow);
         const uint8_t *rOutRow = lOut ? rightPadded.ptr<uint8_t>(leaveRow) : nullptr;
-        for (int k = 0; k < searched; ++k) {
+        /* the band's minimum of 16 new column costs at `at` */
+        auto fold = [&](auto mode, int at, I16x16 v) __attribute__((always_inline)) {
+            if constexpr (decltype(mode)::value == kFirstBand)
+                storeVec(bandColumnMin + at, v);
+            else if constexpr (decltype(mode)::value == kMoreBand) {
+                const I16x16 low = loadVec<I16x16>(bandColumnMin + at);
+                storeVec(bandColumnMin + at, v < low ? v : low);
+            }
+        };
+        auto lane = [&](int k, auto mode) __attribute__((always_inline)) {
             const int offset = searched - 1 - k; /* right column x' - d in the padded row */
             const uint8_t *rIn = rInRow + offset;
             const uint8_t *rOut = lOut ? rOutRow + offset : nullptr;
             int16_t *cost = laneRows[k];
-            for (int c = 0; c < columns; c += kNarrowWidth) {
+            /* 32 columns a step up to the row's padded end (the next
+             * lane's row follows), then the last 16: the same sums */
+            int c = 0;
+            for (; c + 2 * kNarrowWidth <= padded; c += 2 * kNarrowWidth) {
+                I16x16 inLow, inHigh;
+                absDiffWide32(loadVec<U8x32>(lIn + c), loadVec<U8x32>(rIn + c), inLow, inHigh);
+                I16x16 low = loadVec<I16x16>(cost + c) + inLow, high = loadVec<I16x16>(cost + c + kNarrowWidth) + inHigh;
+                if (lOut) {
+                    I16x16 outLow, outHigh;
+                    absDiffWide32(loadVec<U8x32>(lOut + c), loadVec<U8x32>(rOut + c), outLow, outHigh);
+                    low -= outLow;
+                    high -= outHigh;
+                }
+                storeVec(cost + c, low);
+                storeVec(cost + c + kNarrowWidth, high);
+                fold(mode, c, low);
+                fold(mode, c + kNarrowWidth, high);
+            }
+            for (; c < columns; c += kNarrowWidth) {
                 I16x16 v = loadVec<I16x16>(cost + c) + absDiffWide(loadVec<U8x16>(lIn + c), loadVec<U8x16>(rIn + c));
                 if (lOut)
                     v -= absDiffWide(loadVec<U8x16>(lOut + c), loadVec<U8x16>(rOut + c));
                 storeVec(cost + c, v);
+                fold(mode, c, v);
             }
+        };
+        bool firstBand = true;
+        for (int k = 0; k < searched; ++k) {
+            if (!band || (k >= rangeLo && k < rangeLo + numDisp))
+                lane(k, std::integral_constant<BandFold, kNoBand>{});
+            else if (firstBand) {
+                lane(k, std::integral_constant<BandFold, kFirstBand>{});
+                firstBand = false;
+            } else
+                lane(k, std::integral_constant<BandFold, kMoreBand>{});
         }
+        if (band && firstBand) /* no band lane: no bound below the excluded cost */
+            std::fill_n(bandColumnMin, padded, kCostExcluded);
         for (int c = 0; c < columns; c += kNarrowWidth) {
             I16x16 t = loadVec<I16x16>(columnTexture + c) + absDiffWide(loadVec<U8x16>(lIn + c), cap);
             if (lOut)
@@ -688,8 +822,9 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
             storeVec(columnTexture + c, t);
         }
     };
+    /* the band minimum after the slide that completes the first output row */
     for (int row = 0; row < blockSize; ++row)
-        slide(row, -1);
+        slide(row, -1, guard && row == blockSize - 1);
 
     const I16x16 excludedCost = I16x16{} + kCostExcluded;
     I16x16 laneX; /* 0 .. 15 */
@@ -702,21 +837,7 @@ void computeNarrow(const cv::Mat &leftFiltered, const cv::Mat &rightPadded, cons
                             100L * (kCostExcluded - 1);
     for (int y = g.outY0; y < g.outY1; ++y) {
         if (y > g.outY0)
-            slide(y + radius - g.ya, y - radius - 1 - g.ya);
-        if (guard) {
-            auto bandMin = [&](int from, int to) {
-                for (int k = from; k < to; ++k) {
-                    const int16_t *cost = laneColumn(k);
-                    for (int c = 0; c < padded; c += kNarrowWidth) {
-                        const I16x16 v = loadVec<I16x16>(cost + c), low = loadVec<I16x16>(bandColumnMin + c);
-                        storeVec(bandColumnMin + c, v < low ? v : low);
-                    }
-                }
-            };
-            std::fill_n(bandColumnMin, padded, kCostExcluded);
-            bandMin(0, guard->rangeLo);
-            bandMin(guard->rangeHi + 1, searched);
-        }
+            slide(y + radius - g.ya, y - radius - 1 - g.ya, guard != nullptr);
         /* every boxed row at once: sums across a row's end are never read */
         boxSums(columnSums.data(), (boxed - 1) * padded + outputs, blockSize, work.data(), workStride,
                 blockSums.data());
