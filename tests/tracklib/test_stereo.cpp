@@ -799,9 +799,10 @@ private:
 
 /* A random pair for the equivalence test: a textured wall, a nearer
  * textured patch, a striped patch (aliases) and a flat one (texture). */
-static void randomPair(cv::RNG &rng, cv::Mat &left, cv::Mat &right)
+static void randomPair(cv::RNG &rng, cv::Mat &left, cv::Mat &right, cv::Size size = cv::Size())
 {
-    const cv::Size size(rng.uniform(50, 130), rng.uniform(30, 80));
+    if (size.empty())
+        size = cv::Size(rng.uniform(50, 130), rng.uniform(30, 80));
     const cv::Mat wall = randomTexture(size, rng.next()), patch = randomTexture(size, rng.next());
     const double wallDisp = rng.uniform(0.0, 30.0), patchDisp = wallDisp + rng.uniform(1.0, 25.0);
     const cv::Rect near(rng.uniform(0, size.width / 2), rng.uniform(0, size.height / 2), size.width / 2,
@@ -876,4 +877,42 @@ TEST(Stereo, EveryMatcherGivesTheReferenceBits)
     }
     /* the cases are not all rejections */
     EXPECT_GT(valid, compared / 20);
+}
+
+/* The same on frames wide enough that the vector steps all run several
+ * times: the narrow matcher's column sums 32 columns a step with the
+ * guard bands' minimum folded in (the 16-column tail or not, bands on both
+ * sides or only above the range), the lane matcher's 32 lanes a step (the
+ * full 64 from 0), the prefilter's interior 16 pixels a step with the last
+ * step overlapping. The ranges are the pipeline's: a tracked part's 7
+ * guarded by 8, a hand's arm's 13, the full range. */
+TEST(Stereo, WideWindowsGiveTheReferenceBits)
+{
+    cv::RNG rng(5201);
+    struct Range {
+        int minDisp, maxDisp, guard;
+    };
+    const Range ranges[] = {{24, 30, 8}, {5, 11, 8}, {20, 32, 8}, {0, 63, 8}, {14, 26, 0}, {30, 36, 16}};
+    int valid = 0;
+    for (const Range &range : ranges) {
+        cv::Mat left, right;
+        randomPair(rng, left, right, cv::Size(rng.uniform(180, 260), 44));
+        tlStereoParams params = defaultParams();
+        params.blockSize = std::vector<int>{15, 15, 7, 21}[rng.uniform(0, 4)];
+        params.rangeGuard = range.guard;
+        tlWindow window{rng.uniform(0, 20), 0, 0, left.rows};
+        window.width = rng.uniform(left.cols / 2, left.cols - window.x + 1);
+        const cv::Mat ours = ourDisparity(left, right, range.minDisp, range.maxDisp, params, &window);
+        const ReferenceMatcher reference(left, right, params);
+        for (int y = 0; y < left.rows; ++y)
+            for (int x = window.x; x < window.x + window.width; ++x) {
+                const float expected = reference.at(x, y, range.minDisp, range.maxDisp), got = ours.at<float>(y, x);
+                ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0)
+                    << "pixel (" << x << ", " << y << "): " << got << " against " << expected << "; range ["
+                    << range.minDisp << ", " << range.maxDisp << "], block " << params.blockSize << ", window "
+                    << window.x << " + " << window.width << " of " << left.cols;
+                valid += expected != TL_DISP_INVALID;
+            }
+    }
+    EXPECT_GT(valid, 1000);
 }
