@@ -198,15 +198,15 @@ bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &be
     object.velocity[1] += TL_TRACK_VELOCITY_NEW_WEIGHT * (found.iy - location.iy) / dtSeconds;
     location.ix = found.ix;
     location.iy = found.iy;
-    if (takeDepth) {
-        object.velocity[2] += TL_TRACK_VELOCITY_NEW_WEIGHT * (found.id - location.id) / dtSeconds;
+    // The tracker's plane slid behind the face onto what lies beside it
+    // (walking hard: 0.8 px back onto the cabinet while the face came
+    // nearer), or the track jumped onto what lies behind the face: the
+    // face's own disparity is taken (headFarPlaceDepth, headFarJumpBandPx).
+    // The depth velocity is left as the tracker made it: corrected by the
+    // jump, it carried the next prediction off the face (walking hard
+    // frame 26: not placed, and the head 47-97 cm deep in frames 27-35).
+    if (takeDepth || (p.headFarPlaceDepth && found.id - location.id > p.headFarMaxShiftPx))
         location.id = found.id;
-    } else if (p.headFarPlaceDepth && found.id - location.id > p.headFarMaxShiftPx) {
-        // The tracker's plane slid behind the face onto what lies beside it
-        // (walking hard: 0.8 px back onto the cabinet while the face came
-        // nearer): the face's own disparity is taken (headFarPlaceDepth).
-        location.id = found.id;
-    }
     if (tlImage2WorldGeom(&geometry, &location, &location) != TL_SUCCESS)
         return false;
     object.location = location;
