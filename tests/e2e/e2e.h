@@ -109,10 +109,12 @@ using hot::eval::Metrics;
 inline const Measure longestSwap{"longest swap", "ms", [](const Metrics &m) { return m.swaps.longestMs; }};
 inline const Measure headDetected{"head detected", "frames",
                                   [](const Metrics &m) { return 1.0 * m.head.detectedFrames; }};
+inline const Measure headMedian{"head", "cm", [](const Metrics &m) { return m.head.medianErrorCm; }};
 inline const Measure headP95{"head p95", "cm", [](const Metrics &m) { return m.head.p95ErrorCm; }};
 inline const Measure rightHand{"right hand", "cm", [](const Metrics &m) { return m.rightHand.medianErrorCm; }};
 inline const Measure rightHandP95{"right hand p95", "cm", [](const Metrics &m) { return m.rightHand.p95ErrorCm; }};
 inline const Measure leftHand{"left hand", "cm", [](const Metrics &m) { return m.leftHand.medianErrorCm; }};
+inline const Measure leftHandP95{"left hand p95", "cm", [](const Metrics &m) { return m.leftHand.p95ErrorCm; }};
 inline const Measure rightArmHor{"right arm hor", "deg", [](const Metrics &m) { return m.pose.right.horDeg; }};
 inline const Measure leftArmHor{"left arm hor", "deg", [](const Metrics &m) { return m.pose.left.horDeg; }};
 } // namespace measure
