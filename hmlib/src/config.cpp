@@ -10,7 +10,7 @@
 
 namespace {
 
-using Field = std::variant<double *, int *, bool *>; // bools are written 0 or 1
+using Field = std::variant<double *, int *, bool *>; // bools are written 0, 1, true or false
 using Section = std::map<std::string, Field>;
 
 // The table of every overridable member; written out by hand because C++
@@ -184,6 +184,15 @@ bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *mod
                 const auto field = section->second.find(key);
                 if (field == section->second.end())
                     return fail(path + ": unknown key '" + sectionName + "." + key + "'");
+                // A flag reads 0 or 1, or YAML's true or false (a string to
+                // OpenCV's reader).
+                if (bool *const *flag = std::get_if<bool *>(&field->second); flag && (*node).isString()) {
+                    const std::string word = static_cast<std::string>(*node);
+                    if (word != "true" && word != "false")
+                        return fail(path + ": '" + sectionName + "." + key + "' must be true, false, 0 or 1");
+                    **flag = word == "true";
+                    continue;
+                }
                 if (!(*node).isReal() && !(*node).isInt())
                     return fail(path + ": '" + sectionName + "." + key + "' is not a number");
                 if (double *const *target = std::get_if<double *>(&field->second))

@@ -170,11 +170,12 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
                         tlPoint &face);
 // A far tracked head placed again on its face's own depth
 // (hlModuleParams::headFarPlaceBandPx, headFarJumpBandPx): in `object`'s
-// tracking window, the blob of its size filling trackHeadFillPct of the
-// skin matched with headFarBlockPx blocks within `bandPx` around
-// State::headFarDispPx. `object` and `location` (image members, world
-// recomputed at the tracker's disparity or, with `takeDepth`, at the
-// blob's; velocity corrected) move there. RETURN true when it moved.
+// tracking window, the blob of its size filling trackHeadFillPct (or
+// headFarPlaceFillPct) of the skin matched with headFarBlockPx blocks
+// within `bandPx` around State::headFarDispPx. `object` and `location`
+// (image members, world recomputed at the tracker's disparity or, with
+// `takeDepth` or headFarPlaceDepth, at the blob's; the image velocity
+// corrected, the depth velocity not) move there. RETURN true when it moved.
 bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, const tlRectified &geometry,
                   double bandPx, bool takeDepth, tlObject &object, tlPoint &location);
 // A torso below the head: in the chest (the upper half of the torso's

@@ -109,6 +109,39 @@ TEST(hlParamsLoad, ReadsTheFarShouldersKey)
     EXPECT_DOUBLE_EQ(module.handFarMinBelowHeadCm, 0.0);
 }
 
+// The far head's and far hand's keys of changes 53-55 are read by name,
+// and a switch takes YAML's true/false as well as 0/1 (a user copying
+// HMLIB.md's defaults writes `headFarPlaceFallback: true`).
+TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
+{
+    hlModuleParams module;
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_far_head.yml", "module:\n  headFarPlaceFallback: false\n"
+                                                          "  headFarPlaceDepth: 0\n  headFarPlaceFillPct: 45\n"
+                                                          "  headFarJumpBandPx: 0.75\n  handFarRegionBehindPx: 0.8\n"
+                                                          "  headFarNearerBeyondCm: 180\n  handEndArmDepthCm: 30\n"),
+                             nullptr, &module, &error))
+        << error;
+    EXPECT_FALSE(module.headFarPlaceFallback); // default true
+    EXPECT_FALSE(module.headFarPlaceDepth);    // default true
+    EXPECT_DOUBLE_EQ(module.headFarPlaceFillPct, 45.0);   // default 40
+    EXPECT_DOUBLE_EQ(module.headFarJumpBandPx, 0.75);     // default 1
+    EXPECT_DOUBLE_EQ(module.handFarRegionBehindPx, 0.8);  // default 0.6
+    EXPECT_DOUBLE_EQ(module.headFarNearerBeyondCm, 180.0); // default 200
+    EXPECT_DOUBLE_EQ(module.handEndArmDepthCm, 30.0);     // default 40
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_true.yml", "module:\n  headFarPlaceFallback: true\n"), nullptr, &module,
+                             &error))
+        << error;
+    EXPECT_TRUE(module.headFarPlaceFallback);
+    EXPECT_FALSE(hlParamsLoad(writeYaml("hl_yes.yml", "module:\n  headFarPlaceFallback: yes\n"), nullptr, &module,
+                              &error));
+    EXPECT_NE(error.find("must be true, false, 0 or 1"), std::string::npos) << error;
+    EXPECT_TRUE(module.headFarPlaceFallback); // unchanged on error
+    EXPECT_FALSE(hlParamsLoad(writeYaml("hl_word.yml", "module:\n  headFarJumpBandPx: true\n"), nullptr, &module,
+                              &error));
+    EXPECT_NE(error.find("is not a number"), std::string::npos) << error;
+}
+
 TEST(hlParamsLoad, RejectsUnknownKeysAndChangesNothing)
 {
     hlParams params;
