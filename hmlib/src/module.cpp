@@ -106,8 +106,7 @@ bool onFarShoulders(const hlModuleParams &p, const tlPoint &point, const tlPoint
 {
     if (p.handFarMinBelowHeadCm <= 0.0 || head.id <= 0.0)
         return false;
-    const double headDistanceCm = geometry.focalPx * geometry.baselineCm / head.id;
-    if (p.handFarBeyondCm > 0.0 && headDistanceCm <= p.handFarBeyondCm)
+    if (p.handFarBeyondCm > 0.0 && !beyondCm(geometry, head.id, p.handFarBeyondCm))
         return false;
     const double belowCm = head.wy - point.wy;
     return belowCm > 0.0 && belowCm < p.handFarMinBelowHeadCm && point.id - head.id < p.handNeckFrontPx;

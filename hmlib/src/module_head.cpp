@@ -33,8 +33,7 @@ double skinShare(tlTracker *tracker, hlModule::State &state, const tlWindow &win
 // Whether a face at `disparityPx` lies beyond headFarBeyondCm (f B / d).
 bool isFarHead(const hlModuleParams &p, const tlRectified &geometry, double disparityPx)
 {
-    return p.headFarBeyondCm > 0.0 && p.headFarBlockPx > 0 && disparityPx > 0.0 &&
-           geometry.focalPx * geometry.baselineCm / disparityPx > p.headFarBeyondCm;
+    return p.headFarBeyondCm > 0.0 && p.headFarBlockPx > 0 && beyondCm(geometry, disparityPx, p.headFarBeyondCm);
 }
 
 // The fill [%] a far head's placed blob needs: trackHeadFillPct, or
@@ -51,8 +50,8 @@ double placeFillPct(const hlModuleParams &p, double faceDisp, double trackerDisp
 // headFarBeyondCm, where its skin's depth is taken only when nearer.
 bool isNearerOnlyHead(const hlModuleParams &p, const tlRectified &geometry, double disparityPx)
 {
-    return p.headFarNearerBeyondCm > 0.0 && p.headFarBlockPx > 0 && disparityPx > 0.0 &&
-           geometry.focalPx * geometry.baselineCm / disparityPx > p.headFarNearerBeyondCm;
+    return p.headFarNearerBeyondCm > 0.0 && p.headFarBlockPx > 0 &&
+           beyondCm(geometry, disparityPx, p.headFarNearerBeyondCm);
 }
 
 } // namespace

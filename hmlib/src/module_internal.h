@@ -103,6 +103,13 @@ bool moveToDisparity(const tlRectified &geometry, double disparity, tlPoint &poi
 /// Where the arm of `type`'s hand joins the body, estimated from the head
 /// (world, cm): shoulderOffsetXCm to the hand's side, shoulderBelowHeadCm
 /// below, at the head's depth.
+// Whether a point at `disparityPx` lies farther than `distanceCm` from the
+// rig (its depth f B / d).
+inline bool beyondCm(const tlRectified &geometry, double disparityPx, double distanceCm)
+{
+    return disparityPx > 0.0 && geometry.focalPx * geometry.baselineCm / disparityPx > distanceCm;
+}
+
 // A far hand (hlModuleParams::handFarRegionSidePx, handFarBeyondCm): its
 // blob under the side bound and, with that bound, beyond the distance.
 inline bool isFarHand(const hlModuleParams &p, const tlObject &object, double disparityPx,
@@ -110,8 +117,7 @@ inline bool isFarHand(const hlModuleParams &p, const tlObject &object, double di
 {
     if (std::min(object.sizePx[0], object.sizePx[1]) >= p.handFarRegionSidePx)
         return false;
-    return p.handFarBeyondCm <= 0.0 ||
-           (disparityPx > 0.0 && geometry.focalPx * geometry.baselineCm / disparityPx > p.handFarBeyondCm);
+    return p.handFarBeyondCm <= 0.0 || beyondCm(geometry, disparityPx, p.handFarBeyondCm);
 }
 
 inline tlPoint shoulderOf(const hlModuleParams &p, const tlPoint &head, tlObjectType type)

@@ -26,6 +26,18 @@ double median(std::vector<double> values)
     return values[values.size() / 2];
 }
 
+// The largest of `errors` (1e9 when empty: nothing measured is no pass).
+double worst(const std::vector<double> &errors)
+{
+    return errors.empty() ? 1e9 : *std::max_element(errors.begin(), errors.end());
+}
+
+// How many of `errors` are under `boundCm`.
+long countWithin(const std::vector<double> &errors, double boundCm)
+{
+    return static_cast<long>(std::count_if(errors.begin(), errors.end(), [&](double e) { return e < boundCm; }));
+}
+
 // Errors of one run: 3D distance of each tracked part's measured location
 // to the truth [cm], and of the pose parameters [deg].
 struct RunErrors {
@@ -414,12 +426,9 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     const RunErrors anyHand = runScene(options, noBehindRule);
     report("walking, skin furniture, no hand-behind-blob rule", anyHand);
 
-    auto within = [](const std::vector<double> &errors, double boundCm) {
-        return std::count_if(errors.begin(), errors.end(), [&](double e) { return e < boundCm; });
-    };
-    std::printf("head within 5 cm: %ld of %d (banded), %ld (whole plane)\n", long(within(banded.head, 5.0)),
-                banded.frames, long(within(whole.head, 5.0)));
-    EXPECT_GT(within(banded.head, 5.0), within(whole.head, 5.0) + 10);
+    std::printf("head within 5 cm: %ld of %d (banded), %ld (whole plane)\n", countWithin(banded.head, 5.0),
+                banded.frames, countWithin(whole.head, 5.0));
+    EXPECT_GT(countWithin(banded.head, 5.0), countWithin(whole.head, 5.0) + 10);
     EXPECT_LT(median(banded.head), 3.0);
     EXPECT_GT(median(whole.head), 20.0);
     for (double error : banded.rightHand) // never on the cabinet
@@ -521,9 +530,6 @@ TEST(hlModule, FarHeadPlacedOnItsFaceBesideTheCabinet)
     off.headFarJumpBandPx = 0.0; // nor placed again after a jump
     const RunErrors tracked = runScene(options, off);
     report("walking far end, skin furniture, the tracker's blob", tracked);
-    const auto worst = [](const std::vector<double> &errors) {
-        return errors.empty() ? 1e9 : *std::max_element(errors.begin(), errors.end());
-    };
     std::printf("head found %d / %d of %d frames, worst %.1f / %.1f cm (placed / tracker's blob)\n", placed.headOk,
                 tracked.headOk, placed.frames, worst(placed.head), worst(tracked.head));
     EXPECT_EQ(placed.headOk, placed.frames);
@@ -557,16 +563,13 @@ TEST(hlModule, FarHeadPlacementFallsBackToTheTrackersBlob)
     refused.headFarPlaceFillPct = 0.0;
     const RunErrors lost = runScene(options, refused);
     report("walking far end, hard, placed blob refused", lost);
-    const auto within = [](const std::vector<double> &errors, double boundCm) {
-        return std::count_if(errors.begin(), errors.end(), [&](double e) { return e < boundCm; });
-    };
     std::printf("head found %d / %d of %d frames, within 10 cm %ld / %ld (fallback / refused)\n", kept.headOk,
-                lost.headOk, kept.frames, long(within(kept.head, 10.0)), long(within(lost.head, 10.0)));
+                lost.headOk, kept.frames, countWithin(kept.head, 10.0), countWithin(lost.head, 10.0));
     // Measured: 25 and 19 of 25 found, 16 and 15 within 10 cm (the frames
     // kept are found, not yet precise: the far face's depth under JPEG).
     EXPECT_EQ(kept.headOk, kept.frames);
     EXPECT_LE(lost.headOk, lost.frames - 5);
-    EXPECT_GE(within(kept.head, 10.0), within(lost.head, 10.0));
+    EXPECT_GE(countWithin(kept.head, 10.0), countWithin(lost.head, 10.0));
 }
 
 // The shape plane's far side is headShapeDepthCm converted at the
