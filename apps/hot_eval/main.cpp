@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -64,7 +65,13 @@ int main(int argc, char **argv)
     app.add_option("--height", base.height, "image height [px]");
     app.add_option("--seconds", base.seconds, "length [s] (default: each scenario's own length)");
     app.add_option("--fps", base.fps, "frame rate");
-    app.add_option("--seed", base.seed, "seed of textures, noise and jitter");
+    std::vector<std::uint64_t> seeds{base.seed};
+    auto *seedOption = app.add_option("--seed", seeds, "seed of textures, noise and jitter")->expected(1);
+    app.add_option("--seeds", seeds,
+                   "several seeds, one row each (a seed column is added): a promise that holds at one seed "
+                   "only is fitted to that scene, not kept")
+        ->delimiter(',')
+        ->excludes(seedOption);
     app.add_flag("--quiet", quiet, "no progress line");
     app.add_option("--config", configPath, "YAML overriding the pipeline's defaults (docs/CONFIG.md)");
     std::string tracePath;
@@ -108,60 +115,75 @@ int main(int argc, char **argv)
         }
     }
 
-    std::cout << "| scenario | variant | frames | head det% med/p95 (skin) cm | right det% med/p95 (skin) cm | "
+    // With several seeds each row says its seed; with one the table keeps
+    // the columns other scripts read.
+    const bool seedColumn = seeds.size() > 1;
+    std::cout << "| scenario | variant | " << (seedColumn ? "seed | " : "")
+              << "frames | head det% med/p95 (skin) cm | right det% med/p95 (skin) cm | "
                  "left det% med/p95 (skin) cm | swap ms | R arm r/v/h | L arm r/v/h | strokes F1 (cls) | "
                  "threshold end (L/M/H %) | pointing med/p95 cm | broken promises |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    int broken = 0, runs = 0;
+              << "|---|---|" << (seedColumn ? "---|" : "") << "---|---|---|---|---|---|---|---|---|---|---|\n";
+    int broken = 0, brokenPromises = 0, runs = 0;
+    const std::size_t total = scenarios.size() * variants.size() * seeds.size();
     for (const auto &scenario : scenarios)
-        for (const auto &variant : variants) {
-            hot::scene::SceneOptions scene = base;
-            scene.scenario = scenario;
-            hot::eval::applyVariant(variant, scene);
-            if (trace.is_open())
-                trace << "# " << scenario << " / " << variant << "\n";
-            if (!quiet)
-                std::cerr << "hot_eval: " << scenario << " / " << variant << " (" << ++runs << "/"
-                          << scenarios.size() * variants.size() << ")\n";
-            std::optional<hot::demo::ProgressLine> line; // the frame count is known at the first frame
-            const hot::eval::Metrics m = hot::eval::evaluate(scene, evalOptions, [&](int done, int total) {
-                if (!line)
-                    line.emplace(total, !quiet);
-                line->update(done);
-            });
-            if (line)
-                line->finish(m.frames);
-            if (!m.error.empty()) {
-                std::cout << "| " << scenario << " | " << variant << " | error: " << m.error
-                          << " |||||||||||\n";
-                ++broken;
-                continue;
+        for (const auto &variant : variants)
+            for (const std::uint64_t seed : seeds) {
+                hot::scene::SceneOptions scene = base;
+                scene.scenario = scenario;
+                scene.seed = seed;
+                hot::eval::applyVariant(variant, scene);
+                const std::string rowKey =
+                    "| " + scenario + " | " + variant + " | " + (seedColumn ? std::to_string(seed) + " | " : "");
+                if (trace.is_open())
+                    trace << "# " << scenario << " / " << variant << (seedColumn ? " / seed " + std::to_string(seed) : "")
+                          << "\n";
+                if (!quiet)
+                    std::cerr << "hot_eval: " << scenario << " / " << variant
+                              << (seedColumn ? " / seed " + std::to_string(seed) : "") << " (" << ++runs << "/" << total
+                              << ")\n";
+                std::optional<hot::demo::ProgressLine> line; // the frame count is known at the first frame
+                const hot::eval::Metrics m = hot::eval::evaluate(scene, evalOptions, [&](int done, int total) {
+                    if (!line)
+                        line.emplace(total, !quiet);
+                    line->update(done);
+                });
+                if (line)
+                    line->finish(m.frames);
+                if (!m.error.empty()) {
+                    std::cout << rowKey << "error: " << m.error
+                              << " |||||||||||\n";
+                    ++broken;
+                    continue;
+                }
+                std::ostringstream row;
+                row << rowKey << m.frames << " | " << objectCell(m.head)
+                    << " | " << objectCell(m.rightHand) << " | " << objectCell(m.leftHand) << " | "
+                    << format("%.0f", m.swaps.longestMs) << " | " << armCell(m.pose.right) << " | "
+                    << armCell(m.pose.left) << " | ";
+                row << (m.motion.hasTruth()
+                            ? format("%.2f (%.0f/", m.motion.f1, m.motion.correctlyClassified) +
+                                  format("%.0f)", m.motion.matched)
+                            : std::string("-"))
+                    << " | " << m.activity.finalThreshold
+                    << format(" (%.0f/%.0f/%.0f)", 100 * m.activity.shareLow, 100 * m.activity.shareMedium,
+                              100 * m.activity.shareHigh)
+                    << " | "
+                    << (m.pointing.truthFrames == 0 ? std::string("-")
+                        : m.pointing.reportedFrames == 0
+                            ? std::string("never")
+                            : format("%.1f/%.1f", m.pointing.medianErrorCm, m.pointing.p95ErrorCm))
+                    << " | ";
+                std::string failed;
+                for (const auto &p : hot::eval::checkPromises(m))
+                    if (!p.held) {
+                        failed += (failed.empty() ? "" : "; ") + p.name + " (" + p.measured + ")";
+                        ++brokenPromises;
+                    }
+                broken += !failed.empty();
+                row << (failed.empty() ? "all hold" : failed) << " |";
+                std::cout << row.str() << std::endl;
             }
-            std::ostringstream row;
-            row << "| " << scenario << " | " << variant << " | " << m.frames << " | " << objectCell(m.head)
-                << " | " << objectCell(m.rightHand) << " | " << objectCell(m.leftHand) << " | "
-                << format("%.0f", m.swaps.longestMs) << " | " << armCell(m.pose.right) << " | "
-                << armCell(m.pose.left) << " | ";
-            row << (m.motion.hasTruth()
-                        ? format("%.2f (%.0f/", m.motion.f1, m.motion.correctlyClassified) +
-                              format("%.0f)", m.motion.matched)
-                        : std::string("-"))
-                << " | " << m.activity.finalThreshold
-                << format(" (%.0f/%.0f/%.0f)", 100 * m.activity.shareLow, 100 * m.activity.shareMedium,
-                          100 * m.activity.shareHigh)
-                << " | "
-                << (m.pointing.truthFrames == 0 ? std::string("-")
-                    : m.pointing.reportedFrames == 0
-                        ? std::string("never")
-                        : format("%.1f/%.1f", m.pointing.medianErrorCm, m.pointing.p95ErrorCm))
-                << " | ";
-            std::string failed;
-            for (const auto &p : hot::eval::checkPromises(m))
-                if (!p.held)
-                    failed += (failed.empty() ? "" : "; ") + p.name + " (" + p.measured + ")";
-            broken += !failed.empty();
-            row << (failed.empty() ? "all hold" : failed) << " |";
-            std::cout << row.str() << std::endl;
-        }
+    std::cerr << "hot_eval: " << total - static_cast<std::size_t>(broken) << " of " << total << " rows hold every promise, "
+              << brokenPromises << " promises broken\n";
     return broken == 0 ? 0 : 1;
 }

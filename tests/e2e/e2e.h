@@ -6,34 +6,39 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace hot::e2e {
 
 // The metrics of `scenario` with scene `variant` (hot::eval::variantNames) at
-// 320x240, the scenario's own length, evaluated the first time it is asked
-// for in this test program and kept: several tests read one render.
-inline const hot::eval::Metrics &runOnce(const std::string &scenario, const std::string &variant)
+// 320x240, the scenario's own length, the scene's `seed` (textures, noise and
+// jitter), evaluated the first time it is asked for in this test program and
+// kept: several tests read one render.
+inline const hot::eval::Metrics &runOnce(const std::string &scenario, const std::string &variant,
+                                         std::uint64_t seed = 1)
 {
-    static std::map<std::pair<std::string, std::string>, hot::eval::Metrics> cache;
-    const auto key = std::make_pair(scenario, variant);
+    static std::map<std::tuple<std::string, std::string, std::uint64_t>, hot::eval::Metrics> cache;
+    const auto key = std::make_tuple(scenario, variant, seed);
     auto found = cache.find(key);
     if (found == cache.end()) {
         hot::scene::SceneOptions scene;
         scene.scenario = scenario;
+        scene.seed = seed;
         EXPECT_TRUE(hot::eval::applyVariant(variant, scene)) << variant;
         found = cache.emplace(key, hot::eval::evaluate(scene)).first;
         const hot::eval::Metrics &m = found->second;
-        std::printf("%s/%s: %d frames | head %d/%d %.2f cm | right %d/%d %.2f cm | left %d/%d %.2f cm | "
+        std::printf("%s/%s/seed %llu: %d frames | head %d/%d %.2f cm | right %d/%d %.2f cm | left %d/%d %.2f cm | "
                     "swap %.0f ms | F1 %.2f | threshold %s | pointing %.1f cm\n",
-                    scenario.c_str(), variant.c_str(), m.frames, m.head.detectedFrames, m.head.visibleFrames,
-                    m.head.medianErrorCm, m.rightHand.detectedFrames, m.rightHand.visibleFrames,
-                    m.rightHand.medianErrorCm, m.leftHand.detectedFrames, m.leftHand.visibleFrames,
+                    scenario.c_str(), variant.c_str(), static_cast<unsigned long long>(seed), m.frames,
+                    m.head.detectedFrames, m.head.visibleFrames, m.head.medianErrorCm, m.rightHand.detectedFrames,
+                    m.rightHand.visibleFrames, m.rightHand.medianErrorCm, m.leftHand.detectedFrames, m.leftHand.visibleFrames,
                     m.leftHand.medianErrorCm, m.swaps.longestMs, m.motion.f1, m.activity.finalThreshold.c_str(),
                     m.pointing.medianErrorCm);
     }
