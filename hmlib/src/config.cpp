@@ -128,6 +128,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"shoulderOffsetXCm", &m.shoulderOffsetXCm},
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
           {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift},
+          {"handSkinMaxShiftNg", &m.handSkinMaxShiftNg},
           {"handLocateArmEnd", &m.handLocateArmEnd},
           {"furnitureMinAreaCm2", &m.furnitureMinAreaCm2}, {"furnitureMinSideCm", &m.furnitureMinSideCm},
           {"furnitureMemoryMs", &m.furnitureMemoryMs}, {"furnitureSkinGapPx", &m.furnitureSkinGapPx},

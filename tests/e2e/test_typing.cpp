@@ -27,3 +27,38 @@ INSTANTIATE_TEST_SUITE_P(Variants, TypingE2E,
                                          "weakTexture", "realLens", "tilt", "bareForearms", "skinFurniture",
                                          "lightingChanges", "hard"),
                          hot::e2e::variantName);
+
+namespace {
+// typing lightingChanges at scene seed `seed` (textures, noise, jitter),
+// with the module's settings changed by `change` from the defaults.
+hot::eval::Metrics lightingAtSeed(std::uint64_t seed, const std::function<void(hlModuleParams &)> &change)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "typing";
+    EXPECT_TRUE(hot::eval::applyVariant("lightingChanges", scene));
+    scene.seed = seed;
+    hot::eval::EvalOptions options;
+    change(options.config.module);
+    hot::eval::Metrics metrics = hot::eval::evaluate(scene, options);
+    EXPECT_TRUE(metrics.error.empty()) << metrics.error;
+    std::printf("typing/lightingChanges seed %llu: right %.2f cm, left %.2f cm, swap %.0f ms\n",
+                static_cast<unsigned long long>(seed), metrics.rightHand.medianErrorCm,
+                metrics.leftHand.medianErrorCm, metrics.swaps.longestMs);
+    return metrics;
+}
+} // namespace
+
+// Under the lighting drift the grey desk (nr = ng = 83.3) is carried into
+// the fixed skin box's nr range while the light is warm, and at seed 2 the
+// right hand was located on the desk 30-39 cm beside it and kept there for
+// frames 0-56. With the hands' box following the face's nr
+// (handSkinFromFace, off by default: docs/BENCHMARKS.md "What changed" 58)
+// every promise holds. Asserted at seed 2: all hold with the option, the
+// right hand more than 10 cm off without it (35 cm measured).
+TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)
+{
+    const hot::eval::Metrics with = lightingAtSeed(2, [](hlModuleParams &m) { m.handSkinFromFace = true; });
+    const hot::eval::Metrics without = lightingAtSeed(2, [](hlModuleParams &) {});
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.rightHand.medianErrorCm, 10.0);
+}

@@ -26,3 +26,23 @@ TEST(WavingE2E, NoLongSwapInTheHardRoom)
 {
     hot::e2e::expectHolds(runOnce("waving", "hard"), {"no swap > 500 ms"});
 }
+
+// With handSkinFromFace the hands' box follows the face's nr only
+// (handSkinMaxShiftNg 0): JPEG's chroma blur moves the face's mean ng by
+// +0.8, and the box moved 1 in ng by it lost the resting left hand (0 of 60
+// frames found). Asserted: with the option the left hand is found in every
+// visible frame and its promise holds; moved in ng too, in under half.
+TEST(WavingE2E, JpegHandSkinFromFaceNotMovedInNg)
+{
+    hot::eval::EvalOptions nrOnly, withNg;
+    nrOnly.config.module.handSkinFromFace = true;
+    withNg.config.module.handSkinFromFace = true;
+    withNg.config.module.handSkinMaxShiftNg = 8.0;
+    const hot::eval::Metrics with = hot::e2e::runWith("waving", "jpeg", nrOnly);
+    const hot::eval::Metrics moved = hot::e2e::runWith("waving", "jpeg", withNg);
+    std::printf("waving/jpeg: left hand found %d/%d nr only, %d/%d moved in ng\n", with.leftHand.detectedFrames,
+                with.leftHand.visibleFrames, moved.leftHand.detectedFrames, moved.leftHand.visibleFrames);
+    EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);
+    hot::e2e::expectHolds(with, {"left hand median <= 4 cm"});
+    EXPECT_LT(2 * moved.leftHand.detectedFrames, moved.leftHand.visibleFrames);
+}

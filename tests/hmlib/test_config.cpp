@@ -175,6 +175,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     hlModuleParams module;
     std::string error;
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_on.yml", "module:\n  handSkinFromFace: 1\n  handBlockPx: 9\n"
+                                                    "  handSkinMaxShiftNg: 2\n"
                                                     "  headCentreBehindFaceCm: 3\n  furnitureMinAreaCm2: 1200\n"
                                                     "  handPastFaceMinGapPx: -1\n  headRegrowWhole: 0\n"
                                                     "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
@@ -188,7 +189,8 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  headMissedMaxJumpCm: 30\n"
                                                     "  headCoverBelowCm: 0\n"),
                              nullptr, &module, &error)) << error;
-    EXPECT_TRUE(module.handSkinFromFace);
+    EXPECT_TRUE(module.handSkinFromFace); // default off
+    EXPECT_DOUBLE_EQ(module.handSkinMaxShiftNg, 2.0); // default 0: nr only
     EXPECT_EQ(module.handBlockPx, 9);
     EXPECT_DOUBLE_EQ(module.headCentreBehindFaceCm, 3.0); // default 3.5
     EXPECT_DOUBLE_EQ(module.furnitureMinAreaCm2, 1200.0);

@@ -309,16 +309,26 @@ struct hlModuleParams {
     /// surface (a skin-coloured cabinet's alias), the hand may still be
     /// where it was predicted. 0: off.
     double handRetrackWinCm = 3.0;
-    /// The hands' skin bounds follow the face: the seed's box centred on the
-    /// located face's mean chromaticity, moved at most handSkinMaxShift
-    /// (0-255 nr/ng units) from the seed's centre. Off by default: on the
-    /// rendered scenes it makes typing under lightingChanges hold every
-    /// promise (hands 33/23 -> 2.1/0.9 cm) but under JPEG, whose chroma blur
-    /// moves the face's mean, the resting left hand is lost (waving, pointing,
-    /// strokes jpeg). Moving the box by the face's drift since its first
-    /// measurement instead fixed neither.
+    /// The hands' skin bounds follow the face: the seed's box moved by the
+    /// located face's mean chromaticity's offset from the seed's centre, at
+    /// most handSkinMaxShift in nr and handSkinMaxShiftNg in ng (0-255
+    /// units). A change of the light's colour temperature moves skin along
+    /// nr (red against blue) and barely in ng: under lightingChanges the
+    /// face's mean nr swings 93-105 and its ng 76.1-76.8, and the grey desk
+    /// (nr = ng = 83.3, just below the fixed box's nr 85) is carried into
+    /// the box's nr range while the light is warm: typing's hands were
+    /// located on it and kept (seeds 2 and 3: hands 31-43 cm off); with the
+    /// option typing lightingChanges holds every promise at seeds 1-5. JPEG's
+    /// chroma blur moves the face's ng by +0.8 (nr by -0.1), and a box moved
+    /// 1 in ng lost the resting left hand (waving jpeg 100 % -> 0 %), hence
+    /// handSkinMaxShiftNg 0. Off by default: the hard room's hands under
+    /// JPEG and motion blur lose their blended edge pixels that the warm
+    /// light lifted into the fixed box, and still, strokes and crossing
+    /// hard break at seed 1 as they do without the lighting drift
+    /// (docs/BENCHMARKS.md "What changed" 58).
     bool handSkinFromFace = false;
     double handSkinMaxShift = 8.0;
+    double handSkinMaxShiftNg = 0.0;
     /// A located hand is the arm's end: of the candidates a hand's
     /// localisation accepted, one whose blob overlaps another's in the
     /// image while lying nearer the shoulder is that one's bare forearm
