@@ -192,7 +192,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_TRUE(module.handSkinFromFace); // default off
     EXPECT_DOUBLE_EQ(module.handSkinMaxShiftNg, 2.0); // default 0: nr only
     EXPECT_EQ(module.handBlockPx, 9);
-    EXPECT_DOUBLE_EQ(module.headCentreBehindFaceCm, 3.0); // default 3.5
+    EXPECT_DOUBLE_EQ(module.headCentreBehindFaceCm, 3.0); // default 4.0
     EXPECT_DOUBLE_EQ(module.furnitureMinAreaCm2, 1200.0);
     EXPECT_DOUBLE_EQ(module.handPastFaceMinGapPx, -1.0); // no search in front of a rejected face
     EXPECT_FALSE(module.headRegrowWhole); // default on

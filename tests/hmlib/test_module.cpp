@@ -149,8 +149,10 @@ TEST(hlModule, StillPerson)
 // the block matcher's sub-pixel step was a parabola on SAD costs, which
 // crowds disparities towards whole pixels, the head read 2.4 cm too near
 // here; with the equiangular fit the module's defaults hold the
-// end-to-end promise's 2 cm median (measured 1.05 cm), and the head is
-// 1.0 cm too near on average (2.3 cm with the parabola).
+// end-to-end promise's 2 cm median (measured 1.05 cm, 0.62 since the depth
+// offset is fitted over three scene seeds, HeadDepthOverSceneSeeds), and
+// the head is 1.0 cm too near on average (0.5 since; 2.3 cm with the
+// parabola).
 TEST(hlModule, StillPersonTiltedRig)
 {
     hot::scene::SceneOptions options;
@@ -162,6 +164,59 @@ TEST(hlModule, StillPersonTiltedRig)
     EXPECT_EQ(e.headOk, e.frames);
     EXPECT_LT(median(e.head), 2.0);
     EXPECT_LT(std::abs(e.headBias.z() / std::max(1, e.headOk)), 1.5);
+}
+
+// The face-to-centroid depth offset over the scene seeds. The seed changes
+// the textures only, yet the face's median disparity depends on its
+// texture: the standing person's face at 2 m reads 0.25-0.50 px in front of
+// the centroid over seeds 1-3 (seed 1's still person, which set the offset
+// at 3.5 cm, 0.31 px: the low end), and with 3.5 cm the heads of seed 3 were
+// 2.0 cm too near (strokes jpeg and tilt). Standing still and standing
+// with the hand raised, clean, JPEG and tilted, seeds 1-3 (18 runs of 0.6
+// s, the head found in all frames but at most one): the head's depth bias
+// averages within 0.6 cm of 0 (measured -0.37 cm; -0.86 with 3.5), and no
+// run's median reaches 1.9 cm (measured at most 1.80, still JPEG seed 2,
+// whose depth bias is +1.6; with 3.5 strokes JPEG and tilt seed 3 were
+// 2.01 and 2.04 cm).
+TEST(hlModule, HeadDepthOverSceneSeeds)
+{
+    auto measure = [](const hlModuleParams &params, double &meanBiasZ, double &worstMedian) {
+        double biasZ = 0.0;
+        int runs = 0;
+        worstMedian = 0.0;
+        for (std::uint64_t seed = 1; seed <= 3; ++seed)
+            for (const char *scenario : {"still", "strokes"})
+                for (int variant = 0; variant < 3; ++variant) {
+                    hot::scene::SceneOptions options;
+                    options.scenario = scenario;
+                    options.seconds = 0.6;
+                    options.seed = seed;
+                    if (variant == 1)
+                        options.jpegQuality = 85;
+                    if (variant == 2)
+                        options.tiltDeg = 5.0;
+                    const RunErrors e = runScene(options, params);
+                    EXPECT_GE(e.headOk, e.frames - 1) << scenario << " seed " << seed << " variant " << variant;
+                    biasZ += e.headBias.z() / std::max(1, e.headOk);
+                    worstMedian = std::max(worstMedian, median(e.head));
+                    std::printf("  %s seed %d variant %d: head median %.2f cm, depth bias %.2f cm\n", scenario,
+                                static_cast<int>(seed), variant, median(e.head), e.headBias.z() / std::max(1, e.headOk));
+                    ++runs;
+                }
+        meanBiasZ = biasZ / runs;
+    };
+    double meanBiasZ = 0.0, worstMedian = 0.0;
+    measure(hlModuleParams{}, meanBiasZ, worstMedian);
+    std::printf("head over seeds 1-3: mean depth bias %.2f cm, worst median %.2f cm\n", meanBiasZ, worstMedian);
+    EXPECT_LT(std::abs(meanBiasZ), 0.6);
+    EXPECT_LT(worstMedian, 1.9);
+
+    hlModuleParams seedOne; // the offset fitted on seed 1's still person
+    seedOne.headCentreBehindFaceCm = 3.5;
+    measure(seedOne, meanBiasZ, worstMedian);
+    std::printf("  with 3.5 cm: mean depth bias %.2f cm, worst median %.2f cm\n", meanBiasZ, worstMedian);
+    EXPECT_LT(meanBiasZ, -0.6);
+    EXPECT_GT(worstMedian, 1.9);
 }
 
 // The figure 4.13 strokes of the scene (right hand raised in front of the

@@ -43,9 +43,16 @@ struct hlModuleParams {
     /// of tests/hmlib/test_module.cpp StillPerson with both at 0: -3.3 cm in
     /// Y, -3.5 cm in depth; -3.1 and -3.0 while trackLib's sub-pixel step
     /// was a parabola, which locked the face's disparities towards whole
-    /// pixels).
+    /// pixels). The depth offset is 4.0, not StillPerson's 3.5: the face's
+    /// median disparity depends on its texture, and over the scene seeds
+    /// 1-3 the standing person's face at 2 m reads 0.25-0.50 px in front of
+    /// the centroid (mean 0.38 px, 4.3 cm; StillPerson's seed 1 is the low
+    /// end, 0.31 px), so 3.5 left every other seed's head too near
+    /// (strokes, waving, crossing, pointing jpeg and tilt at seed 3: 2.0 cm;
+    /// HeadDepthOverSceneSeeds). 3.75-4.25 keeps the near heads of seeds
+    /// 1-3 under 2 cm; 4.0 has the smallest worst case (1.6 cm).
     double headCentreAboveFaceCm = 3.0;
-    double headCentreBehindFaceCm = 3.5;
+    double headCentreBehindFaceCm = 4.0;
     /// A far face's depth is re-measured on its own skin pixels (the
     /// tracked blob's box) with a block of headFarBlockPx [px] over its
     /// disparity +- (headFarMaxShiftPx + 0.5) px, the median taken, when
