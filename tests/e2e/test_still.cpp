@@ -45,14 +45,21 @@ TEST(StillE2EBareForearms, HandsAtTheirEnds)
 // depth from the region alone (handFarRegionWeight 1) the arm reads hor
 // 5.0 deg, just over the promise (docs/BENCHMARKS.md "What changed" 44);
 // with the far depth the mean of region and blocks (change 45) the far
-// rules on it no longer break it.
+// rules on it no longer break it. Since the head's centroid lies 4.0 cm
+// behind the face ("What changed" 58; 3.5 before) the arm holds either way
+// (4.4 deg; its angle is read from the head): the far rules' mark on this
+// 2 m hand is now its p95, 6.1 cm as kept against 6.6 with them.
 TEST(StillE2EHard, RightHandAtItsEnd)
 {
     hot::e2e::expectHolds(runOnce("still", "hard"), {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
-    hot::eval::EvalOptions options;
-    options.config.module.handFarBeyondCm = 0.0;
-    options.config.module.handFarRegionWeight = 1.0;
-    EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("still", "hard", options), "right arm angles median <= 5 deg"))
+    const auto [with, without] = hot::e2e::counterfactual(
+        "still", "hard",
+        [](hlModuleParams &m) {
+            m.handFarBeyondCm = 0.0;
+            m.handFarRegionWeight = 1.0;
+        },
+        {hot::e2e::measure::rightHand, hot::e2e::measure::rightHandP95, hot::e2e::measure::rightArmHor});
+    EXPECT_LT(with.rightHand.p95ErrorCm, without.rightHand.p95ErrorCm - 0.3)
         << "still hard with the far rules on a 2 m hand";
 }
 
