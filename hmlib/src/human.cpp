@@ -38,6 +38,7 @@ int hlHuman::init()
     activity_.init();
     events_.clear();
     handSwaps_ = 0;
+    headLostMs_ = -1e300;
     rightMemory_ = leftMemory_ = HandMemory{};
     return 0;
 }
@@ -58,6 +59,8 @@ int hlHuman::update(double tMs)
     int result = head_.update(tMs, backend_, nullptr, this);
     if (result < 0)
         return result;
+    if (!head_.present())
+        headLostMs_ = tMs;
     for (hlObject *hand : {&rightHand_, &leftHand_}) {
         // No hands without a head: a hand is searched for only next to a
         // head found in this frame, and tracked only while the head is seen.
@@ -90,7 +93,9 @@ void hlHuman::assignSides(double tMs)
     // clear continuity decides: the hands' search boxes lie on their own
     // sides of the head, so a crossed hand lost and found again may be found
     // by the other hand's search, on the "right" side for the wrong label;
-    // its recent predicted position names it. Without clear continuity the
+    // its recent predicted position names it; a hand found alone after the
+    // head was lost, both hands dropped with it longer ago than that, is
+    // named by the hands' last places. Without clear continuity the
     // side of the head decides (the right hand towards -X, CONTRACTS.md
     // section 1), a hand found alone only when clearly off the midline.
     const bool rightNew = rightHand_.justLocated(), leftNew = leftHand_.justLocated();
@@ -125,6 +130,8 @@ void hlHuman::assignSides(double tMs)
         else if (own && others && (found.location() - *others).norm() <= margin &&
                  (found.location() - *own).norm() >= (found.location() - *others).norm() + margin)
             swap = true;
+        else if (nearerOthersLastPlace(found.location(), rightNew, tMs))
+            swap = true;
         else
             swap = rightNew ? found.location().x() > headX + params_.handSideMarginCm
                             : found.location().x() < headX - params_.handSideMarginCm;
@@ -142,6 +149,23 @@ void hlHuman::rememberHands()
     for (auto [hand, memory] : {std::pair{&rightHand_, &rightMemory_}, std::pair{&leftHand_, &leftMemory_}})
         if (hand->status() == hlStatus::Ok)
             *memory = HandMemory{true, hand->timeMs(), hand->location(), hand->velocity()};
+}
+
+bool hlHuman::nearerOthersLastPlace(const Eigen::Vector3d &found, bool right, double tMs) const
+{
+    const HandMemory &own = right ? rightMemory_ : leftMemory_, &others = right ? leftMemory_ : rightMemory_;
+    const double within = params_.handLoneMemoryMs;
+    if (within <= 0.0 || !own.valid || !others.valid || tMs - own.tMs > within || tMs - others.tMs > within)
+        return false;
+    // Only for hands dropped with the head: both last seen before it was
+    // lost. Lost one by one, the hands were searched for on their sides
+    // meanwhile, and a hand lost at the other's place (the hands meet
+    // before the face) says nothing of the one found.
+    if (own.tMs >= headLostMs_ || others.tMs >= headLostMs_)
+        return false;
+    // Across the image only: a hand measured before the face read its depth.
+    const double toOwn = (found - own.at).head<2>().norm(), toOthers = (found - others.at).head<2>().norm();
+    return toOwn >= toOthers + params_.handContinuityCm;
 }
 
 std::optional<Eigen::Vector3d> hlHuman::predicted(const HandMemory &memory, double tMs) const

@@ -261,3 +261,43 @@ TEST(hlHuman, CrossedHandFoundAloneFollowsItsPrediction)
     EXPECT_EQ(bySide.leftHand().status(), hlStatus::Ok);
     EXPECT_NEAR(bySide.leftHand().location().x(), 20.0, 1e-9);
 }
+
+// The head lost while the right hand rises before the face drops both
+// hands (no hands without a head) for longer than handMemoryMs; when the
+// head is found again, the left hand's search finds the crossed right hand
+// just past the midline, where the right one's search does not reach. The
+// hands' last places, not the side of the head, name it
+// (hlParams::handLoneMemoryMs): 17 cm from the right hand's, 38 cm from the
+// left one's (crossing jpeg at seed 2 and realLens at seed 3 the same way).
+TEST(hlHuman, HandFoundAloneAfterTheHeadWasLostFollowsTheLastPlaces)
+{
+    ScriptedTracker tracker;
+    tracker.scripts[TL_HL_HEAD] = [](double t) {
+        return ScriptedResult{t > 750.0 && t < 1100.0 ? TL_LOST : TL_OK, kHead, 0.0};
+    };
+    // The right hand before the chin until the head is lost; the left one
+    // at rest. From 1100 ms the left label's search finds the right hand.
+    const Eigen::Vector3d chin(4, 135, 100), crossed(8, 120, 100), rest(15, 85, 110);
+    tracker.scripts[TL_HL_R_HAND] = [=](double t) {
+        return ScriptedResult{t < 750.0 ? TL_OK : TL_LOST, chin, 0.0};
+    };
+    tracker.scripts[TL_HL_L_HAND] = [=](double t) {
+        return ScriptedResult{t < 750.0 || t > 1100.0 ? TL_OK : TL_LOST, t < 750.0 ? rest : crossed, 0.0};
+    };
+    auto run = [&](const hlParams &params) {
+        ScriptedTracker again = tracker;
+        hlHuman human(again, params);
+        runFrames(human, again, 18); // the last frame at 1133 ms, the hands last seen at 733 ms
+        return std::pair{human.rightHand().status() == hlStatus::Ok ? human.rightHand().location().x() : NAN,
+                         human.handSwaps()};
+    };
+    const auto [rightX, swaps] = run(hlParams{});
+    EXPECT_EQ(swaps, 1);
+    EXPECT_NEAR(rightX, crossed.x(), 1e-9);
+    // By the side of the head it is the left hand (8 cm past the midline).
+    hlParams sides;
+    sides.handLoneMemoryMs = 0.0;
+    const auto [noRightX, noSwaps] = run(sides);
+    EXPECT_EQ(noSwaps, 0);
+    EXPECT_TRUE(std::isnan(noRightX));
+}

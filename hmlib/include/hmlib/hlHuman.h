@@ -45,6 +45,18 @@ struct hlParams {
     /// than this [cm] on the other hand's side of the head's centre (one
     /// found at the midline, e.g. beside the chin, keeps its label).
     double handSideMarginCm = 5.0;
+    /// A hand found alone while the other is lost, both last seen before the
+    /// head was lost, which clear continuity did not name, takes the
+    /// other's label when both were seen less than handLoneMemoryMs [ms]
+    /// ago and the other's last place is nearer it, across the image (x, y),
+    /// than its own by at least handContinuityCm. The head lost while a
+    /// hand rises before the face drops both hands (no hands without a
+    /// head) for longer than handMemoryMs; found again, the crossed hand
+    /// lies on the other hand's side, where its own search box does not
+    /// reach (crossing jpeg at seed 2, realLens at seed 3). Across the
+    /// image: a hand measured before the face reads the face's depth.
+    /// handLoneMemoryMs 0: off.
+    double handLoneMemoryMs = 1000.0;
 };
 
 /// A movement that ended in a frame, with the part that made it.
@@ -115,6 +127,10 @@ private:
     void rememberHands();
     /// The memory's predicted position at tMs, if recent enough.
     std::optional<Eigen::Vector3d> predicted(const HandMemory &memory, double tMs) const;
+    /// Whether a hand found alone (the right one if `right`), both hands
+    /// dropped with the head, lies clearly nearer the other hand's last
+    /// place than its own (hlParams::handLoneMemoryMs).
+    bool nearerOthersLastPlace(const Eigen::Vector3d &found, bool right, double tMs) const;
     void updateStatus();
 
     hlTrackerBackend &backend_;
@@ -127,6 +143,8 @@ private:
     std::vector<hlMotionEvent> events_;
     int handSwaps_ = 0;
     HandMemory rightMemory_, leftMemory_;
+    /// The last frame's time [ms] without a head (no hands are searched for then).
+    double headLostMs_ = -1e300;
 };
 
 #endif // HMLIB_HLHUMAN_H
