@@ -735,6 +735,31 @@ const char *jumpRefusal(tlTracker *tracker, hlModule::State &state, const tlObje
     return headShapeOk(tracker, state, object, location, geometry) ? nullptr : "jumped, no head's shape";
 }
 
+// Where the tracker's own blob (`tracked` at `trackedAt`) of a far head
+// placed on its face's depth (`placedAt`) lies against the placed blob
+// (hlModuleParams::headFarFallbackBehindPx): its skin's median disparity
+// from the small blocks more than that behind the placed blob's
+// (State::headFarDispPx), or within that of it and within half a head of it
+// in the image (the two found the face together).
+enum class FarTracked { Unjudged, Behind, Agrees, Apart };
+FarTracked farTrackedBlob(tlTracker *tracker, hlModule::State &state, const tlRectified &geometry,
+                          const tlObject &tracked, const tlPoint &trackedAt, const tlPoint &placedAt)
+{
+    const double bandPx = state.params.headFarFallbackBehindPx;
+    if (bandPx <= 0.0)
+        return FarTracked::Unjudged;
+    const double skinDisp = farSkinDisparity(tracker, state, tracked, geometry, trackedAt);
+    traceLine(state, "far head: the tracker's blob's skin %.2f px, the placed blob's %.2f px", skinDisp,
+              state.headFarDispPx);
+    if (skinDisp <= 0.0)
+        return FarTracked::Unjudged;
+    if (state.headFarDispPx - skinDisp > bandPx)
+        return FarTracked::Behind;
+    const double halfHeadPx = tlScaleWorld2Image(&geometry, state.params.headWidthCm / 2.0, placedAt.id);
+    const bool near = std::hypot(trackedAt.ix - placedAt.ix, trackedAt.iy - placedAt.iy) <= halfHeadPx;
+    return near && std::abs(skinDisp - state.headFarDispPx) <= bandPx ? FarTracked::Agrees : FarTracked::Apart;
+}
+
 // The head's tracking rules; RETURN TL_OK, a miss or a tlError. `hidden`:
 // the miss is the tracker's, the shape rule's or a jump onto a blob without
 // a head's shape (what a covering hand and its arm cause), not a rule that
@@ -805,12 +830,30 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             // (headFarPlaceFallback; walking hard: the placement lagged the
             // face walking past the cabinet, moved the blob more than half
             // a head and its shape took the cabinet beside it).
-            if (refusal && placed && state.params.headFarPlaceFallback &&
-                !jumpRefusal(tracker, state, before, covered, geometry, tracked, trackedAt, hidden)) {
-                traceLine(state, "far head: placed blob refused (%s), the tracker's kept", refusal);
-                *object = tracked;
-                *location = trackedAt;
-                refusal = nullptr;
+            // Unless the tracker's blob lies behind the face: its own skin,
+            // matched with the small blocks, farther than
+            // headFarFallbackBehindPx behind the placed blob's disparity is
+            // what lies behind the face (walking hard at seed 2: the
+            // tracker's blob slid 12-16 px onto the cabinet, its skin 0.9-1
+            // px behind, while the placed blob caught up with the face);
+            // the placed blob is kept. A tracker's blob that found the face
+            // with the placed one (within the band and half a head of it)
+            // is kept though it jumped too (headFarFallbackAgreed): the
+            // jump is last frame's lag behind the face, both measurements
+            // caught up with it (seed 2 frame 28: 8 px after a placement
+            // in the wider jump band).
+            if (refusal && placed && state.params.headFarPlaceFallback) {
+                const FarTracked verdict = farTrackedBlob(tracker, state, geometry, tracked, trackedAt, *location);
+                if (verdict == FarTracked::Behind) {
+                    traceLine(state, "far head: placed blob kept (%s): the tracker's blob lies behind the face", refusal);
+                    refusal = nullptr;
+                } else if ((verdict == FarTracked::Agrees && state.params.headFarFallbackAgreed) ||
+                           !jumpRefusal(tracker, state, before, covered, geometry, tracked, trackedAt, hidden)) {
+                    traceLine(state, "far head: placed blob refused (%s), the tracker's kept", refusal);
+                    *object = tracked;
+                    *location = trackedAt;
+                    refusal = nullptr;
+                }
             }
             if (refusal)
                 return rejectTrack(state, object, before, refusal);

@@ -129,6 +129,23 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
     return ratio >= p.headMinRatio && ratio <= p.headMaxRatio;
 }
 
+double farSkinDisparity(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                        const tlPoint &at)
+{
+    const hlModuleParams &p = state.params;
+    const tlWindow box = centredWindow(at.ix, at.iy, head.sizePx[0], head.sizePx[1], geometry.width, geometry.height);
+    tlImage colour;
+    if (box.width <= 0 || box.height <= 0 || !skinInWindow(tracker, state, box, head.color, geometry, colour))
+        return 0.0;
+    const double reachPx = p.headFarMaxShiftPx + 0.5;
+    const tlDispImage disp = narrowDisparity(tracker, state, box, static_cast<int>(std::floor(at.id - reachPx)),
+                                             static_cast<int>(std::ceil(at.id + reachPx)), p.headFarBlockPx);
+    double skinDisp = 0.0;
+    if (!disp.data || !skinDisparityAt(disp, colour, box, 0.5, state.handDepths, skinDisp))
+        return 0.0;
+    return skinDisp;
+}
+
 bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
                         tlPoint &face)
 {
@@ -139,15 +156,8 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
         state.headFarDispPx = 0.0;
     if (!far && !nearerOnly)
         return false;
-    const tlWindow box = centredWindow(face.ix, face.iy, head.sizePx[0], head.sizePx[1], geometry.width, geometry.height);
-    tlImage colour;
-    if (box.width <= 0 || box.height <= 0 || !skinInWindow(tracker, state, box, head.color, geometry, colour))
-        return false;
-    const double reachPx = p.headFarMaxShiftPx + 0.5;
-    const tlDispImage disp = narrowDisparity(tracker, state, box, static_cast<int>(std::floor(face.id - reachPx)),
-                                             static_cast<int>(std::ceil(face.id + reachPx)), p.headFarBlockPx);
-    double faceDisp = 0.0;
-    if (!disp.data || !skinDisparityAt(disp, colour, box, 0.5, state.handDepths, faceDisp))
+    const double faceDisp = farSkinDisparity(tracker, state, head, geometry, face);
+    if (faceDisp <= 0.0)
         return false;
     const double shift = std::abs(faceDisp - face.id);
     if (far && shift < p.headFarMaxShiftPx && state.headFarPlacedMs != tlTrackerTime(tracker)) {

@@ -166,6 +166,11 @@ bool skinDisparityAt(const tlDispImage &disp, const tlImage &colour, const tlWin
 void surfaceToCentre(const tlRectified &geometry, double aboveCm, double behindCm, tlPoint &point);
 
 // Head rules (module_head.cpp).
+// The median disparity of the skin in `head`'s blob box centred on `at`,
+// matched with headFarBlockPx blocks over at.id +- (headFarMaxShiftPx +
+// 0.5) px (refineFarFaceDepth's measure); RETURN 0 when none.
+double farSkinDisparity(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                        const tlPoint &at);
 // A far face's depth re-measured with the module's small block
 // (hlModuleParams::headFarBeyondCm and the three below it): `face`'s
 // world members move to the median disparity of the skin in `head`'s

@@ -92,6 +92,19 @@ struct hlModuleParams {
     /// the cabinet, the head was refused, located on the cabinet and lost
     /// in frames 13-32). false: the head is refused.
     bool headFarPlaceFallback = true;
+    /// ... unless the tracker's blob lies behind the face: the median of
+    /// its skin's disparity, matched with headFarBlockPx blocks, more than
+    /// this [px] behind the placed blob's; the placed blob is then kept
+    /// (walking hard at seed 2: the tracker's blob slid 12-16 px onto the
+    /// cabinet, its skin 0.9-1 px behind the face, for 28 frames). 0: off.
+    double headFarFallbackBehindPx = 0.5;
+    /// A far head's placed blob the jump rule refuses keeps the tracker's
+    /// blob, though that one jumped too, when the two agree (the tracker's
+    /// skin within headFarFallbackBehindPx of the placed blob's disparity,
+    /// within half a head of it): both caught up with the face the last
+    /// frame lagged (walking hard at seed 2, frame 28: both 8 px from the
+    /// last frame's placement in the jump band). false: off.
+    bool headFarFallbackAgreed = true;
     /// A far head placed more than headFarMaxShiftPx in front of the
     /// tracker's plane takes the placed blob's disparity (the tracker's
     /// slid back onto the cabinet beside the face: walking hard, 0.8 px,
