@@ -771,10 +771,17 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     const tlObject before = *object;
     const int status = tlTrackStdObject(tracker, location, object);
     hidden = true;
-    if (status != TL_OK) {
+    // A far head trackLib missed is placed on its face's depth instead
+    // (headFarMissPlaceFrames; its 15 px face's pair correlation read just
+    // under trackLib's bound under JPEG, noise and blur at 3 m).
+    const bool missPlaced =
+        status != TL_OK && status >= 0 && placeMissedFarHead(tracker, state, before, *object, *location);
+    if (status != TL_OK && !missPlaced) {
         traceLine(state, "track head: trackLib found no blob in its window");
         return status;
     }
+    if (!missPlaced)
+        state.headFarMissPlaced = 0;
     // The tracker's own blob, before a far head is placed on its face's
     // depth: what the jump rule falls back to when the placed one fails it.
     const tlObject tracked = *object;
@@ -787,7 +794,7 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             // cabinet behind it) takes the placed blob's depth too: the
             // tracker's is the cabinet's.
             trackJumped = headJumped(state.params, geometry, *location, before.location);
-            placed = placeFarHead(tracker, state, before, geometry, state.params.headFarPlaceBandPx,
+            placed = !missPlaced && placeFarHead(tracker, state, before, geometry, state.params.headFarPlaceBandPx,
                                   trackJumped && state.params.headFarJumpBandPx > 0.0, *object, *location);
         }
     }
@@ -821,7 +828,7 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             // nearing at 2.9 m read 0.5 px short), is placed again in the
             // wider headFarJumpBandPx around the face's disparity, then
             // judged where it lands (walking skinFurniture frame 25).
-            if (!placed && state.params.headFarJumpBandPx > 0.0 &&
+            if (!placed && !missPlaced && state.params.headFarJumpBandPx > 0.0 &&
                 headJumped(state.params, geometry, *location, before.location))
                 placeFarHead(tracker, state, before, geometry, state.params.headFarJumpBandPx, true, *object, *location);
             const char *refusal = jumpRefusal(tracker, state, before, covered, geometry, *object, *location, hidden);

@@ -222,6 +222,40 @@ bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &be
     return true;
 }
 
+bool placeMissedFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, tlObject &object,
+                        tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    if (before.status != TL_OK)
+        state.headFarMissPlaced = 0;
+    tlRectified geometry;
+    if (p.headFarMissPlaceFrames <= 0 || before.status != TL_OK || state.headFarMissPlaced >= p.headFarMissPlaceFrames ||
+        tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS || !isFarHead(p, geometry, before.location.id))
+        return false;
+    // The prediction trackLib searched around (its window is object.window).
+    const double now = tlTrackerTime(tracker);
+    const double dtSeconds = (now - before.timeMs) / 1000.0;
+    tlObject placed = before;
+    placed.window = object.window;
+    placed.timeMs = now;
+    tlPoint at = before.location;
+    at.ix += before.velocity[0] * dtSeconds;
+    at.iy += before.velocity[1] * dtSeconds;
+    at.id += before.velocity[2] * dtSeconds;
+    if (!placeFarHead(tracker, state, before, geometry, p.headFarPlaceBandPx, true, placed, at))
+        return false;
+    traceLine(state, "far head: trackLib found no blob, placed on its face's depth (%d in a row)",
+              state.headFarMissPlaced + 1);
+    placed.lastLocation = before.location;
+    placed.status = TL_OK;
+    placed.missCount = 0;
+    placed.shapeChange = 0.0;
+    object = placed;
+    location = at;
+    ++state.headFarMissPlaced;
+    return true;
+}
+
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)
 {
     const hlModuleParams &p = state.params;

@@ -54,6 +54,9 @@ struct hlModule::State {
     // [ms] it was last placed there (the blob's plane then gives the face's
     // disparity, not refineFarFaceDepth's median over the blob's box).
     double headFarDispRatePx = 0.0, headFarPlacedMs = -1.0;
+    // The frames in a row a far head missed by trackLib was placed on its
+    // face's depth instead (placeMissedFarHead).
+    int headFarMissPlaced = 0;
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.
     // The furniture volumes each hand's search found (index 0 left, 1
@@ -189,6 +192,14 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
 // corrected, the depth velocity not) move there. RETURN true when it moved.
 bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, const tlRectified &geometry,
                   double bandPx, bool takeDepth, tlObject &object, tlPoint &location);
+// A far head trackLib found no blob for (`object` and `location` as
+// tlTrackStdObject left them) placed at its prediction on its face's own
+// depth (placeFarHead in headFarPlaceBandPx, the placed blob's disparity
+// taken), for at most hlModuleParams::headFarMissPlaceFrames frames in a
+// row after a tracked frame: `object` becomes tracked (TL_OK) there.
+// RETURN true when placed.
+bool placeMissedFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, tlObject &object,
+                        tlPoint &location);
 // A torso below the head: in the chest (the upper half of the torso's
 // window: the lower half holds a desk or the lap when seated, and more of
 // the floor when the camera looks down), the share of the pixels with a

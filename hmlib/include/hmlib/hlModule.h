@@ -105,6 +105,13 @@ struct hlModuleParams {
     /// frame lagged (walking hard at seed 2, frame 28: both 8 px from the
     /// last frame's placement in the jump band). false: off.
     bool headFarFallbackAgreed = true;
+    /// A far head trackLib finds no blob for (its pair correlation at 3 m:
+    /// the box 0.1-0.2, the face's core 0.41-0.50 under JPEG, noise, the
+    /// real lens and motion blur at seeds 2 and 3) is placed at its
+    /// prediction on its face's depth (headFarPlaceBandPx, the placed
+    /// blob's disparity taken) for at most this many frames in a row after
+    /// a tracked frame. 0: off.
+    int headFarMissPlaceFrames = 1;
     /// A far head placed more than headFarMaxShiftPx in front of the
     /// tracker's plane takes the placed blob's disparity (the tracker's
     /// slid back onto the cabinet beside the face: walking hard, 0.8 px,
