@@ -704,6 +704,11 @@ bool headJumped(const hlModuleParams &p, const tlRectified &geometry, const tlPo
            std::abs(location.id - last.id) > kHeadMaxJumpDispPx;
 }
 
+// jumpRefusal's refusal of a jumped blob whose shape is not a head's (the
+// far head's placement rules judge it again: beside the cabinet the shape's
+// window takes the cabinet too).
+constexpr const char *kJumpedNoHeadShape = "jumped, no head's shape";
+
 // The jump rule of a tracked head (trackHeadRules): RETURN why `object` at
 // `location` is refused (it jumped too far, or jumped onto a blob without a
 // head's shape), or nullptr when it holds. `hidden` says whether it jumped.
@@ -732,7 +737,7 @@ const char *jumpRefusal(tlTracker *tracker, hlModule::State &state, const tlObje
         return nullptr;
     if (tooFar)
         return "jumped too far";
-    return headShapeOk(tracker, state, object, location, geometry) ? nullptr : "jumped, no head's shape";
+    return headShapeOk(tracker, state, object, location, geometry) ? nullptr : kJumpedNoHeadShape;
 }
 
 // Where the tracker's own blob (`tracked` at `trackedAt`) of a far head
@@ -849,13 +854,20 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             // jump is last frame's lag behind the face, both measurements
             // caught up with it (seed 2 frame 28: 8 px after a placement
             // in the wider jump band).
+            // Only a refusal of the shape is judged so: a blob that moved too
+            // far after a miss or while covered stays refused (walking hard
+            // at seed 4, frame 92: the track on the cabinet since frame 86,
+            // missed in 91, is lost and the face located again).
             if (refusal && placed && state.params.headFarPlaceFallback) {
-                const FarTracked verdict = farTrackedBlob(tracker, state, geometry, tracked, trackedAt, *location);
+                const FarTracked verdict = refusal == kJumpedNoHeadShape
+                                               ? farTrackedBlob(tracker, state, geometry, tracked, trackedAt, *location)
+                                               : FarTracked::Unjudged;
+                const char *trackedRefusal = jumpRefusal(tracker, state, before, covered, geometry, tracked, trackedAt, hidden);
                 if (verdict == FarTracked::Behind) {
                     traceLine(state, "far head: placed blob kept (%s): the tracker's blob lies behind the face", refusal);
                     refusal = nullptr;
-                } else if ((verdict == FarTracked::Agrees && state.params.headFarFallbackAgreed) ||
-                           !jumpRefusal(tracker, state, before, covered, geometry, tracked, trackedAt, hidden)) {
+                } else if (!trackedRefusal || (verdict == FarTracked::Agrees && state.params.headFarFallbackAgreed &&
+                                               trackedRefusal == kJumpedNoHeadShape)) {
                     traceLine(state, "far head: placed blob refused (%s), the tracker's kept", refusal);
                     *object = tracked;
                     *location = trackedAt;

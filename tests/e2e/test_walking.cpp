@@ -1,6 +1,8 @@
 // test_walking.cpp - end-to-end promises on the person walking a figure of eight in the room.
 #include "e2e.h"
 
+#include <cstdint>
+
 using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
 namespace measure = hot::e2e::measure;
@@ -231,3 +233,58 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingHeadE2E,
                          testing::Values("clean", "lightingChanges", "secondPerson", "noise", "beigeShirt",
                                          "weakTexture", "realLens", "tilt", "motionBlur"),
                          hot::e2e::variantName);
+
+// The seed changes the walking scene's textures, jitter and noise only; the
+// far head's rules must not care. `variant` of the walk at scene `seed`,
+// with `change` applied to the module's defaults (none: as kept).
+namespace {
+hot::eval::Metrics runAtSeed(const std::string &variant, std::uint64_t seed,
+                             const std::function<void(hlModuleParams &)> &change = {})
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "walking";
+    scene.seed = seed;
+    EXPECT_TRUE(hot::eval::applyVariant(variant, scene)) << variant;
+    hot::eval::EvalOptions options;
+    if (change)
+        change(options.config.module);
+    hot::eval::Metrics metrics = hot::eval::evaluate(scene, options);
+    EXPECT_TRUE(metrics.error.empty()) << metrics.error;
+    std::printf("walking/%s seed %d: head %d/%d, %.2f cm, p95 %.1f cm\n", variant.c_str(), static_cast<int>(seed),
+                metrics.head.detectedFrames, metrics.head.visibleFrames, metrics.head.medianErrorCm,
+                metrics.head.p95ErrorCm);
+    return metrics;
+}
+} // namespace
+
+// Walking hard at seed 2 (docs/BENCHMARKS.md, "What changed" 58): the far
+// head's placement caught up with the face walking past the cabinet (frame
+// 19, 14 px), the jump rule refused it and the fallback kept the tracker's
+// blob, which had slid onto the cabinet (its skin 0.9-1 px behind the
+// face): the head stayed on the cabinet for 28 frames, 117 of 120 found,
+// p95 122 cm. A tracker's blob behind the face is no fallback
+// (headFarFallbackBehindPx), and one that agrees with the placed blob is
+// kept though it jumped too (headFarFallbackAgreed; frame 28, both 8 px
+// from a lagging placement): 120 of 120, p95 under 15 cm.
+TEST(WalkingE2E, HardHeadAtSeed2NotKeptOnTheCabinet)
+{
+    const hot::eval::Metrics kept = runAtSeed("hard", 2);
+    hot::e2e::expectHolds(kept, {"head detected >= 98%"});
+    EXPECT_LT(kept.head.p95ErrorCm, 15.0);
+    const hot::eval::Metrics behind = runAtSeed("hard", 2, [](hlModuleParams &m) { m.headFarFallbackBehindPx = 0.0; });
+    EXPECT_GT(behind.head.p95ErrorCm, 60.0);
+    const hot::eval::Metrics agreed = runAtSeed("hard", 2, [](hlModuleParams &m) { m.headFarFallbackAgreed = false; });
+    EXPECT_FALSE(hot::e2e::promiseHeld(agreed, "head detected >= 98%"));
+}
+
+// Walking motionBlur at seed 3: trackLib found no blob for the far head in
+// frames 23-24 (its pair correlation, the face's core 0.41-0.50 at 2.9 m),
+// the head was lost and not located again until frame 31 (112 of 120). A
+// far head trackLib misses is placed at its prediction on its face's depth
+// for a frame (headFarMissPlaceFrames).
+TEST(WalkingE2E, MotionBlurHeadAtSeed3PlacedWhenTrackLibMisses)
+{
+    hot::e2e::expectHolds(runAtSeed("motionBlur", 3), {"head detected >= 98%"});
+    EXPECT_FALSE(hot::e2e::promiseHeld(
+        runAtSeed("motionBlur", 3, [](hlModuleParams &m) { m.headFarMissPlaceFrames = 0; }), "head detected >= 98%"));
+}

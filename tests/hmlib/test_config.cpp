@@ -109,7 +109,7 @@ TEST(hlParamsLoad, ReadsTheFarShouldersKey)
     EXPECT_DOUBLE_EQ(module.handFarMinBelowHeadCm, 0.0);
 }
 
-// The far head's and far hand's keys of changes 53-55 are read by name,
+// The far head's and far hand's keys of changes 53-55 and 58 are read by name,
 // and a switch takes YAML's true/false as well as 0/1 (a user copying
 // HMLIB.md's defaults writes `headFarPlaceFallback: true`).
 TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
@@ -119,7 +119,10 @@ TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_far_head.yml", "module:\n  headFarPlaceFallback: false\n"
                                                           "  headFarPlaceDepth: 0\n  headFarPlaceFillPct: 45\n"
                                                           "  headFarJumpBandPx: 0.75\n  handFarRegionBehindPx: 0.8\n"
-                                                          "  headFarNearerBeyondCm: 180\n  handEndArmDepthCm: 30\n"),
+                                                          "  headFarNearerBeyondCm: 180\n  handEndArmDepthCm: 30\n"
+                                                          "  headFarFallbackBehindPx: 0.7\n"
+                                                          "  headFarFallbackAgreed: false\n"
+                                                          "  headFarMissPlaceFrames: 2\n"),
                              nullptr, &module, &error))
         << error;
     EXPECT_FALSE(module.headFarPlaceFallback); // default true
@@ -129,6 +132,9 @@ TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
     EXPECT_DOUBLE_EQ(module.handFarRegionBehindPx, 0.8);  // default 0.6
     EXPECT_DOUBLE_EQ(module.headFarNearerBeyondCm, 180.0); // default 200
     EXPECT_DOUBLE_EQ(module.handEndArmDepthCm, 30.0);     // default 40
+    EXPECT_DOUBLE_EQ(module.headFarFallbackBehindPx, 0.7); // default 0.5
+    EXPECT_FALSE(module.headFarFallbackAgreed);            // default true
+    EXPECT_EQ(module.headFarMissPlaceFrames, 2);           // default 1
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_true.yml", "module:\n  headFarPlaceFallback: true\n"), nullptr, &module,
                              &error))
         << error;
