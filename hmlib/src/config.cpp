@@ -121,6 +121,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"torsoMaxSkinPct", &m.torsoMaxSkinPct},
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},
           {"handEndFarBandCm", &m.handEndFarBandCm}, {"handEndArmDepthCm", &m.handEndArmDepthCm},
+          {"handEndNearArmDepthCm", &m.handEndNearArmDepthCm},
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},
           {"handEndMaxWidthCm", &m.handEndMaxWidthCm}, {"handFaceGapPx", &m.handFaceGapPx},
           {"handEndBeforeFaceMaxWidthCm", &m.handEndBeforeFaceMaxWidthCm},

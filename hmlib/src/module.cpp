@@ -146,14 +146,15 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             // A blob already before the face is the hand itself.
             const bool excludeFace = p.handFaceGapPx > 0.0 && !onFace(p, *location, *head);
             end = findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured, otherHand);
-            // Furniture joined to a far hand's arm within the +-6 px (2 m
-            // behind it at 2.6 m): the arm is judged again on the skin
-            // nearer its depth (hlModuleParams::handEndArmDepthCm).
+            // Furniture joined to an arm within the +-6 px (2 m behind a far
+            // hand at 2.6 m; the cabinet 40 cm behind a resting hand at 1.8
+            // m): the arm is judged again on the skin nearer its depth
+            // (hlModuleParams::handEndArmDepthCm, handEndNearArmDepthCm).
             if (end == HandEnd::Wide) {
-                if (const double joinPx = armJoinRetryPx(p, *object, geometry, measured.id); joinPx > 0.0) {
+                if (const std::optional<ArmJoin> join = armJoinRetry(p, *object, geometry, measured.id)) {
                     measured = *location;
                     end = findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured, otherHand,
-                                      joinPx);
+                                      *join);
                 }
             }
             tlImage2WorldGeom(&geometry, &measured, &measured);

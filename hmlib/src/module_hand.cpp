@@ -281,18 +281,24 @@ void setRaisedBounds(const hlModuleParams &p, const tlRectified &geometry, const
     }
 }
 
-double armJoinRetryPx(const hlModuleParams &p, const tlObject &object, const tlRectified &geometry,
-                      double disparityPx)
+std::optional<ArmJoin> armJoinRetry(const hlModuleParams &p, const tlObject &object, const tlRectified &geometry,
+                                    double disparityPx)
 {
-    if (!(p.handEndArmDepthCm > 0.0) || disparityPx <= 0.0 || !isFarHand(p, object, disparityPx, geometry))
-        return 0.0;
-    const double bandPx = disparityPx * disparityPx * p.handEndArmDepthCm / (geometry.focalPx * geometry.baselineCm);
-    return bandPx < kArmJoinPx ? bandPx : 0.0;
+    if (disparityPx <= 0.0)
+        return std::nullopt;
+    const bool far = isFarHand(p, object, disparityPx, geometry);
+    const double depthCm = far ? p.handEndArmDepthCm : p.handEndNearArmDepthCm;
+    if (!(depthCm > 0.0))
+        return std::nullopt;
+    const double bandPx = disparityPx * disparityPx * depthCm / (geometry.focalPx * geometry.baselineCm);
+    if (bandPx >= kArmJoinPx)
+        return std::nullopt;
+    return ArmJoin{bandPx, far ? bandPx : kArmJoinPx};
 }
 
 HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                  const tlRectified &geometry, bool excludeFace, tlPoint &measured, const tlPoint *otherHand,
-                 double joinPx)
+                 const ArmJoin &join)
 {
     const hlModuleParams &p = state.params;
     state.handPixelU.clear();
@@ -345,7 +351,8 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
         if (!skinAt(x, y))
             return false;
         const float d = dispAt(x, y);
-        return d != TL_DISP_INVALID && std::abs(d - measured.id) <= joinPx && !onFace(x, y, d);
+        return d != TL_DISP_INVALID && d >= measured.id - join.behindPx && d <= measured.id + join.frontPx &&
+               !onFace(x, y, d);
     };
     // The arm's pixels: where marks(y - markY + 1, x - markX + 1) is set
     // (fillFrom's frame) or labels(y - markY, x - markX) == label.

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
+#include <optional>
 #include <vector>
 #include <utility>
 
@@ -281,18 +282,25 @@ bool handBehindBlob(tlTracker *tracker, hlModule::State &state, const tlObject &
 // A forearm raised from its elbow has its hand at its end band's top
 // (handEndRaisedBandCm), above the shoulder and not on `otherHand` (the
 // other hand's measured location, world members; NULL: not tracked).
-// `joinPx` [px]: the skin within this disparity of the blob's is joined
-// (kArmJoinPx; a narrower band for a far hand's retry, armJoinRetryPx).
+// `join` [px]: the skin from join.behindPx behind to join.frontPx in front
+// of the blob's disparity is joined (kArmJoinPx each way; narrower bands
+// for the retry of an arm whose end was too wide, armJoinRetry).
 constexpr double kArmJoinPx = 6.0;
+struct ArmJoin {
+    double behindPx = kArmJoinPx;
+    double frontPx = kArmJoinPx;
+};
 HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &head,
                     const tlRectified &geometry, bool excludeFace, tlPoint &measured,
-                    const tlPoint *otherHand = nullptr, double joinPx = kArmJoinPx);
-// The narrower join band [px] (handEndArmDepthCm at `disparityPx`) with
-// which a far hand's arm whose end findHandEnd found too wide (furniture
-// joined to it) is judged again; 0 when no retry is made (the hand is not
-// far, the key is off, or the band is no narrower than kArmJoinPx).
-double armJoinRetryPx(const hlModuleParams &p, const tlObject &object, const tlRectified &geometry,
-                      double disparityPx);
+                    const tlPoint *otherHand = nullptr, const ArmJoin &join = ArmJoin{});
+// The narrower join with which an arm whose end findHandEnd found too wide
+// (furniture joined to it) is judged again, at `disparityPx`: a far hand's
+// within handEndArmDepthCm each way, a nearer hand's within
+// handEndNearArmDepthCm behind it and the +-6 px in front (narrowed in
+// front too, a desk under the lighting drift took a typing hand's end); no retry
+// (nullopt) when the key is off or the band is no narrower than kArmJoinPx.
+std::optional<ArmJoin> armJoinRetry(const hlModuleParams &p, const tlObject &object, const tlRectified &geometry,
+                                    double disparityPx);
 
 } // namespace hlmodule
 

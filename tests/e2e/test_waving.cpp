@@ -46,3 +46,32 @@ TEST(WavingE2E, JpegHandSkinFromFaceNotMovedInNg)
     hot::e2e::expectHolds(with, {"left hand median <= 4 cm"});
     EXPECT_LT(2 * moved.leftHand.detectedFrames, moved.leftHand.visibleFrames);
 }
+
+// The resting left hand of the hard room at another scene seed: the
+// skin-coloured cabinet 40 cm behind it joined its bare forearm within the
+// arm's +-6 px, the arm's end read as furniture and the hand stayed at its
+// blob, 1-3 cm too deep; judged again on the skin within 20 cm behind the
+// blob (handEndNearArmDepthCm) the hand is its arm's end. At seed 2 the
+// left arm's hor angle read 6.0 deg (median) without the rule, 1-2 with
+// it; the bounds are the promises (5 deg, the hand 4 cm).
+TEST(WavingE2E, HardLeftArmAtSeedTwoWithItsCabinetLeftOut)
+{
+    auto run = [](double nearArmDepthCm) {
+        hot::scene::SceneOptions scene;
+        scene.scenario = "waving";
+        scene.seed = 2;
+        EXPECT_TRUE(hot::eval::applyVariant("hard", scene));
+        hot::eval::EvalOptions options;
+        options.config.module.handEndNearArmDepthCm = nearArmDepthCm;
+        hot::eval::Metrics metrics = hot::eval::evaluate(scene, options);
+        EXPECT_TRUE(metrics.error.empty()) << metrics.error;
+        return metrics;
+    };
+    const hot::eval::Metrics with = run(hlModuleParams{}.handEndNearArmDepthCm), without = run(0.0);
+    std::printf("waving/hard seed 2: left arm hor %.2f deg, left hand %.2f cm; %.2f deg, %.2f cm without the rule\n",
+                with.pose.left.horDeg, with.leftHand.medianErrorCm, without.pose.left.horDeg,
+                without.leftHand.medianErrorCm);
+    hot::e2e::expectAllHold(with);
+    EXPECT_LE(with.pose.left.horDeg, 5.0);
+    EXPECT_GT(without.pose.left.horDeg, 5.0);
+}

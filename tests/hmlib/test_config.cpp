@@ -122,7 +122,8 @@ TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
                                                           "  headFarNearerBeyondCm: 180\n  handEndArmDepthCm: 30\n"
                                                           "  headFarFallbackBehindPx: 0.7\n"
                                                           "  headFarFallbackAgreed: false\n"
-                                                          "  headFarMissPlaceFrames: 2\n"),
+                                                          "  headFarMissPlaceFrames: 2\n"
+                                                          "  handEndNearArmDepthCm: 15\n"),
                              nullptr, &module, &error))
         << error;
     EXPECT_FALSE(module.headFarPlaceFallback); // default true
@@ -135,6 +136,7 @@ TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
     EXPECT_DOUBLE_EQ(module.headFarFallbackBehindPx, 0.7); // default 0.5
     EXPECT_FALSE(module.headFarFallbackAgreed);            // default true
     EXPECT_EQ(module.headFarMissPlaceFrames, 2);           // default 1
+    EXPECT_DOUBLE_EQ(module.handEndNearArmDepthCm, 15.0); // default 20
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_true.yml", "module:\n  headFarPlaceFallback: true\n"), nullptr, &module,
                              &error))
         << error;

@@ -271,6 +271,18 @@ struct hlModuleParams {
     /// arm, whose end then read as furniture (walking hard's left hand
     /// left on its bare forearm, 10-15 cm too high). 0: off.
     double handEndArmDepthCm = 40.0;
+    /// A nearer hand's arm (not far, as handEndArmDepthCm) whose end is too
+    /// wide for a hand is judged again on the skin within this depth [cm]
+    /// behind the blob (d^2 x cm / (f B); in front the +-6 px stay): the
+    /// skin-coloured cabinet 40 cm behind the resting left hand of the
+    /// standing scenes (3.6-4 px behind its blob at 1.8 m) joined its bare
+    /// forearm, the end read as furniture and the hand stayed at its blob,
+    /// 1.2-2.7 cm too deep (strokes, waving, pointing hard at seeds 2 and
+    /// 3: left arm hor 5.2-6.6 deg). 15-20 cm hold, 25 cm lets the cabinet
+    /// in again, 30 cm puts the hand on its edge. The front stays: a desk
+    /// under the lighting drift in front of a typing hand took its end
+    /// (typing hard) when the front band narrowed too. 0: off.
+    double handEndNearArmDepthCm = 20.0;
     /// A forearm bent towards the camera spans less than forearmMinExtentCm
     /// from the shoulder (the resting left arm of the rendered scenes: 12-13
     /// cm); skin joined to the hand covering more than this [cm2] is still
