@@ -51,6 +51,23 @@ void traceHand(std::ostream &out, const char *name, const hot::scene::ObjectTrut
     out << "\n";
 }
 
+// The right hand's damped speed, what the segmenter reads, and each
+// movement of the right hand that ended this frame (what the strokes F1
+// matches against the script).
+void traceMotion(std::ostream &out, double speedCmPerS, const std::vector<hot::demo::MotionReport> &events)
+{
+    char text[240];
+    std::snprintf(text, sizeof text, "  right speed %.1f cm/s\n", speedCmPerS);
+    out << text;
+    for (const hot::demo::MotionReport &event : events) {
+        if (event.object != "right_hand")
+            continue;
+        std::snprintf(text, sizeof text, "  right motion_end %.0f-%.0f ms, %s%s\n", event.startMs, event.endMs,
+                      event.linear ? "linear" : "non-linear", event.periodic ? ", periodic" : "");
+        out << text;
+    }
+}
+
 // One arm's trace line: the reported arm's horizontal and vertical angles
 // against the truth's, and the horizontal angle error with the truth's head
 // and the reported hand, and with the reported head and the truth's hand
@@ -337,6 +354,7 @@ Metrics evaluate(const hot::scene::SceneOptions &scene, const EvalOptions &optio
                 traceArm(*options.trace, "right", *report.pose.right, truth, report.head, report.rightHand, -1);
             if (report.pose.valid && report.pose.left && report.leftHand.status == "ok")
                 traceArm(*options.trace, "left", *report.pose.left, truth, report.head, report.leftHand, +1);
+            traceMotion(*options.trace, pipeline.human().rightHand().speed(), report.events);
         }
         head.add(report.head, truth.head, visible(truth.head, width, height, options.minVisibility));
         right.add(report.rightHand, truth.rightHand,
