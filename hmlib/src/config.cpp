@@ -30,6 +30,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"minStartMs", &p.motion.minStartMs},
           {"startLeadMs", &p.motion.startLeadMs},
           {"minPauseMs", &p.motion.minPauseMs},
+          {"stillExtentCm", &p.motion.stillExtentCm},
           {"maxOffAngleDeg", &p.motion.maxOffAngleDeg},
           {"maxOffCount", &p.motion.maxOffCount},
           {"minIteration", &p.motion.minIteration},

@@ -320,9 +320,13 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
                 }
             }
             if (tMs - riseMs_ >= params_.minStartMs) {
-                current_.init(startMs_, startPoint_, tMs, position);
+                // A damped speed over the threshold with the points held
+                // still is the lag of the last movement, not a new one.
+                if (!heldStill(startMs_, startPoint_, tMs, position)) {
+                    current_.init(startMs_, startPoint_, tMs, position);
+                    recent_.clear();
+                }
                 rising_ = false;
-                recent_.clear();
             }
         } else {
             rising_ = false;
@@ -338,7 +342,7 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
             for (const Recent &frame : recent_)
                 meanSpeed += frame.speedCmPerS;
             meanSpeed /= static_cast<double>(recent_.size());
-            if (meanSpeed < params_.endSpeedCmPerS) {
+            if (meanSpeed < params_.endSpeedCmPerS || heldStill()) {
                 const Recent *end = &recent_.back();
                 for (const Recent &frame : recent_) {
                     if (frame.speedCmPerS < params_.endSpeedCmPerS) {
@@ -358,6 +362,36 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
     lastPosition_ = position;
     hasLast_ = true;
     return ended;
+}
+
+bool hlMotionSegmenter::heldStill() const
+{
+    if (recent_.size() < 2 || recent_.back().tMs - recent_.front().tMs < params_.minPauseMs / 2.0)
+        return false;
+    const Eigen::Vector3d weight(1.0, 1.0, params_.depthWeight);
+    Eigen::Vector3d low = recent_.front().position.cwiseProduct(weight), high = low;
+    for (const Recent &frame : recent_) {
+        const Eigen::Vector3d point = frame.position.cwiseProduct(weight);
+        low = low.cwiseMin(point);
+        high = high.cwiseMax(point);
+    }
+    return withinStillExtent((high - low).norm(), recent_.back().tMs - recent_.front().tMs);
+}
+
+bool hlMotionSegmenter::heldStill(double fromMs, const Eigen::Vector3d &from, double tMs,
+                                  const Eigen::Vector3d &point) const
+{
+    const Eigen::Vector3d weight(1.0, 1.0, params_.depthWeight);
+    return withinStillExtent((point - from).cwiseProduct(weight).norm(), tMs - fromMs);
+}
+
+bool hlMotionSegmenter::withinStillExtent(double extentCm, double spanMs) const
+{
+    // The bound is for the whole window: over a shorter span (the first
+    // frames of a movement, a tracker missing every other frame) it shrinks
+    // in proportion, or a stroke's slow start would read as still.
+    return params_.stillExtentCm > 0.0 && spanMs > 0.0 &&
+           extentCm <= params_.stillExtentCm * std::min(spanMs, params_.minPauseMs) / params_.minPauseMs;
 }
 
 std::optional<hlMotion> hlMotionSegmenter::interrupt()

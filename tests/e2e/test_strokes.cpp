@@ -129,3 +129,28 @@ TEST(StrokesJpegE2E, WithTheFormerHalfPixelGateTheFirstStrokeIsMissed)
     EXPECT_LT(m.motion.f1, 0.9);
     EXPECT_LT(m.motion.matched, m.motion.truthSegments);
 }
+
+// Scene seed 2, JPEG: through the 500 ms pause after the second stroke the
+// right hand was found every other frame at one point, and hlObject's
+// damping, fed a measurement every 133 ms after a stroke whose points
+// jumped 10-20 cm in depth, kept its speed at 15-36 cm/s: the second and
+// third strokes were one movement (1800-3800 ms, F1 0.57). Its points held
+// within hlMotionParams::stillExtentCm end the second stroke in the pause.
+TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "strokes";
+    scene.seed = 2;
+    ASSERT_TRUE(hot::eval::applyVariant("jpeg", scene));
+    hot::eval::EvalOptions options;
+    const hot::eval::Metrics with = hot::eval::evaluate(scene, options);
+    options.config.human.motion.stillExtentCm = 0.0;
+    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
+    ASSERT_TRUE(with.error.empty() && without.error.empty());
+    std::printf("strokes/jpeg seed 2: F1 %.2f (%d/%d matched), %.2f (%d/%d) without the rule\n", with.motion.f1,
+                with.motion.matched, with.motion.detectedSegments, without.motion.f1, without.motion.matched,
+                without.motion.detectedSegments);
+    hot::e2e::expectHolds(with, {"strokes F1 >= 0.9", "strokes linear/non-linear correct"});
+    EXPECT_LT(without.motion.f1, 0.9);
+    EXPECT_LT(without.motion.detectedSegments, without.motion.truthSegments); // two strokes merged
+}

@@ -316,3 +316,52 @@ TEST(hlMotionSegmenter, StartReachesBackOverABriefLoss)
         }
     }
 }
+
+// A hand that stops while its tracker alternates hit and miss (strokes
+// jpeg, seed 2: found every other frame at one point through the 500 ms
+// pause, its damped speed there 36, 15, 33, 31, 18 and 13 cm/s: hlObject's
+// damping, fed a measurement every 133 ms after a stroke whose points
+// jumped 10-20 cm in depth, oscillates as it decays). The mean stays over
+// the 15 cm/s end threshold and, without hlMotionParams::stillExtentCm,
+// the two strokes are one movement. Its points held at one place end the
+// first stroke in the pause, at the damped test's end point (the first
+// frame of the window under the end speed).
+TEST(hlMotionSegmenter, AHandHeldStillEndsItsStrokeWhateverItsDampedSpeed)
+{
+    for (double stillCm : {3.0, 0.0}) {
+        SCOPED_TRACE(stillCm);
+        hlMotionParams params;
+        params.stillExtentCm = stillCm;
+        hlMotionSegmenter segmenter(params);
+        const double frameMs = trajectories::kFrameMs;
+        const Eigen::Vector3d rest(-50, 115, 165);
+        const Eigen::Vector3d step(-1.2, -2.3, 0); // 2.6 cm a frame, 39 cm/s
+        std::vector<hlMotion> motions;
+        auto feed = [&](int frame, const Eigen::Vector3d &position, double speed) {
+            if (auto ended = segmenter.update(frame * frameMs, position, speed))
+                motions.push_back(*ended);
+        };
+        int frame = 0;
+        for (; frame < 4; ++frame)
+            feed(frame, rest - 12 * step, 0.0);
+        for (int k = 11; k >= 0; --k, ++frame) // the first stroke, arriving at rest
+            feed(frame, rest - k * step, 60.0);
+        for (const double speed : {36.0, 15.0, 33.0, 31.0, 18.0, 13.0}) { // the pause
+            feed(frame, rest, speed);
+            frame += 2;
+        }
+        const int pauseEnd = frame;
+        for (int k = 1; k <= 12; ++k, ++frame) // the second stroke
+            feed(frame, rest + k * step, 60.0);
+        for (int k = 0; k < 8; ++k, ++frame)
+            feed(frame, rest + 12 * step, 5.0);
+        if (stillCm > 0.0) {
+            ASSERT_EQ(motions.size(), 2u);
+            EXPECT_LT(motions[0].endMs(), pauseEnd * frameMs); // ended in the pause
+            EXPECT_EQ(motions[0].endPoint(), rest);
+            EXPECT_GE(motions[1].startMs(), motions[0].endMs());
+        } else {
+            ASSERT_EQ(motions.size(), 1u); // merged across the pause
+        }
+    }
+}

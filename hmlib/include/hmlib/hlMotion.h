@@ -36,6 +36,19 @@ struct hlMotionParams {
     /// mean, not every frame: single noisy frames of a resting hand reach
     /// 20 cm/s, a 250 ms mean stays near 10.
     double minPauseMs = 250.0;
+    /// ... or its measured points over the last minPauseMs (at least half
+    /// of it) within this extent [cm] of each other, in the image plane with
+    /// depth weighed by depthWeight, in proportion to their span (0: off);
+    /// a rise of the damped speed with the points held so does not start
+    /// one. The damped speed lags a hand that stops: with the tracker
+    /// missing every other frame, the damping carried a stroke's speed into
+    /// the pause (strokes jpeg, seed 2: the hand found at one point for
+    /// 500 ms read 15-36 cm/s, two strokes merged), and a still hand's
+    /// depth jitter of 2-5 cm a frame kept it over 15 cm/s (strokes hard,
+    /// seed 3: the S never ended before the scene did). 3 cm per 250 ms is
+    /// 12 cm/s, under the end threshold; a still hand's points span about
+    /// 2 cm in 250 ms.
+    double stillExtentCm = 3.0;
 
     /// Linearity check (HL_MOTION_MAX_OFF_ANGLE, _MAX_OFF_COUNT, _MIN_ITERATION).
     double maxOffAngleDeg = 15.0;
@@ -212,8 +225,8 @@ private:
 /// (CONTRACTS.md section 3): a movement starts when the speed has stayed over
 /// startSpeedCmPerS for minStartMs (its start is the point before the first
 /// one over the threshold, see startLeadMs) and ends when its mean over the last minPauseMs has fallen
-/// under endSpeedCmPerS (its end is the first point of that window under the
-/// threshold).
+/// under endSpeedCmPerS or its points held within stillExtentCm (its end is
+/// the first point of that window under the threshold).
 class hlMotionSegmenter {
 public:
     explicit hlMotionSegmenter(const hlMotionParams &params = {});
@@ -235,6 +248,15 @@ public:
     const hlMotionParams &params() const { return params_; }
 
 private:
+    /// True when the points of the last minPauseMs (at least half of it)
+    /// lie within hlMotionParams::stillExtentCm of each other, in
+    /// proportion to their span.
+    bool heldStill() const;
+    /// True when `point` at `tMs` lies within that extent of `from` at
+    /// `fromMs`: a rise of the damped speed with the points held still.
+    bool heldStill(double fromMs, const Eigen::Vector3d &from, double tMs, const Eigen::Vector3d &point) const;
+    bool withinStillExtent(double extentCm, double spanMs) const;
+
     hlMotionParams params_;
     hlMotion current_;
     hlMotion last_;
