@@ -180,6 +180,12 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
     object->location.wz = location->wz;
 }
 
+// The traced name of a tracked part.
+const char *partName(const tlObject &object)
+{
+    return object.type == TL_HL_HEAD ? "head" : object.type == TL_HL_R_HAND ? "right" : "left";
+}
+
 // Repeats tlLocateStdObject until `accept` takes a candidate. A rejected
 // candidate (a skin-coloured door beside the person, the face when looking
 // for a hand) is searched past in two ways: the rest of the window around
@@ -297,8 +303,16 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
             if (reuseRepeats)
                 done.push_back({key, status, found, extent, *object});
         }
-        if (status != TL_OK || found.id < search.minFoundDisp)
+        if (status != TL_OK)
             continue;
+        if (found.id < search.minFoundDisp) {
+            // Said in the trace: a hand this close in front of the face is
+            // never a candidate (strokes jpeg, seed 3: the resting left hand
+            // found 0.68 px in front of the face, never located).
+            traceLine(state, "locate %s: blob (%.1f, %.1f) d %.2f px in front of the face, under %.2f px: not a candidate",
+                      partName(*object), found.ix, found.iy, found.id, search.minFoundDisp);
+            continue;
+        }
         // The candidate's extent in the world: furniture is far larger than a hand or a face.
         const double extentWidthCm = tlScaleImage2World(&geometry, extent.width, found.id);
         const double extentHeightCm = tlScaleImage2World(&geometry, extent.height, found.id);
@@ -611,12 +625,6 @@ double movedCm(const tlRectified &geometry, double slackPx, const tlPoint &from,
         dz = std::max(0.0, dz - (geometry.focalPx * geometry.baselineCm / (to.id - slackPx) -
                                  geometry.focalPx * geometry.baselineCm / to.id));
     return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-// The traced name of a tracked part.
-const char *partName(const tlObject &object)
-{
-    return object.type == TL_HL_HEAD ? "head" : object.type == TL_HL_R_HAND ? "right" : "left";
 }
 
 // rejectTrack with the refusing `rule` traced (hlModule::setTrace).
