@@ -21,7 +21,7 @@ std::string writeYaml(const std::string &name, const std::string &body)
 TEST(hlParamsLoad, OverridesNamedMembersOnly)
 {
     const std::string path = writeYaml("hl_ok.yml",
-                                       "motion:\n  startSpeedCmPerS: 25.5\n  minIteration: 8\n"
+                                       "motion:\n  startSpeedCmPerS: 25.5\n  minIteration: 8\n  stillExtentCm: 0\n"
                                        "human:\n  handMemoryMs: 0\n"
                                        "pose:\n  angleDamp: 0.5\n  maxArmGapMs: 300\n"
                                        "module:\n  armLengthCm: 80\n");
@@ -31,6 +31,7 @@ TEST(hlParamsLoad, OverridesNamedMembersOnly)
     ASSERT_TRUE(hlParamsLoad(path, &params, &module, &error)) << error;
     EXPECT_DOUBLE_EQ(params.motion.startSpeedCmPerS, 25.5);
     EXPECT_EQ(params.motion.minIteration, 8);
+    EXPECT_DOUBLE_EQ(params.motion.stillExtentCm, 0.0); // the held-still end test off
     EXPECT_DOUBLE_EQ(module.armLengthCm, 80.0);
     EXPECT_DOUBLE_EQ(params.handMemoryMs, 0.0); // labels by side only
     EXPECT_DOUBLE_EQ(params.pose.angleDamp, 0.5);
