@@ -46,7 +46,7 @@ TEST(StillE2EBareForearms, HandsAtTheirEnds)
 // 5.0 deg, just over the promise (docs/BENCHMARKS.md "What changed" 44);
 // with the far depth the mean of region and blocks (change 45) the far
 // rules on it no longer break it. Since the head's centroid lies 4.0 cm
-// behind the face ("What changed" 58; 3.5 before) the arm holds either way
+// behind the face ("What changed" 59; 3.5 before) the arm holds either way
 // (4.4 deg; its angle is read from the head): the far rules' mark on this
 // 2 m hand is now its p95, 6.1 cm as kept against 6.6 with them.
 TEST(StillE2EHard, RightHandAtItsEnd)

@@ -257,7 +257,7 @@ hot::eval::Metrics runAtSeed(const std::string &variant, std::uint64_t seed,
 }
 } // namespace
 
-// Walking hard at seed 2 (docs/BENCHMARKS.md, "What changed" 58): the far
+// Walking hard at seed 2 (docs/BENCHMARKS.md, "What changed" 61): the far
 // head's placement caught up with the face walking past the cabinet (frame
 // 19, 14 px), the jump rule refused it and the fallback kept the tracker's
 // blob, which had slid onto the cabinet (its skin 0.9-1 px behind the

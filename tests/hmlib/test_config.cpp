@@ -110,7 +110,7 @@ TEST(hlParamsLoad, ReadsTheFarShouldersKey)
     EXPECT_DOUBLE_EQ(module.handFarMinBelowHeadCm, 0.0);
 }
 
-// The far head's and far hand's keys of changes 53-55 and 58 are read by name,
+// The far head's and far hand's keys of changes 53-55, 61 and 62 are read by name,
 // and a switch takes YAML's true/false as well as 0/1 (a user copying
 // HMLIB.md's defaults writes `headFarPlaceFallback: true`).
 TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
