@@ -91,10 +91,11 @@ inline void expectAllHoldBut(const hot::eval::Metrics &metrics, const std::vecto
 // The metrics of `scenario` with scene `variant` and a changed setting in
 // `options` (a counterfactual: what a rule does), rendered afresh, not kept.
 inline hot::eval::Metrics runWith(const std::string &scenario, const std::string &variant,
-                                  const hot::eval::EvalOptions &options)
+                                  const hot::eval::EvalOptions &options, std::uint64_t seed = 1)
 {
     hot::scene::SceneOptions scene;
     scene.scenario = scenario;
+    scene.seed = seed;
     EXPECT_TRUE(hot::eval::applyVariant(variant, scene)) << variant;
     hot::eval::Metrics metrics = hot::eval::evaluate(scene, options);
     EXPECT_TRUE(metrics.error.empty()) << metrics.error;

@@ -52,14 +52,29 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // A tracked hand does not jump (hlModuleParams::handMaxSpeedCmS): with the
 // rig tilted, a hand's measured location moved more than 300 cm/s in one
 // frame (the rendered hands move at most 230) when the tracking window held
-// the other hand or the arm; without the rule the right hand carried the
-// left one's label for 1667 ms. Rejected, the hand is lost and located again.
+// the other hand or the arm. Rejected, the hand is lost and located again.
+// Since change 60 the lone hand's relabelling (hlParams::handLoneMemoryMs)
+// also repairs seed 1's swap: without both rules the right hand carries the
+// left one's label for 3800 ms, without either one alone for none. At seed
+// 3 the speed rule alone keeps the head: found in 92 of 92 visible frames
+// with it, 90 without.
 TEST(CrossingRule, TrackedHandDoesNotJump)
 {
-    const auto [with, without] = counterfactual(
-        "crossing", "tilt", [](hlModuleParams &m) { m.handMaxSpeedCmS = 0.0; }, {measure::longestSwap});
+    hot::eval::EvalOptions neither, noSpeed;
+    neither.config.module.handMaxSpeedCmS = noSpeed.config.module.handMaxSpeedCmS = 0.0;
+    neither.config.human.handLoneMemoryMs = 0.0;
+    const hot::eval::Metrics &with = runOnce("crossing", "tilt");
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "tilt", neither);
+    const hot::eval::Metrics &atSeed3 = runOnce("crossing", "tilt", 3);
+    const hot::eval::Metrics atSeed3NoSpeed = hot::e2e::runWith("crossing", "tilt", noSpeed, 3);
+    std::printf("crossing/tilt: longest swap %.0f ms, %.0f ms without both rules; seed 3 head %d/%d, %d/%d "
+                "without the speed rule\n",
+                with.swaps.longestMs, without.swaps.longestMs, atSeed3.head.detectedFrames,
+                atSeed3.head.visibleFrames, atSeed3NoSpeed.head.detectedFrames, atSeed3NoSpeed.head.visibleFrames);
     EXPECT_LE(with.swaps.longestMs, 500.0);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
+    EXPECT_GE(atSeed3.head.detectionRate, 0.98);
+    EXPECT_LT(atSeed3NoSpeed.head.detectionRate, 0.98);
 }
 
 // A hand passing in front of a face still half in view leaves the head

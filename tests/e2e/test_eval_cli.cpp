@@ -1,39 +1,23 @@
 // test_eval_cli.cpp - hot_eval as a user runs it: the table's columns, several seeds, the summary line.
+#include "command_run.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct EvalRun {
-    int status;
-    std::string out, err;
-};
-
-EvalRun runEval(const std::string &args)
+// Runs hot_eval with `args`, capturing stdout and stderr.
+hot::test::CommandRun runEval(const std::string &args)
 {
     const fs::path work = fs::temp_directory_path() /
                           ("hot_test_eval_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(work);
-    const fs::path out = work / "stdout.txt", err = work / "stderr.txt";
-    const std::string command =
-        std::string("'") + HOT_EVAL_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    auto slurp = [](const fs::path &p) {
-        std::ifstream in(p);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    };
-    EvalRun run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+    const hot::test::CommandRun run = hot::test::runCommand(HOT_EVAL_EXE, args, work);
     fs::remove_all(work);
     return run;
 }
@@ -44,7 +28,7 @@ int lineCount(const std::string &text) { return static_cast<int>(std::count(text
 // rows holding every promise on stderr, out of the table on stdout.
 TEST(hotEvalCli, SeveralSeedsGiveOneRowEachWithItsSeed)
 {
-    const EvalRun run = runEval("--quiet --scenarios still --variants clean --seconds 1 --seeds 1,2");
+    const hot::test::CommandRun run = runEval("--quiet --scenarios still --variants clean --seconds 1 --seeds 1,2");
     EXPECT_EQ(run.status, 0) << run.err;
     EXPECT_EQ(lineCount(run.out), 4) << run.out; // header, rule, two rows
     EXPECT_NE(run.out.find("| scenario | variant | seed | frames |"), std::string::npos) << run.out;
@@ -56,7 +40,7 @@ TEST(hotEvalCli, SeveralSeedsGiveOneRowEachWithItsSeed)
 // One seed keeps the columns scripts read: no seed column.
 TEST(hotEvalCli, OneSeedHasNoSeedColumn)
 {
-    const EvalRun run = runEval("--quiet --scenarios still --variants clean --seconds 1 --seed 3");
+    const hot::test::CommandRun run = runEval("--quiet --scenarios still --variants clean --seconds 1 --seed 3");
     EXPECT_EQ(run.status, 0) << run.err;
     EXPECT_NE(run.out.find("| scenario | variant | frames |"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("| still | clean | 15 |"), std::string::npos) << run.out;
@@ -64,7 +48,7 @@ TEST(hotEvalCli, OneSeedHasNoSeedColumn)
 
 TEST(hotEvalCli, SeedAndSeedsTogetherIsAnError)
 {
-    const EvalRun run = runEval("--quiet --scenarios still --seed 1 --seeds 2,3");
+    const hot::test::CommandRun run = runEval("--quiet --scenarios still --seed 1 --seeds 2,3");
     EXPECT_EQ(run.status, 2);
     EXPECT_NE(run.err.find("--seed excludes --seeds"), std::string::npos) << run.err;
 }

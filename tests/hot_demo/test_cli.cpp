@@ -1,4 +1,6 @@
 // test_cli.cpp - hot_demo as a user runs it: exit codes, one-line errors, skipped frames, stats.
+#include "command_run.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -9,32 +11,15 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct DemoRun {
-    int status;
-    std::string out, err;
-};
+using DemoRun = hot::test::CommandRun;
 
 // Runs hot_demo with `args`, capturing stdout and stderr.
-DemoRun runDemo(const std::string &args, const fs::path &work)
-{
-    const fs::path out = work / "stdout.txt", err = work / "stderr.txt";
-    const std::string command = std::string("'") + HOT_DEMO_EXE + "' " + args + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    auto slurp = [](const fs::path &p) {
-        std::ifstream in(p);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    };
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
+DemoRun runDemo(const std::string &args, const fs::path &work) { return hot::test::runCommand(HOT_DEMO_EXE, args, work); }
 
 int lineCount(const std::string &text)
 {
