@@ -234,14 +234,15 @@ bool placeMissedFarHead(tlTracker *tracker, hlModule::State &state, const tlObje
         return false;
     // The prediction trackLib searched around (its window is object.window).
     const double now = tlTrackerTime(tracker);
-    const double dtSeconds = (now - before.timeMs) / 1000.0;
     tlObject placed = before;
     placed.window = object.window;
     placed.timeMs = now;
     tlPoint at = before.location;
-    at.ix += before.velocity[0] * dtSeconds;
-    at.iy += before.velocity[1] * dtSeconds;
-    at.id += before.velocity[2] * dtSeconds;
+    double predicted[3];
+    tlTrackPredict(&before, now, predicted);
+    at.ix = predicted[0];
+    at.iy = predicted[1];
+    at.id = predicted[2];
     if (!placeFarHead(tracker, state, before, geometry, p.headFarPlaceBandPx, true, placed, at))
         return false;
     traceLine(state, "far head: trackLib found no blob, placed on its face's depth (%d in a row)",

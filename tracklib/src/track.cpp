@@ -14,8 +14,7 @@ static const double kTrackBinPx = 1.0;
  * trusted on its own (locate.cpp's smallest searchable blob). */
 static const int kCoreMinSidePx = 8;
 
-/* The predicted image position (u, v, d) of `object` at `tMs`. */
-static void _tlPredict(const tlObject *object, double tMs, double predicted[3])
+void tlTrackPredict(const tlObject *object, double tMs, double predicted[3])
 {
     const double dtSeconds = std::max(0.0, (tMs - object->timeMs) / 1000.0);
     predicted[0] = object->location.ix + object->velocity[0] * dtSeconds;
@@ -40,7 +39,7 @@ int tlTrackWindow(const tlTracker *tracker, const tlObject *object, double tMs, 
     if (object->status != TL_OK && object->status != TL_OCCLUDED)
         return TL_EINVAL;
     double predicted[3];
-    _tlPredict(object, tMs, predicted);
+    tlTrackPredict(object, tMs, predicted);
     const double disparity = _tlClampDisparity(tracker->params, predicted[2]);
     const tlRectified &geometry = tracker->geometry;
     /* the margin lies on each side of the object */
@@ -89,7 +88,7 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
     const tlRectified &geometry = tracker->geometry;
     const double now = tlTrackerTime(tracker);
     double predicted[3];
-    _tlPredict(object, now, predicted);
+    tlTrackPredict(object, now, predicted);
     const double predictedDisp = _tlClampDisparity(params, predicted[2]);
     tlWindow window;
     tlTrackWindow(tracker, object, now, &window);

@@ -34,6 +34,11 @@ int tlTrack(tlTracker *tracker, tlPoint *location, tlObjectType type,
  * RETURN TL_OK, TL_OCCLUDED, TL_LOST or a negative tlError. */
 int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object);
 
+/* The image position (u, v, d) tlTrackStdObject predicts for `object` at
+ * time `tMs` [ms]: its last location moved by its image velocity (no move
+ * for a time before its last). */
+void tlTrackPredict(const tlObject *object, double tMs, double predicted[3]);
+
 /* The window tlTrackStdObject would process for `object` at time `tMs`
  * (prediction plus margin, clipped to the image). RETURN 0 or a tlError. */
 int tlTrackWindow(const tlTracker *tracker, const tlObject *object, double tMs,
