@@ -117,7 +117,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handEndTilePx", &m.handEndTilePx}, {"handEndTileMinPx", &m.handEndTileMinPx},
           {"handEndTileMaxGapPx", &m.handEndTileMaxGapPx},
           {"handDepthBandCm", &m.handDepthBandCm}, {"handDepthBandMinSidePx", &m.handDepthBandMinSidePx},
-          {"handDepthBandMaxGapPx", &m.handDepthBandMaxGapPx},
+          {"handDepthBandMaxGapPx", &m.handDepthBandMaxGapPx}, {"handDepthBandWeight", &m.handDepthBandWeight},
           {"handDepthBehindPx", &m.handDepthBehindPx}, {"handDepthFrontPx", &m.handDepthFrontPx},
           {"torsoMaxSkinPct", &m.torsoMaxSkinPct},
           {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"handEndBandCm", &m.handEndBandCm},

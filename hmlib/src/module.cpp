@@ -159,6 +159,10 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             }
             tlImage2WorldGeom(&geometry, &measured, &measured);
             atArmEnd = end == HandEnd::Found;
+            static const char *const verdicts[] = {"unjudged", "alone", "wide", "found"};
+            traceLine(state, "hand end %s: %s, (%.1f, %.1f) px, the blob at (%.1f, %.1f)",
+                      object->type == TL_HL_R_HAND ? "right" : "left", verdicts[static_cast<int>(end)], measured.ix,
+                      measured.iy, location->ix, location->iy);
             if (!excludeFace && onFace(p, measured, *head)) {
                 measured = *location;
                 atArmEnd = false;

@@ -222,10 +222,20 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     // hard, taking them either way, lost its hands: 2.1 -> 19.0 cm), and
     // by at most handDepthBandMaxGapPx (crossing hard: bands 1.0-2.7 px
     // nearer, the other hand passing in front, made a 733 ms swap).
-    if (const std::optional<double> window = blocksTaken && !asRegion
-                                                 ? farBlocks
-                                                 : handDisparity(tracker, state, colour, box, location.id, asRegion);
-        window && (!measured || *window > *measured || *measured - *window > p.handDepthBandMaxGapPx))
+    const std::optional<double> window =
+        blocksTaken && !asRegion ? farBlocks : handDisparity(tracker, state, colour, box, location.id, asRegion);
+    const bool bandTaken =
+        measured && window && *measured >= *window && *measured - *window <= p.handDepthBandMaxGapPx;
+    traceLine(state, "hand depth %s: window %.2f px, band %.2f px: %s", object.type == TL_HL_R_HAND ? "right" : "left",
+              window ? *window : -1.0, measured ? *measured : -1.0, bandTaken ? "band" : "window");
+    // The band is the hand's far end (its fingers, nearer than its centre
+    // when it rests tilted towards the camera), the window holds the wrist
+    // behind it: the hand's surface lies between the two
+    // (handDepthBandWeight).
+    if (bandTaken)
+        measured = std::clamp(p.handDepthBandWeight, 0.0, 1.0) * *measured +
+                   (1.0 - std::clamp(p.handDepthBandWeight, 0.0, 1.0)) * *window;
+    else if (window)
         measured = window;
     if (!measured)
         return;

@@ -80,3 +80,28 @@ INSTANTIATE_TEST_SUITE_P(Variants, StillAllE2E,
                                          "secondPerson", "weakTexture", "skinFurniture", "jpeg", "tilt", "hard",
                                          "bareForearms"),
                          hot::e2e::variantName);
+
+// Scene seed 3, short sleeves: the resting right hand's depth on its own
+// pixels at the arm's end (its fingers, 0.6-0.8 px nearer than the window's
+// skin, 2-3.7 cm too near) or on its window (the wrist behind it, 2-3.6 cm
+// too far) flipped on the 0.65 px that took the band alone: the arm's
+// horizontal angle 7.1 deg. The two weighed together
+// (hlModuleParams::handDepthBandWeight), within 1.2 px of each other, give
+// the hand's depth in every frame: within 2 cm, its arm within 4 deg.
+TEST(StillE2EBareForearms, SeedThreeRightHandBetweenItsFingersAndWrist)
+{
+    hot::e2e::expectHolds(runOnce("still", "bareForearms", 3),
+                          {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
+    hot::eval::EvalOptions options;
+    options.config.module.handDepthBandWeight = 1.0;
+    options.config.module.handDepthBandMaxGapPx = 0.65;
+    const hot::eval::Metrics without = hot::e2e::runWith("still", "bareForearms", options, 3);
+    const hot::eval::Metrics &with = runOnce("still", "bareForearms", 3);
+    std::printf("still/bareForearms seed 3: right hand %.2f cm, arm hor %.2f deg; %.2f cm, %.2f deg without the rule\n",
+                with.rightHand.medianErrorCm, with.pose.right.horDeg, without.rightHand.medianErrorCm,
+                without.pose.right.horDeg);
+    EXPECT_LT(with.rightHand.medianErrorCm, 2.5);
+    EXPECT_LT(with.pose.right.horDeg, 4.0);
+    EXPECT_GT(without.pose.right.horDeg, 5.0);
+    EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 1.0);
+}

@@ -66,11 +66,13 @@ TEST(hlParamsLoad, ReadsTheHandDepthKeys)
 {
     const std::string path = writeYaml("hl_hand_depth.yml",
                                        "module:\n  handDepthBandCm: 0\n  handDepthBandMinSidePx: 9\n"
-                                       "  handDepthBandMaxGapPx: 1.5\n  handDepthBehindPx: 1\n  handDepthFrontPx: 4\n");
+                                       "  handDepthBandMaxGapPx: 1.5\n  handDepthBandWeight: 1\n  handDepthBehindPx: 1\n"
+                                       "  handDepthFrontPx: 4\n");
     hlModuleParams module;
     EXPECT_DOUBLE_EQ(module.handDepthBandCm, 7.0);
     EXPECT_EQ(module.handDepthBandMinSidePx, 11);
-    EXPECT_DOUBLE_EQ(module.handDepthBandMaxGapPx, 0.65);
+    EXPECT_DOUBLE_EQ(module.handDepthBandMaxGapPx, 1.2);
+    EXPECT_DOUBLE_EQ(module.handDepthBandWeight, 0.6);
     EXPECT_DOUBLE_EQ(module.handDepthBehindPx, 2.0);
     EXPECT_DOUBLE_EQ(module.handDepthFrontPx, 6.0);
     std::string error;
@@ -78,6 +80,7 @@ TEST(hlParamsLoad, ReadsTheHandDepthKeys)
     EXPECT_DOUBLE_EQ(module.handDepthBandCm, 0.0);
     EXPECT_EQ(module.handDepthBandMinSidePx, 9);
     EXPECT_DOUBLE_EQ(module.handDepthBandMaxGapPx, 1.5);
+    EXPECT_DOUBLE_EQ(module.handDepthBandWeight, 1.0);
     EXPECT_DOUBLE_EQ(module.handDepthBehindPx, 1.0);
     EXPECT_DOUBLE_EQ(module.handDepthFrontPx, 4.0);
 }

@@ -245,10 +245,20 @@ struct hlModuleParams {
     /// with 1.0 crossing hard's left hand read 0.67 px nearer on its band
     /// in one frame (6.2 cm too near) and its median went 4.0 -> 4.4 cm,
     /// with 0.5 both still rows broke again (still bareForearms' arm at
-    /// 0.65: hor 5.0 deg, at the bound). handDepthBandCm 0: off.
+    /// 0.65: hor 5.0 deg, at the bound). 1.2 px since handDepthBandWeight
+    /// (0.8-2.0 held the same rows at seeds 1-3; 0.65 took the band in 8
+    /// of 90 frames of seed 3's still bareForearms). handDepthBandCm 0: off.
     double handDepthBandCm = 7.0;
     int handDepthBandMinSidePx = 11;
-    double handDepthBandMaxGapPx = 0.65;
+    double handDepthBandMaxGapPx = 1.2;
+    /// The band's depth, when taken, is weighed handDepthBandWeight
+    /// against the window's skin (1: the band alone): the band is the
+    /// hand's far end, its fingers (2-3.7 cm too near on a resting hand
+    /// tilted towards the camera), the window holds the wrist behind it
+    /// (2-3.6 cm too far), and a still hand's depth flipped between the two
+    /// (still bareForearms at seed 3, arm hor 7.1 deg). 0.5-0.7 held still
+    /// hard and bareForearms at seeds 1-3, 0.3 and 0.4 broke one.
+    double handDepthBandWeight = 0.6;
     /// Bare forearms: skin joined to the hand and reaching more than this
     /// far [cm] (farthest minus nearest from the shoulder) is a forearm, and
     /// the hand is its last handEndBandCm [cm] away from the shoulder, which
