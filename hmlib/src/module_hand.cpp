@@ -221,7 +221,8 @@ void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject 
     // (the wrist and forearm they leave out lie behind the hand; typing
     // hard, taking them either way, lost its hands: 2.1 -> 19.0 cm), and
     // by at most handDepthBandMaxGapPx (crossing hard: bands 1.0-2.7 px
-    // nearer, the other hand passing in front, made a 733 ms swap).
+    // nearer, the other hand passing in front, made a 733 ms swap with the
+    // band alone at 1.5 px; weighed with the window, 1.2 px holds it).
     const std::optional<double> window =
         blocksTaken && !asRegion ? farBlocks : handDisparity(tracker, state, colour, box, location.id, asRegion);
     const bool bandTaken =
