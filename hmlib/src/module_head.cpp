@@ -243,10 +243,23 @@ bool placeMissedFarHead(tlTracker *tracker, hlModule::State &state, const tlObje
     at.ix = predicted[0];
     at.iy = predicted[1];
     at.id = predicted[2];
-    if (!placeFarHead(tracker, state, before, geometry, p.headFarPlaceBandPx, true, placed, at))
-        return false;
-    traceLine(state, "far head: trackLib found no blob, placed on its face's depth (%d in a row)",
-              state.headFarMissPlaced + 1);
+    // The 7 px blocks spread the 15 px face over +-0.6 px (its centre
+    // nearer than its edges): when the band's slice of it is too thin for
+    // the blob, the wider headFarMissBandPx is tried (walking realLens at
+    // seed 2, frames 17 and 24: 32-46 % in +-0.5 px, 58-70 % in +-1 px).
+    tlObject first = placed;
+    tlPoint firstAt = at;
+    bool wide = false;
+    if (!placeFarHead(tracker, state, before, geometry, p.headFarPlaceBandPx, true, placed, at)) {
+        placed = first;
+        at = firstAt;
+        wide = p.headFarMissBandPx > p.headFarPlaceBandPx &&
+               placeFarHead(tracker, state, before, geometry, p.headFarMissBandPx, true, placed, at);
+        if (!wide)
+            return false;
+    }
+    traceLine(state, "far head: trackLib found no blob, placed on its face's depth (%d in a row%s)",
+              state.headFarMissPlaced + 1, wide ? ", the wider band" : "");
     placed.lastLocation = before.location;
     placed.status = TL_OK;
     placed.missCount = 0;

@@ -288,3 +288,18 @@ TEST(WalkingE2E, MotionBlurHeadAtSeed3PlacedWhenTrackLibMisses)
     EXPECT_FALSE(hot::e2e::promiseHeld(
         runAtSeed("motionBlur", 3, [](hlModuleParams &m) { m.headFarMissPlaceFrames = 0; }), "head detected >= 98%"));
 }
+
+// Walking realLens at seed 2: trackLib found no blob for the far head in
+// frames 17 and 24 (3.1 and 2.9 m), and its placement on the face's depth
+// failed too: the 7 px blocks spread the 15 px face over +-0.6 px, and its
+// 0.5 px band (headFarPlaceBandPx) held 32-46 % of the head's box against
+// the 50 % a blob needs; 117 of 120 found. Placed within the wider
+// headFarMissBandPx (1 px: 58-70 %) when the band's blob fails, 119 of 120.
+TEST(WalkingE2E, RealLensHeadAtSeed2PlacedInTheWiderBand)
+{
+    const hot::eval::Metrics kept = runAtSeed("realLens", 2);
+    hot::e2e::expectHolds(kept, {"head detected >= 98%"});
+    EXPECT_GE(kept.head.detectedFrames, 119);
+    EXPECT_FALSE(hot::e2e::promiseHeld(
+        runAtSeed("realLens", 2, [](hlModuleParams &m) { m.headFarMissBandPx = 0.0; }), "head detected >= 98%"));
+}

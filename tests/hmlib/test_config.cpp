@@ -127,6 +127,7 @@ TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
                                                           "  headFarFallbackBehindPx: 0.7\n"
                                                           "  headFarFallbackAgreed: false\n"
                                                           "  headFarMissPlaceFrames: 2\n"
+                                                          "  headFarMissBandPx: 1.5\n"
                                                           "  handEndNearArmDepthCm: 15\n"),
                              nullptr, &module, &error))
         << error;
@@ -140,6 +141,7 @@ TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
     EXPECT_DOUBLE_EQ(module.headFarFallbackBehindPx, 0.7); // default 0.5
     EXPECT_FALSE(module.headFarFallbackAgreed);            // default true
     EXPECT_EQ(module.headFarMissPlaceFrames, 2);           // default 1
+    EXPECT_DOUBLE_EQ(module.headFarMissBandPx, 1.5);      // default 1
     EXPECT_DOUBLE_EQ(module.handEndNearArmDepthCm, 15.0); // default 20
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_true.yml", "module:\n  headFarPlaceFallback: true\n"), nullptr, &module,
                              &error))

@@ -112,6 +112,13 @@ struct hlModuleParams {
     /// blob's disparity taken) for at most this many frames in a row after
     /// a tracked frame. 0: off.
     int headFarMissPlaceFrames = 1;
+    /// A far head trackLib missed whose face fills no blob within
+    /// headFarPlaceBandPx is placed within this wider band [px] instead:
+    /// the 7 px blocks spread the 15 px face at 3 m over +-0.6 px, and the
+    /// 0.5 px band held 32-46 % of its box where the missed frames came
+    /// (walking realLens at seed 2, frames 17 and 24), +-1 px 58-70 %.
+    /// 0 (or no wider than headFarPlaceBandPx): off.
+    double headFarMissBandPx = 1.0;
     /// A far head placed more than headFarMaxShiftPx in front of the
     /// tracker's plane takes the placed blob's disparity (the tracker's
     /// slid back onto the cabinet beside the face: walking hard, 0.8 px,
