@@ -546,6 +546,7 @@ TEST(hlModule, FarFaceDepthFromSmallBlocks)
     hlModuleParams depthOnly;
     depthOnly.headFarPlaceBandPx = 0.0;
     depthOnly.headFarJumpBandPx = 0.0; // nor placed again after a jump
+    depthOnly.headFarMissBandPx = 0.0; // nor a missed head in the wider band
     const RunErrors refined = runScene(options, depthOnly);
     report("walking far end, jpeg 85", refined);
     hlModuleParams off;
