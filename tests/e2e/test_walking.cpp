@@ -209,10 +209,14 @@ TEST(WalkingE2E, JpegEveryPromise)
     hot::e2e::expectAllHoldBut(runOnce("walking", "jpeg"), {});
 }
 
+// Without the grace the missed far head's placement in the wider band
+// (headFarMissBandPx, "What changed" 64) finds another frame and the
+// promise holds: the grace is judged without it, as it was measured.
 TEST(WalkingE2E, JpegHeadMissedWithoutTheRecheckGrace)
 {
     hot::eval::EvalOptions options;
     options.config.module.headRecheckGraceDispPx = 0.0;
+    options.config.module.headFarMissBandPx = 0.0;
     EXPECT_FALSE(hot::e2e::promiseHeld(hot::e2e::runWith("walking", "jpeg", options), "head detected >= 98%"));
 }
 
