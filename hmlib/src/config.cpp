@@ -136,6 +136,8 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
           {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift},
           {"handSkinMaxShiftNg", &m.handSkinMaxShiftNg},
+          {"handFaceColourMinPct", &m.handFaceColourMinPct},
+          {"handFaceColourRadius", &m.handFaceColourRadius},
           {"handLocateArmEnd", &m.handLocateArmEnd},
           {"furnitureMinAreaCm2", &m.furnitureMinAreaCm2}, {"furnitureMinSideCm", &m.furnitureMinSideCm},
           {"furnitureMemoryMs", &m.furnitureMemoryMs}, {"furnitureSkinGapPx", &m.furnitureSkinGapPx},

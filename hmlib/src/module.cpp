@@ -525,6 +525,8 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
             return judged(Verdict::Rejected, "refused: past the face, larger than a hand");
         if (handBehindBlob(tracker, state, *object, found, geometry))
             return judged(Verdict::Rejected, "refused: its skin lies behind the blob");
+        if (offFaceColour(tracker, state, *object, found, geometry))
+            return judged(Verdict::Rejected, "refused: off the face's skin colour");
         // Not the face: a hand blob inside the head's box is the head.
         if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
             std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0)
@@ -1043,6 +1045,12 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     if (other.present() && other.trackerObject().status == TL_OK &&
         imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm)
         return rejectTrack(state, object, before, "on the other hand");
+    // A hand keeps the face's skin colour: a blob off it is a surface the
+    // light carried into the box, which the track slid onto.
+    if (offFaceColour(tracker, state, *object, *location, geometry)) {
+        elsewhere = true;
+        return rejectTrack(state, object, before, "off the face's skin colour");
+    }
     correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr,
                     measuredHand(other));
     // A hand does not jump: a measured location farther from the last one

@@ -544,6 +544,49 @@ bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &objec
     return std::max(widthCm, heightCm) <= p.handMaxExtentCm;
 }
 
+bool faceColouredSkin(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &point,
+                      const tlRectified &geometry, double radius, int &near, int &all)
+{
+    tlImage colour, left;
+    tlWindow box;
+    near = all = 0;
+    if (!handSkin(tracker, state, object, point, geometry, colour, box) ||
+        tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
+        return false;
+    for (int y = box.y; y < box.y + box.height; ++y) {
+        const unsigned char *mask = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        const unsigned char *row = left.data + static_cast<std::size_t>(y) * left.stride;
+        for (int x = box.x; x < box.x + box.width; ++x) {
+            const unsigned char *bgr = row + 3 * x;
+            const int sum = bgr[0] + bgr[1] + bgr[2];
+            if (!mask[x] || sum == 0)
+                continue;
+            ++all;
+            const double nr = 255.0 * bgr[2] / sum, ng = 255.0 * bgr[1] / sum;
+            if (std::hypot(nr - state.faceNr, ng - state.faceNg) <= radius)
+                ++near;
+        }
+    }
+    return all > 0;
+}
+
+bool offFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                   const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    if (p.handFaceColourMinPct <= 0.0 || state.faceChromaMs != tlTrackerTime(tracker) || found.id <= 0.0)
+        return false;
+    int near = 0, all = 0;
+    if (!faceColouredSkin(tracker, state, object, found, geometry, p.handFaceColourRadius, near, all))
+        return false;
+    const double widthPx = tlScaleWorld2Image(&geometry, p.handWidthCm, found.id);
+    const double heightPx = tlScaleWorld2Image(&geometry, p.handHeightCm, found.id);
+    const double needed = p.handFaceColourMinPct * widthPx * heightPx / 100.0;
+    traceLine(state, "  %s: %d of its %d skin pixels in the face's colour, %.0f needed",
+              object.type == TL_HL_R_HAND ? "right" : "left", near, all, needed);
+    return near < needed;
+}
+
 bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
                      double dispHalfPx, const tlRectified &geometry)
 {

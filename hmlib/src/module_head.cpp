@@ -273,7 +273,7 @@ bool placeMissedFarHead(tlTracker *tracker, hlModule::State &state, const tlObje
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)
 {
     const hlModuleParams &p = state.params;
-    if (!p.handSkinFromFace)
+    if (!p.handSkinFromFace && p.handFaceColourMinPct <= 0.0)
         return;
     tlImage left;
     if (tlTrackerLeftImage(tracker, &left) != TL_SUCCESS)
@@ -299,6 +299,11 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
         }
     }
     if (count < 20)
+        return;
+    state.faceNr = sumR / count;
+    state.faceNg = sumG / count;
+    state.faceChromaMs = tlTrackerTime(tracker);
+    if (!p.handSkinFromFace)
         return;
     const tlColorBounds &seed = tlTrackerParams(tracker)->skin;
     const double seedR = (seed.nrMin + seed.nrMax) / 2.0, seedG = (seed.ngMin + seed.ngMax) / 2.0;

@@ -65,6 +65,10 @@ struct hlModule::State {
     std::vector<std::pair<tlBox, double>> furniture[2];
     bool haveFaceColour = false;
     tlColorBounds handColour{};
+    // The face's mean chromaticity (nr, ng, 0-255) over its skin pixels,
+    // measured when it was last located or tracked (measureFaceColour, for
+    // hlModuleParams::handFaceColourMinPct), and when [ms] (-1: none yet).
+    double faceNr = 0.0, faceNg = 0.0, faceChromaMs = -1.0;
     hlModule::Trace trace; // hlModule::setTrace; empty: no tracing
 };
 
@@ -225,7 +229,8 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
 // seed's box, moved to be centred there, at most handSkinMaxShift from
 // the seed's centre. Under a gain drift the desk entered the fixed box
 // (typing hands 22-35 cm off); skin stays where the face is. Off by
-// default (hlModuleParams::handSkinFromFace says why).
+// default (hlModuleParams::handSkinFromFace says why). The mean itself is
+// kept for the face's colour rule (hlModuleParams::handFaceColourMinPct).
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location);
 
 // Hand measurements (module_hand.cpp).
@@ -235,6 +240,18 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
 // true also when it cannot be judged (no skin matched, clipped away).
 bool handSized(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
                const tlRectified &geometry);
+// Of the skin pixels (object.color) in a hand-sized window around `point`
+// (handSkin), `all`, and `near`: those within `radius` (nr, ng 0-255) of
+// the face's mean chromaticity. RETURN false when none.
+bool faceColouredSkin(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &point,
+                      const tlRectified &geometry, double radius, int &near, int &all);
+// True when fewer than handFaceColourMinPct % of a hand's area at the
+// candidate's depth are skin pixels within handFaceColourRadius of the
+// face's chromaticity measured this frame (faceColouredSkin): a surface the
+// light carried into the box. False when the rule is off or the face was
+// not measured this frame.
+bool offFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                   const tlRectified &geometry);
 // True when the candidate's own skin at its depth (+- dispHalfPx [px], the
 // full-range disparity; planeExtentPx with gaps up to furnitureSkinGapPx
 // closed, in a window twice furnitureMinSideCm wide) is taller than

@@ -54,11 +54,34 @@ hot::eval::Metrics lightingAtSeed(std::uint64_t seed, const std::function<void(h
 // frames 0-56. With the hands' box following the face's nr
 // (handSkinFromFace, off by default: docs/BENCHMARKS.md "What changed" 58)
 // every promise holds. Asserted at seed 2: all hold with the option, the
-// right hand more than 10 cm off without it (35 cm measured).
+// right hand more than 10 cm off without it and without the face's colour
+// rule (handFaceColourMinPct, below; 35 cm measured).
 TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)
 {
-    const hot::eval::Metrics with = lightingAtSeed(2, [](hlModuleParams &m) { m.handSkinFromFace = true; });
-    const hot::eval::Metrics without = lightingAtSeed(2, [](hlModuleParams &) {});
+    const hot::eval::Metrics with = lightingAtSeed(2, [](hlModuleParams &m) {
+        m.handSkinFromFace = true;
+        m.handFaceColourMinPct = 0.0;
+    });
+    const hot::eval::Metrics without = lightingAtSeed(2, [](hlModuleParams &m) { m.handFaceColourMinPct = 0.0; });
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.rightHand.medianErrorCm, 10.0);
+}
+
+// The box stays fixed, and a hand candidate needs a core of the face's own
+// skin colour (handFaceColourMinPct of a hand's area within
+// handFaceColourRadius of the face's mean chromaticity, docs/BENCHMARKS.md
+// "What changed" 64): the desk pieces the warm light carried into the box
+// hold none (14-16 units off the face) and are refused, located or
+// tracked. At seed 3 both hands were located on the desk and tracked onto
+// each other's places (42.5 / 31.1 cm, swap 2267 ms). Asserted: every
+// promise with the rule (the default), both hands over 10 cm off and a
+// swap over 500 ms without.
+TEST(TypingE2E, FaceColourKeepsTheDeskOutAtSeed3)
+{
+    const hot::eval::Metrics with = lightingAtSeed(3, [](hlModuleParams &) {});
+    const hot::eval::Metrics without = lightingAtSeed(3, [](hlModuleParams &m) { m.handFaceColourMinPct = 0.0; });
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.rightHand.medianErrorCm, 10.0);
+    EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
+    EXPECT_GT(without.swaps.longestMs, 500.0);
 }

@@ -190,6 +190,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     std::string error;
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_on.yml", "module:\n  handSkinFromFace: 1\n  handBlockPx: 9\n"
                                                     "  handSkinMaxShiftNg: 2\n"
+                                                    "  handFaceColourMinPct: 0\n  handFaceColourRadius: 5\n"
                                                     "  headCentreBehindFaceCm: 3\n  furnitureMinAreaCm2: 1200\n"
                                                     "  handPastFaceMinGapPx: -1\n  headRegrowWhole: 0\n"
                                                     "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
@@ -205,6 +206,8 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                              nullptr, &module, &error)) << error;
     EXPECT_TRUE(module.handSkinFromFace); // default off
     EXPECT_DOUBLE_EQ(module.handSkinMaxShiftNg, 2.0); // default 0: nr only
+    EXPECT_DOUBLE_EQ(module.handFaceColourMinPct, 0.0); // default 10
+    EXPECT_DOUBLE_EQ(module.handFaceColourRadius, 5.0); // default 7
     EXPECT_EQ(module.handBlockPx, 9);
     EXPECT_DOUBLE_EQ(module.headCentreBehindFaceCm, 3.0); // default 4.0
     EXPECT_DOUBLE_EQ(module.furnitureMinAreaCm2, 1200.0);

@@ -385,6 +385,20 @@ struct hlModuleParams {
     bool handSkinFromFace = false;
     double handSkinMaxShift = 8.0;
     double handSkinMaxShiftNg = 0.0;
+    /// A hand keeps the face's skin colour: a hand candidate (located, or
+    /// tracked) with fewer than handFaceColourMinPct % of a hand's area
+    /// [px, at its depth] of skin pixels within handFaceColourRadius (nr,
+    /// ng, 0-255 units) of the face's mean chromaticity measured in the
+    /// same frame is refused: it is a surface the light carried into the
+    /// fixed skin box, not skin. Under lightingChanges' warm phase the grey
+    /// desk (nr = ng = 83.3 under white light, nr 86-88 and ng 83 warm,
+    /// 14-16 from the face's 99-102 / 76-77) enters the box, and typing's
+    /// hands were located on a desk piece and tracked there (seeds 2 and
+    /// 3: 31-43 cm off). The box itself stays fixed (handSkinFromFace
+    /// off): the hard room's hands keep their blended edge pixels, and
+    /// only a candidate without any face-coloured core is refused. 0: off.
+    double handFaceColourMinPct = 10.0;
+    double handFaceColourRadius = 7.0;
     /// A located hand is the arm's end: of the candidates a hand's
     /// localisation accepted, one whose blob overlaps another's in the
     /// image while lying nearer the shoulder is that one's bare forearm
