@@ -430,12 +430,21 @@ TEST(hlModule, DeskSliceInFrontOfTheFaceIsNoHand)
     for (double error : sized.leftHand) // never on the desk's slice
         EXPECT_LT(error, 10.0);
 
+    // Neither rule: the slice is the left hand. The face's colour rule
+    // (hlModuleParams::handFaceColourMinPct) refuses it as well: none of
+    // the desk's pixels lies near the face's colour.
     hlModuleParams unsized;
     unsized.handMaxExtentCm = 0.0;
-    const RunErrors any = runScene(options, unsized);
-    report("typing, lighting changes, no hand size rule", any);
+    hlModuleParams neither = unsized;
+    neither.handFaceColourMinPct = 0.0;
+    const RunErrors any = runScene(options, neither);
+    report("typing, lighting changes, no hand size rule, no face colour rule", any);
     EXPECT_GT(any.leftOk, any.frames / 2);
     EXPECT_GT(median(any.leftHand), 10.0);
+    const RunErrors coloured = runScene(options, unsized);
+    report("typing, lighting changes, no hand size rule", coloured);
+    for (double error : coloured.leftHand)
+        EXPECT_LT(error, 10.0);
 }
 
 // The person walking in front of the skin-coloured cabinet at 3 m (walking
