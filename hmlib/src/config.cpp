@@ -240,3 +240,14 @@ const std::vector<std::string> &hlSections()
     }();
     return names;
 }
+
+std::vector<hlParamKey> hlParamKeys(const hlParams &params, const hlModuleParams &moduleParams)
+{
+    hlParams p = params;
+    hlModuleParams m = moduleParams;
+    std::vector<hlParamKey> keys;
+    for (const auto &[section, members] : fields(p, m))
+        for (const auto &[name, field] : members)
+            keys.push_back({section, name, std::visit([](auto *member) { return static_cast<double>(*member); }, field)});
+    return keys;
+}

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include <fstream>
+#include <map>
 #include <string>
 
 namespace {
@@ -242,4 +243,62 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_FALSE(hlParamsLoad(writeYaml("hl_two.yml", "module:\n  handSkinFromFace: 2\n"), nullptr,
                               &module, &error));
     EXPECT_NE(error.find("handSkinFromFace"), std::string::npos) << error;
+}
+
+// docs/CONFIG.md "Every hmLib key": one row per key hlParamsLoad reads,
+// `section.key` and its default; a key added, renamed or dropped, or a
+// default changed, without the table is a user reading a wrong manual.
+TEST(ConfigDocs, EveryKeyIsInTheTable)
+{
+    std::ifstream in(std::string(HOT_DATA_DIR) + "/../docs/CONFIG.md");
+    ASSERT_TRUE(in) << "docs/CONFIG.md not found beside data/";
+    std::map<std::string, std::string> table;
+    bool inTable = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("## ", 0) == 0)
+            inTable = line == "## Every hmLib key";
+        if (!inTable || line.rfind("| `", 0) != 0)
+            continue;
+        const auto keyEnd = line.find('`', 3);
+        const auto cellEnd = line.find('|', keyEnd + 3); // past "` | "
+        ASSERT_NE(keyEnd, std::string::npos);
+        ASSERT_NE(cellEnd, std::string::npos);
+        std::string value = line.substr(keyEnd + 3, cellEnd - keyEnd - 3);
+        value.erase(value.find_last_not_of(' ') + 1);
+        value.erase(0, value.find_first_not_of(' '));
+        EXPECT_TRUE(table.emplace(line.substr(3, keyEnd - 3), value).second) << "listed twice: " << line;
+    }
+    const std::vector<hlParamKey> keys = hlParamKeys();
+    ASSERT_GT(keys.size(), 100u);
+    for (const hlParamKey &key : keys) {
+        const std::string name = key.section + "." + key.name;
+        const auto row = table.find(name);
+        if (row == table.end()) {
+            ADD_FAILURE() << name << " is not in docs/CONFIG.md's key table";
+            continue;
+        }
+        const double documented = row->second == "true" ? 1.0 : row->second == "false" ? 0.0 : std::stod(row->second);
+        EXPECT_DOUBLE_EQ(documented, key.value) << name << ": the table says " << row->second;
+        table.erase(row);
+    }
+    for (const auto &[name, value] : table)
+        ADD_FAILURE() << name << " is in docs/CONFIG.md's key table but hlParamsLoad does not read it";
+}
+
+TEST(ConfigDocs, KeysCarryTheValuesTheyWereListedFrom)
+{
+    hlParams params;
+    params.motion.minPauseMs = 321.0;
+    hlModuleParams module;
+    module.headRegrowWhole = false;
+    const std::vector<hlParamKey> keys = hlParamKeys(params, module);
+    const auto value = [&keys](const std::string &section, const std::string &name) {
+        const auto it = std::find_if(keys.begin(), keys.end(), [&](const hlParamKey &k) {
+            return k.section == section && k.name == name;
+        });
+        return it == keys.end() ? -1.0 : it->value;
+    };
+    EXPECT_EQ(value("motion", "minPauseMs"), 321.0);
+    EXPECT_EQ(value("module", "headRegrowWhole"), 0.0);
+    EXPECT_EQ(value("module", "armLengthCm"), hlModuleParams{}.armLengthCm);
 }

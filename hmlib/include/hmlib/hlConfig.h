@@ -30,4 +30,18 @@ bool hlParamsLoad(const std::string &path, hlParams *params, hlModuleParams *mod
 /// The top-level section names hlParamsLoad reads.
 const std::vector<std::string> &hlSections();
 
+/// One key hlParamsLoad reads: its section, its name and its value in the
+/// parameters it was listed from (a switch reads 0 or 1).
+struct hlParamKey {
+    std::string section;
+    std::string name;
+    double value;
+};
+
+/// Every key hlParamsLoad reads, sorted by section and then by name, with
+/// its value in `params` and `moduleParams`
+/// (default-constructed: the defaults). docs/CONFIG.md's key table lists
+/// them, and a test holds the two together.
+std::vector<hlParamKey> hlParamKeys(const hlParams &params = {}, const hlModuleParams &moduleParams = {});
+
 #endif // HMLIB_HLCONFIG_H
