@@ -780,6 +780,37 @@ FarTracked farTrackedBlob(tlTracker *tracker, hlModule::State &state, const tlRe
     return near && std::abs(skinDisp - state.headFarDispPx) <= bandPx ? FarTracked::Agrees : FarTracked::Apart;
 }
 
+// The far head's fallback when the jump rule refused its blob placed on
+// the face's depth with `refusal` (hlModuleParams::headFarPlaceFallback,
+// trackHeadRules says when and why): RETURN the refusal that stands, or
+// nullptr when a blob is kept, the placed one (the tracker's own blob lies
+// behind the face) or the tracker's (`tracked` at `trackedAt`, copied into
+// `object` and `location`: it passes the jump rule, or it agrees with the
+// placed blob and only its shape was refused).
+const char *farHeadFallback(tlTracker *tracker, hlModule::State &state, const tlObject &before, bool covered,
+                            const tlRectified &geometry, const tlObject &tracked, const tlPoint &trackedAt,
+                            const char *refusal, tlObject &object, tlPoint &location)
+{
+    const FarTracked verdict = refusal == kJumpedNoHeadShape
+                                   ? farTrackedBlob(tracker, state, geometry, tracked, trackedAt, location)
+                                   : FarTracked::Unjudged;
+    if (verdict == FarTracked::Behind) {
+        traceLine(state, "far head: placed blob kept (%s): the tracker's blob lies behind the face", refusal);
+        return nullptr;
+    }
+    bool trackedJumped = false;
+    const char *trackedRefusal =
+        jumpRefusal(tracker, state, before, covered, geometry, tracked, trackedAt, trackedJumped);
+    if (!trackedRefusal || (verdict == FarTracked::Agrees && state.params.headFarFallbackAgreed &&
+                            trackedRefusal == kJumpedNoHeadShape)) {
+        traceLine(state, "far head: placed blob refused (%s), the tracker's kept", refusal);
+        object = tracked;
+        location = trackedAt;
+        return nullptr;
+    }
+    return refusal;
+}
+
 // The head's tracking rules; RETURN TL_OK, a miss or a tlError. `hidden`:
 // the miss is the tracker's, the shape rule's or a jump onto a blob without
 // a head's shape (what a covering hand and its arm cause), not a rule that
@@ -873,22 +904,9 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
             // far after a miss or while covered stays refused (walking hard
             // at seed 4, frame 92: the track on the cabinet since frame 86,
             // missed in 91, is lost and the face located again).
-            if (refusal && placed && state.params.headFarPlaceFallback) {
-                const FarTracked verdict = refusal == kJumpedNoHeadShape
-                                               ? farTrackedBlob(tracker, state, geometry, tracked, trackedAt, *location)
-                                               : FarTracked::Unjudged;
-                const char *trackedRefusal = jumpRefusal(tracker, state, before, covered, geometry, tracked, trackedAt, hidden);
-                if (verdict == FarTracked::Behind) {
-                    traceLine(state, "far head: placed blob kept (%s): the tracker's blob lies behind the face", refusal);
-                    refusal = nullptr;
-                } else if (!trackedRefusal || (verdict == FarTracked::Agrees && state.params.headFarFallbackAgreed &&
-                                               trackedRefusal == kJumpedNoHeadShape)) {
-                    traceLine(state, "far head: placed blob refused (%s), the tracker's kept", refusal);
-                    *object = tracked;
-                    *location = trackedAt;
-                    refusal = nullptr;
-                }
-            }
+            if (refusal && placed && state.params.headFarPlaceFallback)
+                refusal = farHeadFallback(tracker, state, before, covered, geometry, tracked, trackedAt, refusal,
+                                          *object, *location);
             if (refusal)
                 return rejectTrack(state, object, before, refusal);
         }
