@@ -142,6 +142,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"furnitureMinAreaCm2", &m.furnitureMinAreaCm2}, {"furnitureMinSideCm", &m.furnitureMinSideCm},
           {"furnitureMemoryMs", &m.furnitureMemoryMs}, {"furnitureSkinGapPx", &m.furnitureSkinGapPx},
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},
+          {"handPastFaceSkinMaxGapPx", &m.handPastFaceSkinMaxGapPx},
           {"handNeckCm", &m.handNeckCm}, {"handNeckFrontPx", &m.handNeckFrontPx},
           {"handNeckMaxSidePx", &m.handNeckMaxSidePx},
           {"handFarMinBelowHeadCm", &m.handFarMinBelowHeadCm},

@@ -190,6 +190,39 @@ const char *partName(const tlObject &object)
     return object.type == TL_HL_HEAD ? "head" : object.type == TL_HL_R_HAND ? "right" : "left";
 }
 
+// Whether a candidate found in front of the rejected face lies at or in
+// front of `minDisp` (the face's disparity plus handPastFaceMinGapPx). The
+// blob's disparity is the tracker's 15 px block's, which on a hand 8-10 px
+// wide holds the shirt beside it too: a resting hand 1.4 px in front of the
+// face reads 0.68 px (strokes and waving jpeg, seed 3). Its own skin
+// (refineHandDepth's measure: the 7 px blocks' near percentile, the
+// region's when nearer) reads it 1.8 px in front, and judges instead when
+// it lies at most handPastFaceSkinMaxGapPx in front of the blob. Farther in
+// front, the blob lies on the shirt's plane and not on the hand, and would
+// be tracked there (strokes jpeg, seed 1: the blob 0.8 px in front of the
+// face, its skin 3.7 px nearer than it, tracked on the sleeve and lost).
+bool nearerThanFace(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
+                    double minDisp, const tlRectified &geometry)
+{
+    if (found.id >= minDisp)
+        return true;
+    const double maxGapPx = state.params.handPastFaceSkinMaxGapPx;
+    std::optional<double> skin;
+    if (maxGapPx > 0.0)
+        skin = candidateSkinDisparity(tracker, state, object, found, geometry, true);
+    if (skin && *skin >= minDisp && *skin - found.id <= maxGapPx) {
+        traceLine(state, "locate %s: blob (%.1f, %.1f) d %.2f px in front of the face, its skin at %.2f px: a candidate",
+                  partName(object), found.ix, found.iy, found.id, *skin);
+        return true;
+    }
+    // Said in the trace: a hand this close in front of the face is never a
+    // candidate.
+    traceLine(state,
+              "locate %s: blob (%.1f, %.1f) d %.2f px (skin %.2f px) in front of the face, under %.2f px: not a candidate",
+              partName(object), found.ix, found.iy, found.id, skin ? *skin : -1.0, minDisp);
+    return false;
+}
+
 // Repeats tlLocateStdObject until `accept` takes a candidate. A rejected
 // candidate (a skin-coloured door beside the person, the face when looking
 // for a hand) is searched past in two ways: the rest of the window around
@@ -230,7 +263,7 @@ const char *partName(const tlObject &object)
 enum class Verdict { Accepted, Rejected, Face, Furniture };
 
 template <typename Accept>
-int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint *location, const tlBox &box, tlObject *object,
+int locateConstrained(tlTracker *tracker, hlModule::State &state, tlPoint *location, const tlBox &box, tlObject *object,
                       int maxSearches, bool searchAround, bool excludeFound, bool reuseRepeats,
                       const tlPoint *reference, Accept accept, const std::vector<tlBox> &initialExcluded = {},
                       std::vector<tlBox> *furnitureFound = nullptr, const tlPoint *shoulder = nullptr)
@@ -309,14 +342,8 @@ int locateConstrained(tlTracker *tracker, const hlModule::State &state, tlPoint 
         }
         if (status != TL_OK)
             continue;
-        if (found.id < search.minFoundDisp) {
-            // Said in the trace: a hand this close in front of the face is
-            // never a candidate (strokes jpeg, seed 3: the resting left hand
-            // found 0.68 px in front of the face, never located).
-            traceLine(state, "locate %s: blob (%.1f, %.1f) d %.2f px in front of the face, under %.2f px: not a candidate",
-                      partName(*object), found.ix, found.iy, found.id, search.minFoundDisp);
+        if (search.pastFace && !nearerThanFace(tracker, state, *object, found, search.minFoundDisp, geometry))
             continue;
-        }
         // The candidate's extent in the world: furniture is far larger than a hand or a face.
         const double extentWidthCm = tlScaleImage2World(&geometry, extent.width, found.id);
         const double extentHeightCm = tlScaleImage2World(&geometry, extent.height, found.id);

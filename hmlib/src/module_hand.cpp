@@ -165,6 +165,18 @@ std::optional<double> farHandDisparity(tlTracker *tracker, hlModule::State &stat
 
 } // namespace
 
+std::optional<double> candidateSkinDisparity(tlTracker *tracker, hlModule::State &state, const tlObject &object,
+                                             const tlPoint &found, const tlRectified &geometry, bool asRegion)
+{
+    if (state.params.handBlockPx <= 0 || found.id <= 0.0)
+        return std::nullopt;
+    tlImage colour;
+    tlWindow box;
+    if (!handSkin(tracker, state, object, found, geometry, colour, box))
+        return std::nullopt;
+    return handDisparity(tracker, state, colour, box, found.id, asRegion);
+}
+
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
                      const tlRectified &geometry, bool asRegion, bool atArmEnd)
 {

@@ -278,6 +278,13 @@ bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject 
 // wrist's and forearm's skin, farther from the camera.
 void refineHandDepth(tlTracker *tracker, hlModule::State &state, const tlObject &object, tlPoint &location,
                      const tlRectified &geometry, bool asRegion, bool atArmEnd);
+// A hand candidate's disparity [px] from its own skin, as refineHandDepth
+// measures a hand's (the handNearPercentile of its handBlockPx blocks over
+// the blob's disparity -handDepthBehindPx..+handDepthFrontPx; with
+// `asRegion`, the region's when nearer by at most handRegionMaxGapPx), with
+// the world members left alone. RETURN nullopt when it cannot be measured.
+std::optional<double> candidateSkinDisparity(tlTracker *tracker, hlModule::State &state, const tlObject &object,
+                                             const tlPoint &found, const tlRectified &geometry, bool asRegion);
 // A hand candidate whose own skin, matched again with a handBlockPx block
 // over the full range up to the blob's disparity + 6 px, lies in the median
 // more than handBehindBlobMaxPx behind the blob: background skin (a cabinet

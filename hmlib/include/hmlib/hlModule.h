@@ -528,6 +528,16 @@ struct hlModuleParams {
     /// sleeve's disparity, 19.2 px for 21.8, tracked there and lost
     /// mid-stroke; refused, it is located two frames later at 21.4 px).
     double handPastFaceMinGapPx = 1.0;
+    /// The gap above judged on the candidate's own skin (refineHandDepth's
+    /// depth: the 7 px blocks' near percentile, the region's when nearer)
+    /// when that lies at most this much [px] in front of its blob (0: the
+    /// blob's alone). The blob's 15 px block on a hand 8-10 px wide holds
+    /// the shirt beside it: strokes and waving jpeg at seed 3, the resting
+    /// left hand 1.4 px in front of the face, its blob 0.68 px, its skin
+    /// 1.8 px (never found). A skin far nearer than its blob says the blob
+    /// lies on the shirt's plane, not the hand's (strokes jpeg at seed 1:
+    /// 3.7 px; the blob taken, the hand was tracked on the sleeve and lost).
+    double handPastFaceSkinMaxGapPx = 2.0;
     /// The neck is the face's: a hand candidate whose blob is under
     /// handNeckMaxSidePx [px] each way, under the face rule's box (within
     /// its width, down to handNeckCm [cm] below it) and less than
