@@ -130,6 +130,20 @@ TEST(StrokesJpegE2E, WithTheFormerHalfPixelGateTheFirstStrokeIsMissed)
     EXPECT_LT(m.motion.matched, m.motion.truthSegments);
 }
 
+// The same blob judged on its own skin (hlModuleParams::
+// handPastFaceSkinMaxGapPx, which finds seed 3's resting left hand) reads
+// 22.9 px, 3.7 px in front of the blob: the blob lies on the shirt's plane,
+// not on the hand, and stays refused. Without that bound (10 px) it is
+// taken, and the first stroke is missed as with the 0.5 px gate.
+TEST(StrokesJpegE2E, TheBlobOnTheShirtsPlaneIsNotJudgedOnItsSkin)
+{
+    hot::eval::EvalOptions options;
+    options.config.module.handPastFaceSkinMaxGapPx = 10.0;
+    const hot::eval::Metrics m = hot::e2e::runWith("strokes", "jpeg", options);
+    EXPECT_LT(m.motion.f1, 0.9);
+    EXPECT_LT(m.motion.matched, m.motion.truthSegments);
+}
+
 // Scene seed 2, JPEG: through the 500 ms pause after the second stroke the
 // right hand was found every other frame at one point, and hlObject's
 // damping, fed a measurement every 133 ms after a stroke whose points

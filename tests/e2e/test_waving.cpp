@@ -75,3 +75,26 @@ TEST(WavingE2E, HardLeftArmAtSeedTwoWithItsCabinetLeftOut)
     EXPECT_LE(with.pose.left.horDeg, 5.0);
     EXPECT_GT(without.pose.left.horDeg, 5.0);
 }
+
+// JPEG at scene seed 3: the resting left hand (1.4 px in front of the
+// face, within the locate tolerance of it) loses its plane to the face and
+// is found by the search in front of the rejected face, its blob only 0.68
+// px in front of it (the 15 px block holds the shirt beside the 8 px hand),
+// under the 1 px gate (hlModuleParams::handPastFaceMinGapPx): it was never
+// found. Judged on its own skin, 1.8 px in front of the face and 1.1 px
+// in front of its blob (handPastFaceSkinMaxGapPx), it is located in the
+// first frame (1.6 cm median). Bounds: every promise, the hand in every
+// visible frame; never found without the rule.
+TEST(WavingE2E, JpegSeedThreeRestingHandJudgedOnItsSkinInFrontOfTheFace)
+{
+    hot::eval::EvalOptions options;
+    const hot::eval::Metrics with = hot::e2e::runWith("waving", "jpeg", options, 3);
+    options.config.module.handPastFaceSkinMaxGapPx = 0.0;
+    const hot::eval::Metrics without = hot::e2e::runWith("waving", "jpeg", options, 3);
+    std::printf("waving/jpeg seed 3: left hand found %d/%d, %.2f cm; %d/%d without the rule\n",
+                with.leftHand.detectedFrames, with.leftHand.visibleFrames, with.leftHand.medianErrorCm,
+                without.leftHand.detectedFrames, without.leftHand.visibleFrames);
+    hot::e2e::expectAllHold(with);
+    EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);
+    EXPECT_EQ(without.leftHand.detectedFrames, 0);
+}
