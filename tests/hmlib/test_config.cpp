@@ -193,7 +193,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
                                                     "  handSkinMaxShiftNg: 2\n"
                                                     "  handFaceColourMinPct: 0\n  handFaceColourRadius: 5\n"
                                                     "  headCentreBehindFaceCm: 3\n  furnitureMinAreaCm2: 1200\n"
-                                                    "  handPastFaceMinGapPx: -1\n  headRegrowWhole: 0\n"
+                                                    "  handPastFaceMinGapPx: -1\n  handPastFaceSkinMaxGapPx: 0\n  headRegrowWhole: 0\n"
                                                     "  trackCoveredHeadFillPct: 45\n  headShapeDepthCm: 0\n"
                                                     "  headShapeMinDispPx: 1\n  handBehindBlobMaxPx: 3\n"
                                                     "  handBehindBlobAfterMiss: 0\n"
@@ -213,6 +213,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_DOUBLE_EQ(module.headCentreBehindFaceCm, 3.0); // default 4.0
     EXPECT_DOUBLE_EQ(module.furnitureMinAreaCm2, 1200.0);
     EXPECT_DOUBLE_EQ(module.handPastFaceMinGapPx, -1.0); // no search in front of a rejected face
+    EXPECT_DOUBLE_EQ(module.handPastFaceSkinMaxGapPx, 0.0); // default 2: the blob judged alone
     EXPECT_FALSE(module.headRegrowWhole); // default on
     EXPECT_DOUBLE_EQ(module.trackCoveredHeadFillPct, 45.0); // default 40
     EXPECT_DOUBLE_EQ(module.headShapeDepthCm, 0.0); // default 20: the shape plane's far side in cm
