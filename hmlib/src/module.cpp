@@ -190,6 +190,13 @@ const char *partName(const tlObject &object)
     return object.type == TL_HL_HEAD ? "head" : object.type == TL_HL_R_HAND ? "right" : "left";
 }
 
+// The face rule's box: a hand blob inside the head's box is the head.
+bool inFaceBox(const hlModuleParams &p, const tlPoint &found, const tlPoint &head)
+{
+    return std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
+           std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0;
+}
+
 // Whether a candidate found in front of the rejected face lies at or in
 // front of `minDisp` (the face's disparity plus handPastFaceMinGapPx). The
 // blob's disparity is the tracker's 15 px block's, which on a hand 8-10 px
@@ -201,14 +208,19 @@ const char *partName(const tlObject &object)
 // front, the blob lies on the shirt's plane and not on the hand, and would
 // be tracked there (strokes jpeg, seed 1: the blob 0.8 px in front of the
 // face, its skin 3.7 px nearer than it, tracked on the sleeve and lost).
+// Not inside the face rule's box around `head` (when given): that is the
+// face's own skin (walking skinFurniture, seed 2: the far face found in
+// front of the far person's shoulders refused as the face, then taken for
+// furniture and left out of the next searches, the right hand located 32
+// cm off).
 bool nearerThanFace(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &found,
-                    double minDisp, const tlRectified &geometry)
+                    double minDisp, const tlRectified &geometry, const tlPoint *head = nullptr)
 {
     if (found.id >= minDisp)
         return true;
     const double maxGapPx = state.params.handPastFaceSkinMaxGapPx;
     std::optional<double> skin;
-    if (maxGapPx > 0.0)
+    if (maxGapPx > 0.0 && !(head && inFaceBox(state.params, found, *head)))
         skin = candidateSkinDisparity(tracker, state, object, found, geometry, true);
     if (skin && *skin >= minDisp && *skin - found.id <= maxGapPx) {
         traceLine(state, "locate %s: blob (%.1f, %.1f) d %.2f px in front of the face, its skin at %.2f px: a candidate",
@@ -259,6 +271,8 @@ bool nearerThanFace(tlTracker *tracker, hlModule::State &state, const tlObject &
 // one's window, rounded range and exclusions takes that one's result.
 // The first search leaves out `initialExcluded`; the furniture volumes left
 // out of later searches are appended to *furnitureFound (when not NULL).
+// With `head` (hands), a candidate in front of a rejected face inside the
+// face rule's box is judged on its blob alone (nearerThanFace).
 // RETURN TL_OK, TL_LOST or a tlError.
 enum class Verdict { Accepted, Rejected, Face, Furniture };
 
@@ -266,7 +280,8 @@ template <typename Accept>
 int locateConstrained(tlTracker *tracker, hlModule::State &state, tlPoint *location, const tlBox &box, tlObject *object,
                       int maxSearches, bool searchAround, bool excludeFound, bool reuseRepeats,
                       const tlPoint *reference, Accept accept, const std::vector<tlBox> &initialExcluded = {},
-                      std::vector<tlBox> *furnitureFound = nullptr, const tlPoint *shoulder = nullptr)
+                      std::vector<tlBox> *furnitureFound = nullptr, const tlPoint *shoulder = nullptr,
+                      const tlPoint *head = nullptr)
 {
     std::vector<AcceptedCandidate> accepted;
     std::vector<tlObject> acceptedObjects; // what each accepted search wrote
@@ -342,7 +357,7 @@ int locateConstrained(tlTracker *tracker, hlModule::State &state, tlPoint *locat
         }
         if (status != TL_OK)
             continue;
-        if (search.pastFace && !nearerThanFace(tracker, state, *object, found, search.minFoundDisp, geometry))
+        if (search.pastFace && !nearerThanFace(tracker, state, *object, found, search.minFoundDisp, geometry, head))
             continue;
         // The candidate's extent in the world: furniture is far larger than a hand or a face.
         const double extentWidthCm = tlScaleImage2World(&geometry, extent.width, found.id);
@@ -555,8 +570,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         if (offFaceColour(tracker, state, *object, found, geometry))
             return judged(Verdict::Rejected, "refused: off the face's skin colour");
         // Not the face: a hand blob inside the head's box is the head.
-        if (std::abs(found.wx - head.wx) < p.headWidthCm / 2.0 + p.handWidthCm / 2.0 &&
-            std::abs(found.wy - head.wy) < p.headHeightCm / 2.0 + p.handHeightCm / 2.0)
+        if (inFaceBox(p, found, head))
             return judged(Verdict::Face, "refused: the face");
         if (onNeck(p, *object, found, head))
             return judged(Verdict::Face, "refused: the neck");
@@ -575,7 +589,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         if (onSkinFurniture(tracker, state, *object, found, kExcludedDispPx, geometry))
             return judged(Verdict::Furniture, "refused: on skin-coloured furniture");
         return judged(Verdict::Accepted, "accepted");
-    }, remembered, &furnitureFound, p.handLocateArmEnd ? &shoulder : nullptr);
+    }, remembered, &furnitureFound, p.handLocateArmEnd ? &shoulder : nullptr, &head);
     if (status != TL_OK)
         traceLine(state, "locate %s: no candidate accepted (window %.0f x %.0f px at (%.0f, %.0f), d %.1f +- %.1f px)",
                   name, box.iwidth, box.iheight, box.ix, box.iy, box.id, box.idisp / 2.0);
