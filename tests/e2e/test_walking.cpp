@@ -306,4 +306,15 @@ TEST(WalkingE2E, RealLensHeadAtSeed2PlacedInTheWiderBand)
     EXPECT_GE(kept.head.detectedFrames, 119);
     EXPECT_FALSE(hot::e2e::promiseHeld(
         runAtSeed("realLens", 2, [](hlModuleParams &m) { m.headFarMissBandPx = 0.0; }), "head detected >= 98%"));
+// Walking skinFurniture at seed 2: at 1.33 s the far face itself (6 cm from
+// the head) was found by the search in front of the far person's shoulders
+// (refused as the face), its blob under the 1 px gate, its skin over it;
+// judged on that skin it was taken for furniture, left out of the next
+// searches, and the right hand was located 32 cm off (right arm hor 9.1
+// deg median). A candidate inside the face rule's box is judged on its
+// blob alone (hlModuleParams::handPastFaceSkinMaxGapPx): every promise
+// holds, as with the blob's gate alone.
+TEST(WalkingE2E, SkinFurnitureSeed2FaceNotJudgedOnItsSkinInFrontOfTheShoulders)
+{
+    hot::e2e::expectAllHold(runAtSeed("skinFurniture", 2));
 }
