@@ -30,8 +30,12 @@ TEST(WavingE2E, NoLongSwapInTheHardRoom)
 // With handSkinFromFace the hands' box follows the face's nr only
 // (handSkinMaxShiftNg 0): JPEG's chroma blur moves the face's mean ng by
 // +0.8, and the box moved 1 in ng by it lost the resting left hand (0 of 60
-// frames found). Asserted: with the option the left hand is found in every
-// visible frame and its promise holds; moved in ng too, in under half.
+// frames found): its blob, found in front of the rejected face, read 0.8 px
+// in front of it, under handPastFaceMinGapPx. Judged on its skin there
+// (handPastFaceSkinMaxGapPx, 1.0 px nearer than its blob) it is found in
+// every frame with the box moved too. Asserted: with the option the left
+// hand is found in every visible frame and its promise holds; moved in ng
+// too, in every frame, and in under half with the blob's gate alone.
 TEST(WavingE2E, JpegHandSkinFromFaceNotMovedInNg)
 {
     hot::eval::EvalOptions nrOnly, withNg;
@@ -40,11 +44,16 @@ TEST(WavingE2E, JpegHandSkinFromFaceNotMovedInNg)
     withNg.config.module.handSkinMaxShiftNg = 8.0;
     const hot::eval::Metrics with = hot::e2e::runWith("waving", "jpeg", nrOnly);
     const hot::eval::Metrics moved = hot::e2e::runWith("waving", "jpeg", withNg);
-    std::printf("waving/jpeg: left hand found %d/%d nr only, %d/%d moved in ng\n", with.leftHand.detectedFrames,
-                with.leftHand.visibleFrames, moved.leftHand.detectedFrames, moved.leftHand.visibleFrames);
+    withNg.config.module.handPastFaceSkinMaxGapPx = 0.0;
+    const hot::eval::Metrics movedBlobGate = hot::e2e::runWith("waving", "jpeg", withNg);
+    std::printf("waving/jpeg: left hand found %d/%d nr only, %d/%d moved in ng, %d/%d with the blob's gate alone\n",
+                with.leftHand.detectedFrames, with.leftHand.visibleFrames, moved.leftHand.detectedFrames,
+                moved.leftHand.visibleFrames, movedBlobGate.leftHand.detectedFrames,
+                movedBlobGate.leftHand.visibleFrames);
     EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);
     hot::e2e::expectHolds(with, {"left hand median <= 4 cm"});
-    EXPECT_LT(2 * moved.leftHand.detectedFrames, moved.leftHand.visibleFrames);
+    EXPECT_EQ(moved.leftHand.detectedFrames, moved.leftHand.visibleFrames);
+    EXPECT_LT(2 * movedBlobGate.leftHand.detectedFrames, movedBlobGate.leftHand.visibleFrames);
 }
 
 // The resting left hand of the hard room at another scene seed: the
