@@ -537,6 +537,10 @@ struct hlModuleParams {
     /// 1.8 px (never found). A skin far nearer than its blob says the blob
     /// lies on the shirt's plane, not the hand's (strokes jpeg at seed 1:
     /// 3.7 px; the blob taken, the hand was tracked on the sleeve and lost).
+    /// A blob inside the face rule's box keeps the blob's gate: it is the
+    /// face's own skin (walking skinFurniture, seed 2: the far face in front
+    /// of the far person's shoulders, judged on its skin, was taken for
+    /// furniture and left out; the right hand was then located 32 cm off).
     double handPastFaceSkinMaxGapPx = 2.0;
     /// The neck is the face's: a hand candidate whose blob is under
     /// handNeckMaxSidePx [px] each way, under the face rule's box (within
