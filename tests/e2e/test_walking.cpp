@@ -188,13 +188,23 @@ TEST(WalkingE2E, SkinFurnitureHeadMissedWithoutTheJumpBand)
 // its branch skinFurniture's left arm broke without it (hor 4.8 -> 5.5
 // deg); merged with 52, 53 and 55 the arm holds either way, and the rule's
 // mark is walking hard's left hand (3.5 -> 3.3 cm) and jpeg's left p95
-// (8.0 -> 6.3 cm).
+// (8.0 -> 6.3 cm). Since a hand in front of the face is judged on its skin
+// (hlModuleParams::handPastFaceSkinMaxGapPx, "What changed" 64) jpeg's p95
+// reads 6.4 cm without this rule too: the mark is asserted with that rule
+// off in both runs.
 TEST(WalkingE2E, FarHandBehindTheBodyTakesItsRegionsDepth)
 {
     const auto noBehind = [](hlModuleParams &m) { m.handFarRegionBehindPx = 0.0; };
     const auto [hard, hardWithout] = counterfactual("walking", "hard", noBehind, {measure::leftHand});
     EXPECT_LT(hard.leftHand.medianErrorCm, hardWithout.leftHand.medianErrorCm - 0.1);
-    const auto [jpeg, jpegWithout] = counterfactual("walking", "jpeg", noBehind, {measure::leftHandP95});
+    hot::eval::EvalOptions blobGate;
+    blobGate.config.module.handPastFaceSkinMaxGapPx = 0.0;
+    const hot::eval::Metrics jpeg = hot::e2e::runWith("walking", "jpeg", blobGate);
+    noBehind(blobGate.config.module);
+    const hot::eval::Metrics jpegWithout = hot::e2e::runWith("walking", "jpeg", blobGate);
+    std::printf("walking/jpeg, the blob's gate in front of the face alone: left hand p95 %.2f cm, %.2f cm without "
+                "the rule\n",
+                jpeg.leftHand.p95ErrorCm, jpegWithout.leftHand.p95ErrorCm);
     EXPECT_LT(jpeg.leftHand.p95ErrorCm, jpegWithout.leftHand.p95ErrorCm - 1.0);
 }
 
