@@ -316,6 +316,8 @@ TEST(WalkingE2E, RealLensHeadAtSeed2PlacedInTheWiderBand)
     EXPECT_GE(kept.head.detectedFrames, 119);
     EXPECT_FALSE(hot::e2e::promiseHeld(
         runAtSeed("realLens", 2, [](hlModuleParams &m) { m.headFarMissBandPx = 0.0; }), "head detected >= 98%"));
+}
+
 // Walking skinFurniture at seed 2: at 1.33 s the far face itself (6 cm from
 // the head) was found by the search in front of the far person's shoulders
 // (refused as the face), its blob under the 1 px gate, its skin over it;
