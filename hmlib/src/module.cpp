@@ -489,6 +489,15 @@ double imageSeparationCm(const tlRectified &geometry, const tlPoint &a, const tl
     return tlScaleImage2World(&geometry, std::hypot(a.ix - b.ix, a.iy - b.iy), a.id);
 }
 
+// Whether the other hand holds its place against a hand being located
+// (hlModuleParams::handLocateBesideMeasuredOnly): it is present, and
+// measured in its latest frame; an occluded hand's place is where it was
+// last seen, which this hand may have taken since.
+bool otherPlaceTaken(const hlModuleParams &p, const hlObject &other)
+{
+    return other.present() && (!p.handLocateBesideMeasuredOnly || other.trackerObject().status == TL_OK);
+}
+
 int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *object,
                void *objectParam, void *moduleData)
 {
@@ -581,8 +590,13 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         // refined on the hand's skin as the other hand's was, and reads up
         // to 9 cm farther (crossing: the right hand located on the tracked
         // left one 10.3 cm from it in 3D, 6.5 cm in the image).
-        if (other.present() && imageSeparationCm(geometry, found, other.trackerObject().location) < p.minSeparationCm)
+        if (otherPlaceTaken(p, other) && imageSeparationCm(geometry, found, other.trackerObject().location) < p.minSeparationCm) {
+            traceLine(state, "locate %s: the other hand at (%.1f, %.1f) d %.2f px", name, other.trackerObject().location.ix,
+                      other.trackerObject().location.iy, other.trackerObject().location.id);
+            state.seenOnOther[right ? 1 : 0] = found;
+            state.seenOnOtherMs[right ? 1 : 0] = tlTrackerTime(tracker);
             return judged(Verdict::Rejected, "refused: on the other hand");
+        }
         // Furniture by its own skin at its depth, where the blob's extent
         // saw only a hand-sized part of it (the door's matched strip at the
         // image's edge, narrower than the blob, broken up in the hard room).
@@ -1046,6 +1060,35 @@ void retrackBeforeFace(tlTracker *tracker, const hlModuleParams &p, const tlPoin
                        location);
 }
 
+// Whether a tracked hand jumped onto the other hand
+// (hlModuleParams::handJumpOntoOtherCm): the other hand's search (index
+// `otherIndex`) found it last frame beside this hand's track and it was
+// refused as on this hand; this frame's result lies within minSeparationCm
+// of that place, in the image, and farther than handJumpOntoOtherCm from
+// this hand's own prediction. The tracking window holds both hands where
+// they meet, and the other hand's blob won it (crossing tilt, seed 2: the
+// left hand seen 10 cm above the right hand's track, then the right
+// hand's track 15 px against its velocity onto the left hand, which its
+// search then took for the right one: a 3933 ms swap).
+bool jumpedOntoOther(const hlModule::State &state, tlTracker *tracker, const tlObject &before, const tlPoint &location,
+                     int otherIndex, const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    const double seenMs = state.seenOnOtherMs[otherIndex];
+    if (p.handJumpOntoOtherCm <= 0.0 || before.status != TL_OK || seenMs < 0.0 || seenMs != before.timeMs)
+        return false;
+    const tlPoint &seen = state.seenOnOther[otherIndex];
+    if (imageSeparationCm(geometry, location, seen) >= p.minSeparationCm)
+        return false;
+    double predicted[3];
+    tlTrackPredict(&before, tlTrackerTime(tracker), predicted);
+    const double offCm =
+        tlScaleImage2World(&geometry, std::hypot(location.ix - predicted[0], location.iy - predicted[1]), location.id);
+    traceLine(state, "track %s: %.1f cm from where the other hand was seen, %.1f cm off its prediction",
+              partName(before), imageSeparationCm(geometry, location, seen), offCm);
+    return offCm > p.handJumpOntoOtherCm;
+}
+
 // The hand's tracking and its rules; RETURN TL_OK, a miss or a tlError.
 // `elsewhere`: the miss is the surface rule's or the speed rule's (the
 // tracking window held another surface, and its blob won).
@@ -1110,6 +1153,9 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         elsewhere = true;
         return rejectTrack(state, object, before, "off the face's skin colour");
     }
+    // Not tracked again near its last place: the hand left it at speed.
+    if (jumpedOntoOther(state, tracker, before, *location, object->type == TL_HL_R_HAND ? 0 : 1, geometry))
+        return rejectTrack(state, object, before, "jumped onto where the other hand was seen");
     correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr,
                     measuredHand(other));
     // A hand does not jump: a measured location farther from the last one

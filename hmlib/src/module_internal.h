@@ -41,6 +41,12 @@ struct hlModule::State {
     // refineHandDepth matches instead of all skin around the point.
     std::vector<float> handPixelU, handPixelV;
     cv::Mat extentJoined, extentLabels; // planeExtentPx's scratch: the plane with gaps closed, its components
+    // Where each hand's search (index 0 left, 1 right) last found a
+    // candidate refused as on the other hand, and when [ms] (-1: never):
+    // the other hand's track that jumps there next is on that hand
+    // (hlModuleParams::handJumpOntoOtherCm).
+    tlPoint seenOnOther[2] = {};
+    double seenOnOtherMs[2] = {-1.0, -1.0};
     double lastHeadCheckMs = 0.0; // when the tracked head last passed the torso rule [ms]
     bool headRecheckDeferred = false; // the last torso recheck failed and was deferred a frame
     // The head's blob area [px] and disparity [px] when it was last seen

@@ -77,6 +77,27 @@ TEST(CrossingRule, TrackedHandDoesNotJump)
     EXPECT_LT(atSeed3NoSpeed.head.detectionRate, 0.98);
 }
 
+// A hand's track that jumps onto where the other hand was just seen is a
+// miss (hlModuleParams::handJumpOntoOtherCm). Scene seed 2, the rig
+// tilted: where the hands meet before the face the right hand's track
+// jumped 14.5 cm off its prediction onto the left hand, seen there the
+// frame before, and the left hand's search then took the right hand
+// (longest swap 3933 ms, left hand 28.2 cm median, both arms 20-41 deg);
+// with the rule every promise holds (no swap over 500 ms).
+TEST(CrossingRule, TrackJumpingOntoTheOtherHandIsAMiss)
+{
+    hot::eval::EvalOptions noJump;
+    noJump.config.module.handJumpOntoOtherCm = 0.0;
+    const hot::eval::Metrics &with = runOnce("crossing", "tilt", 2);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "tilt", noJump, 2);
+    std::printf("crossing/tilt/seed 2: longest swap %.0f ms, left hand %.1f cm; %.0f ms, %.1f cm without the rule\n",
+                with.swaps.longestMs, with.leftHand.medianErrorCm, without.swaps.longestMs,
+                without.leftHand.medianErrorCm);
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.swaps.longestMs, 1000.0);
+    EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
+}
+
 // A hand passing in front of a face still half in view leaves the head
 // tracked (docs/HMLIB.md, the trackLib module): the face regrowing from
 // behind the leaving hand is no size change (hlModuleParams::

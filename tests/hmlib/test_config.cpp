@@ -117,6 +117,18 @@ TEST(hlParamsLoad, ReadsTheFarShouldersKey)
 // The far head's and far hand's keys of changes 53-55, 61 and 62 are read by name,
 // and a switch takes YAML's true/false as well as 0/1 (a user copying
 // HMLIB.md's defaults writes `headFarPlaceFallback: true`).
+TEST(hlParamsLoad, ReadsTheCrossingHandsKeys)
+{
+    hlModuleParams module;
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_crossing.yml", "module:\n  handJumpOntoOtherCm: 15\n"
+                                                          "  handLocateBesideMeasuredOnly: false\n"),
+                             nullptr, &module, &error))
+        << error;
+    EXPECT_DOUBLE_EQ(module.handJumpOntoOtherCm, 15.0); // default 10
+    EXPECT_FALSE(module.handLocateBesideMeasuredOnly);  // default true
+}
+
 TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
 {
     hlModuleParams module;

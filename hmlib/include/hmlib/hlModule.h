@@ -621,6 +621,29 @@ struct hlModuleParams {
     double handCrossedCm = 5.0;
     /// Two objects closer than this are one: the later one is occluded [cm].
     double minSeparationCm = 10.0;
+    /// A hand's track that lands where the other hand's search found a
+    /// candidate the frame before (refused then as on this hand), within
+    /// minSeparationCm in the image, farther than handJumpOntoOtherCm [cm]
+    /// from its own prediction, jumped onto the other hand: a miss, not
+    /// tracked again near its last place (0: off). Where the crossing hands
+    /// meet before the face the tracking window holds both, and the other
+    /// hand's blob wins it (crossing tilt, seed 2: the left hand seen 9.9 cm
+    /// from the right hand's track, the right hand's track 14.5 cm off its
+    /// prediction onto it next frame, 3 cm from where it was seen; the left
+    /// hand's search then took the right hand: a 3933 ms swap). A tracked
+    /// hand's result lies up to 44 cm off its prediction on seed 1's rows
+    /// (strokes: a stroke's start), so the jump alone says nothing.
+    double handJumpOntoOtherCm = 10.0;
+    /// A hand being located is refused as on the other hand only where the
+    /// other hand was measured in its latest frame (false: wherever it is
+    /// present, occluded too). An occluded hand's place is where it was
+    /// last seen, which this hand may have taken since (crossing
+    /// skinFurniture, seed 2: the right hand's jump onto the left one
+    /// refused, the left hand found there 7 cm from the right one's last
+    /// place and refused as on it; the right hand's occluded track took it
+    /// next frame: a 3933 ms swap). The tracking rule already compares only
+    /// with a measured hand.
+    bool handLocateBesideMeasuredOnly = true;
 };
 
 /// Fills `object` with the module's size, filters and thresholds for `type`
