@@ -1067,9 +1067,9 @@ void retrackBeforeFace(tlTracker *tracker, const hlModuleParams &p, const tlPoin
 // of that place, in the image, and farther than handJumpOntoOtherCm from
 // this hand's own prediction. The tracking window holds both hands where
 // they meet, and the other hand's blob won it (crossing tilt, seed 2: the
-// left hand seen 10 cm above the right hand's track, then the right
-// hand's track 15 px against its velocity onto the left hand, which its
-// search then took for the right one: a 3933 ms swap).
+// left hand seen 9.9 cm from the right hand's track, then the right hand's
+// track 14.5 cm off its prediction, against its velocity, onto the left
+// hand, whose search then took the right one: a 3933 ms swap).
 bool jumpedOntoOther(const hlModule::State &state, tlTracker *tracker, const tlObject &before, const tlPoint &location,
                      int otherIndex, const tlRectified &geometry)
 {
