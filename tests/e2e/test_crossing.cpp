@@ -55,9 +55,10 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // the other hand or the arm. Rejected, the hand is lost and located again.
 // Since change 60 the lone hand's relabelling (hlParams::handLoneMemoryMs)
 // also repairs seed 1's swap: without both rules the right hand carries the
-// left one's label for 3800 ms, without either one alone for none. At seed
-// 3 the speed rule alone keeps the head: found in 92 of 92 visible frames
-// with it, 90 without.
+// left one's label for 1600 ms (3800 ms before the jump rule,
+// hlModuleParams::handJumpOntoOtherCm), without either one alone for none.
+// At seed 3 the speed rule alone keeps the head: found in 92 of 92 visible
+// frames with it, 90 without.
 TEST(CrossingRule, TrackedHandDoesNotJump)
 {
     hot::eval::EvalOptions neither, noSpeed;
