@@ -70,7 +70,7 @@ TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)
 // The box stays fixed, and a hand candidate needs a core of the face's own
 // skin colour (handFaceColourMinPct of a hand's area within
 // handFaceColourRadius of the face's mean chromaticity, docs/BENCHMARKS.md
-// "What changed" 64): the desk pieces the warm light carried into the box
+// "What changed" 66): the desk pieces the warm light carried into the box
 // hold none (14-16 units off the face) and are refused, located or
 // tracked. At seed 3 both hands were located on the desk and tracked onto
 // each other's places (42.5 / 31.1 cm, swap 2267 ms). Asserted: every

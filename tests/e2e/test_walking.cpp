@@ -189,7 +189,7 @@ TEST(WalkingE2E, SkinFurnitureHeadMissedWithoutTheJumpBand)
 // deg); merged with 52, 53 and 55 the arm holds either way, and the rule's
 // mark is walking hard's left hand (3.5 -> 3.3 cm) and jpeg's left p95
 // (8.0 -> 6.3 cm). Since a hand in front of the face is judged on its skin
-// (hlModuleParams::handPastFaceSkinMaxGapPx, "What changed" 64) jpeg's p95
+// (hlModuleParams::handPastFaceSkinMaxGapPx, "What changed" 67) jpeg's p95
 // reads 6.4 cm without this rule too: the mark is asserted with that rule
 // off in both runs.
 TEST(WalkingE2E, FarHandBehindTheBodyTakesItsRegionsDepth)
@@ -220,7 +220,7 @@ TEST(WalkingE2E, JpegEveryPromise)
 }
 
 // Without the grace the missed far head's placement in the wider band
-// (headFarMissBandPx, "What changed" 64) finds another frame and the
+// (headFarMissBandPx, "What changed" 65) finds another frame and the
 // promise holds: the grace is judged without it, as it was measured.
 TEST(WalkingE2E, JpegHeadMissedWithoutTheRecheckGrace)
 {
