@@ -1,6 +1,8 @@
 // test_strokes.cpp - end-to-end promises on the figure 4.13 strokes (a triangle, then an S-curve, right hand).
 #include "e2e.h"
 
+#include <functional>
+
 using hot::e2e::runOnce;
 
 // Every promise, the four strokes segmented (F1 >= 0.9) and classified
@@ -121,13 +123,20 @@ TEST(StrokesHardE2E, WithoutTheCheckAfterAMissTheFirstStrokeIsMissed)
 // matched. With the 1 px gate (default) that blob is refused and the hand
 // is located at 0.87 s at 21.4 px; with the former 0.5 px, the stroke is
 // missed again.
-TEST(StrokesJpegE2E, WithTheFormerHalfPixelGateTheFirstStrokeIsMissed)
+// Strokes jpeg at seed 1 with the module's settings changed by `change`:
+// its first stroke is missed (not matched, F1 under the promise's 0.9).
+static void expectFirstStrokeMissed(const std::function<void(hlModuleParams &)> &change)
 {
     hot::eval::EvalOptions options;
-    options.config.module.handPastFaceMinGapPx = 0.5;
+    change(options.config.module);
     const hot::eval::Metrics m = hot::e2e::runWith("strokes", "jpeg", options);
     EXPECT_LT(m.motion.f1, 0.9);
     EXPECT_LT(m.motion.matched, m.motion.truthSegments);
+}
+
+TEST(StrokesJpegE2E, WithTheFormerHalfPixelGateTheFirstStrokeIsMissed)
+{
+    expectFirstStrokeMissed([](hlModuleParams &m) { m.handPastFaceMinGapPx = 0.5; });
 }
 
 // The same blob judged on its own skin (hlModuleParams::
@@ -137,11 +146,7 @@ TEST(StrokesJpegE2E, WithTheFormerHalfPixelGateTheFirstStrokeIsMissed)
 // taken, and the first stroke is missed as with the 0.5 px gate.
 TEST(StrokesJpegE2E, TheBlobOnTheShirtsPlaneIsNotJudgedOnItsSkin)
 {
-    hot::eval::EvalOptions options;
-    options.config.module.handPastFaceSkinMaxGapPx = 10.0;
-    const hot::eval::Metrics m = hot::e2e::runWith("strokes", "jpeg", options);
-    EXPECT_LT(m.motion.f1, 0.9);
-    EXPECT_LT(m.motion.matched, m.motion.truthSegments);
+    expectFirstStrokeMissed([](hlModuleParams &m) { m.handPastFaceSkinMaxGapPx = 10.0; });
 }
 
 // Scene seed 2, JPEG: through the 500 ms pause after the second stroke the
@@ -150,6 +155,14 @@ TEST(StrokesJpegE2E, TheBlobOnTheShirtsPlaneIsNotJudgedOnItsSkin)
 // jumped 10-20 cm in depth, kept its speed at 15-36 cm/s: the second and
 // third strokes were one movement (1800-3800 ms, F1 0.57). Its points held
 // within hlMotionParams::stillExtentCm end the second stroke in the pause.
+// Since the hand's depth weighs its fingers' band with its window ("What
+// changed" 64) the hand's points jump less and the stroke ends without the
+// rule as well, so both runs take the band alone, as when the rule was
+// made (handDepthBandWeight 1, handDepthBandMaxGapPx 0.65). With every
+// default the rule still holds strokes hard at seed 3 (without it the S
+// never ends: `hot_eval --seeds 1,2,3 --scenarios strokes` with
+// `motion: { stillExtentCm: 0 }` breaks strokes hard at seed 3; seed 2's
+// is broken either way).
 TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
 {
     hot::scene::SceneOptions scene;
@@ -157,6 +170,8 @@ TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
     scene.seed = 2;
     ASSERT_TRUE(hot::eval::applyVariant("jpeg", scene));
     hot::eval::EvalOptions options;
+    options.config.module.handDepthBandWeight = 1.0;
+    options.config.module.handDepthBandMaxGapPx = 0.65;
     const hot::eval::Metrics with = hot::eval::evaluate(scene, options);
     options.config.human.motion.stillExtentCm = 0.0;
     const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
