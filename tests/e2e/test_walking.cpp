@@ -330,3 +330,26 @@ TEST(WalkingE2E, SkinFurnitureSeed2FaceNotJudgedOnItsSkinInFrontOfTheShoulders)
 {
     hot::e2e::expectAllHold(runAtSeed("skinFurniture", 2));
 }
+
+// Walking realLens at seed 4 (a seed no rule was fitted on): both hands
+// were lost behind the body at 6.27 s and found together at 6.40 s. With
+// their last velocities extrapolated over 200 ms (hlParams::handPredictMs
+// 300, the right hand's velocity read while it was hidden, 12-23 cm off)
+// continuity gave each the other's label, a 1400 ms swap (hands' p95 56-65
+// cm). From their last positions (handPredictMs 0) the labels hold.
+TEST(WalkingE2E, RealLensSeed4HandsFoundTogetherKeepTheirLabels)
+{
+    hot::scene::SceneOptions scene;
+    scene.scenario = "walking";
+    scene.seed = 4;
+    ASSERT_TRUE(hot::eval::applyVariant("realLens", scene));
+    hot::eval::EvalOptions options;
+    const hot::eval::Metrics kept = hot::eval::evaluate(scene, options);
+    options.config.human.handPredictMs = 300.0;
+    const hot::eval::Metrics predicted = hot::eval::evaluate(scene, options);
+    ASSERT_TRUE(kept.error.empty() && predicted.error.empty());
+    std::printf("walking/realLens seed 4: longest swap %.0f ms, %.0f ms with the velocity\n", kept.swaps.longestMs,
+                predicted.swaps.longestMs);
+    EXPECT_TRUE(hot::e2e::promiseHeld(kept, "no swap > 500 ms"));
+    EXPECT_GT(predicted.swaps.longestMs, 1000.0);
+}

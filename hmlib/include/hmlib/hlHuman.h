@@ -38,8 +38,15 @@ struct hlParams {
     /// hands are searched for on the wrong sides), and two hands found
     /// together take the labels that fit the predictions better by that
     /// margin. Otherwise the side of the head decides. handMemoryMs 0: sides only.
+    /// handPredictMs 0 (the default): the last position alone. A hand's
+    /// last velocity before it was lost is what it was lost for (hidden
+    /// behind the body, read 12-23 cm off): walking realLens at seed 4
+    /// extrapolated it over 200 ms, both hands found together took each
+    /// other's labels by it, a 1400 ms swap; 300 ms and 0 give the same
+    /// cells in every other row at seeds 1-5 (docs/BENCHMARKS.md "What
+    /// changed" 69).
     double handMemoryMs = 300.0;
-    double handPredictMs = 300.0;
+    double handPredictMs = 0.0;
     double handContinuityCm = 15.0;
     /// A hand found alone is relabelled by its side only when it lies more
     /// than this [cm] on the other hand's side of the head's centre (one
