@@ -1089,6 +1089,35 @@ bool jumpedOntoOther(const hlModule::State &state, tlTracker *tracker, const tlO
     return offCm > p.handJumpOntoOtherCm;
 }
 
+// A hand does not jump: a measured location farther from the last one
+// than handMaxSpeedCmS allows in the frame's time is another surface the
+// tracking window holds (crossing tilt: the right hand carried the left
+// one's label for 1667 ms; pointing realLens before the range guard's
+// tie rule: the hand, moving towards the camera out of its tracked
+// disparity range, was replaced by the striped poster's alias 39 cm
+// away one frame later). After a miss (handMaxSpeedAfterMiss) the bound
+// is over the time since the last measurement, which the miss left in
+// `before`. A far hand's (handFarRegionSidePx) move in depth counts less
+// handSpeedDepthSlackPx. RETURN true when `object`, tracked from
+// `before`, moved faster than that.
+bool fasterThanAHand(hlModule::State &state, const tlObject &before, const tlObject &object,
+                     const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    const bool measuredBefore = before.status == TL_OK || (p.handMaxSpeedAfterMiss && before.status == TL_OCCLUDED);
+    const bool far = isFarHand(p, object, object.location.id, geometry);
+    const double slackPx = far ? p.handSpeedDepthSlackPx : 0.0;
+    if (p.handMaxSpeedCmS <= 0.0 || !measuredBefore || object.timeMs <= before.timeMs ||
+        movedCm(geometry, slackPx, before.location, object.location) <=
+            p.handMaxSpeedCmS * (object.timeMs - before.timeMs) / 1000.0)
+        return false;
+    traceLine(state, "track %s: moved %.1f cm (x %.1f, y %.1f, z %.1f) in %.0f ms",
+              object.type == TL_HL_R_HAND ? "right" : "left", movedCm(geometry, slackPx, before.location, object.location),
+              object.location.wx - before.location.wx, object.location.wy - before.location.wy,
+              object.location.wz - before.location.wz, object.timeMs - before.timeMs);
+    return true;
+}
+
 // The hand's tracking and its rules; RETURN TL_OK, a miss or a tlError.
 // `elsewhere`: the miss is the surface rule's or the speed rule's (the
 // tracking window held another surface, and its blob won).
@@ -1158,28 +1187,8 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         return rejectTrack(state, object, before, "jumped onto where the other hand was seen");
     correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr,
                     measuredHand(other));
-    // A hand does not jump: a measured location farther from the last one
-    // than handMaxSpeedCmS allows in the frame's time is another surface the
-    // tracking window holds (crossing tilt: the right hand carried the left
-    // one's label for 1667 ms; pointing realLens before the range guard's
-    // tie rule: the hand, moving towards the camera out of its tracked
-    // disparity range, was replaced by the striped poster's alias 39 cm
-    // away one frame later).
-    // After a miss (handMaxSpeedAfterMiss) the bound is over the time
-    // since the last measurement, which the miss left in `before`.
-    // A far hand's (handFarRegionSidePx) move in depth counts less
-    // handSpeedDepthSlackPx.
-    const bool measuredBefore = before.status == TL_OK || (p.handMaxSpeedAfterMiss && before.status == TL_OCCLUDED);
-    const bool far = isFarHand(p, *object, object->location.id, geometry);
-    const double slackPx = far ? p.handSpeedDepthSlackPx : 0.0;
-    if (p.handMaxSpeedCmS > 0.0 && measuredBefore && object->timeMs > before.timeMs &&
-        movedCm(geometry, slackPx, before.location, object->location) >
-            p.handMaxSpeedCmS * (object->timeMs - before.timeMs) / 1000.0) {
+    if (fasterThanAHand(state, before, *object, geometry)) {
         elsewhere = true;
-        traceLine(state, "track %s: moved %.1f cm (x %.1f, y %.1f, z %.1f) in %.0f ms", object->type == TL_HL_R_HAND ? "right" : "left",
-                  movedCm(geometry, slackPx, before.location, object->location),
-                  object->location.wx - before.location.wx, object->location.wy - before.location.wy,
-                  object->location.wz - before.location.wz, object->timeMs - before.timeMs);
         return rejectTrack(state, object, before, "faster than a hand");
     }
     return TL_OK;
