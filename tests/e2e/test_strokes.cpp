@@ -165,17 +165,12 @@ TEST(StrokesJpegE2E, TheBlobOnTheShirtsPlaneIsNotJudgedOnItsSkin)
 // is broken either way).
 TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "strokes";
-    scene.seed = 2;
-    ASSERT_TRUE(hot::eval::applyVariant("jpeg", scene));
     hot::eval::EvalOptions options;
     options.config.module.handDepthBandWeight = 1.0;
     options.config.module.handDepthBandMaxGapPx = 0.65;
-    const hot::eval::Metrics with = hot::eval::evaluate(scene, options);
+    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "jpeg", options, 2);
     options.config.human.motion.stillExtentCm = 0.0;
-    const hot::eval::Metrics without = hot::eval::evaluate(scene, options);
-    ASSERT_TRUE(with.error.empty() && without.error.empty());
+    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "jpeg", options, 2);
     std::printf("strokes/jpeg seed 2: F1 %.2f (%d/%d matched), %.2f (%d/%d) without the rule\n", with.motion.f1,
                 with.motion.matched, with.motion.detectedSegments, without.motion.f1, without.motion.matched,
                 without.motion.detectedSegments);

@@ -339,15 +339,10 @@ TEST(WalkingE2E, SkinFurnitureSeed2FaceNotJudgedOnItsSkinInFrontOfTheShoulders)
 // cm). From their last positions (handPredictMs 0) the labels hold.
 TEST(WalkingE2E, RealLensSeed4HandsFoundTogetherKeepTheirLabels)
 {
-    hot::scene::SceneOptions scene;
-    scene.scenario = "walking";
-    scene.seed = 4;
-    ASSERT_TRUE(hot::eval::applyVariant("realLens", scene));
     hot::eval::EvalOptions options;
-    const hot::eval::Metrics kept = hot::eval::evaluate(scene, options);
+    const hot::eval::Metrics kept = hot::e2e::runWith("walking", "realLens", options, 4);
     options.config.human.handPredictMs = 300.0;
-    const hot::eval::Metrics predicted = hot::eval::evaluate(scene, options);
-    ASSERT_TRUE(kept.error.empty() && predicted.error.empty());
+    const hot::eval::Metrics predicted = hot::e2e::runWith("walking", "realLens", options, 4);
     std::printf("walking/realLens seed 4: longest swap %.0f ms, %.0f ms with the velocity\n", kept.swaps.longestMs,
                 predicted.swaps.longestMs);
     EXPECT_TRUE(hot::e2e::promiseHeld(kept, "no swap > 500 ms"));
