@@ -29,6 +29,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"endSpeedCmPerS", &p.motion.endSpeedCmPerS},
           {"minStartMs", &p.motion.minStartMs},
           {"startLeadMs", &p.motion.startLeadMs},
+          {"startAtSpeedMinimum", &p.motion.startAtSpeedMinimum},
           {"minPauseMs", &p.motion.minPauseMs},
           {"stillExtentCm", &p.motion.stillExtentCm},
           {"maxOffAngleDeg", &p.motion.maxOffAngleDeg},

@@ -300,6 +300,7 @@ void hlMotionSegmenter::reset()
     last_.reset();
     rising_ = false;
     recent_.clear();
+    before_.clear();
     riseMs_ = startMs_ = lastMs_ = 0.0;
     hasLast_ = false;
 }
@@ -312,12 +313,8 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
         if (speedCmPerS > params_.startSpeedCmPerS) {
             if (!rising_) {
                 rising_ = true;
-                riseMs_ = startMs_ = tMs;
-                startPoint_ = position;
-                if (hasLast_ && tMs - lastMs_ <= params_.startLeadMs) {
-                    startMs_ = lastMs_;
-                    startPoint_ = lastPosition_;
-                }
+                riseMs_ = tMs;
+                chooseStart(tMs, position);
             }
             if (tMs - riseMs_ >= params_.minStartMs) {
                 // A damped speed over the threshold with the points held
@@ -358,10 +355,38 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
             }
         }
     }
+    if (current_.inProgress()) {
+        before_.clear();
+    } else {
+        before_.push_back({tMs, position, speedCmPerS});
+        while (before_.front().tMs < tMs - params_.startLeadMs)
+            before_.pop_front();
+    }
     lastMs_ = tMs;
     lastPosition_ = position;
     hasLast_ = true;
     return ended;
+}
+
+void hlMotionSegmenter::chooseStart(double riseMs, const Eigen::Vector3d &risePoint)
+{
+    startMs_ = riseMs;
+    startPoint_ = risePoint;
+    // before_ holds this track's frames before the rise, within startLeadMs.
+    const auto within = [&](const Recent &frame) { return riseMs - frame.tMs <= params_.startLeadMs; };
+    if (before_.empty() || !hasLast_ || !within(before_.back()))
+        return;
+    auto start = before_.rbegin(); // the frame before the rise
+    if (params_.startAtSpeedMinimum) {
+        // Back while the speed falls: a still hand's noise stops it at its
+        // last dip, a stroke's onset at the rest before it; over equal
+        // speeds (a hand at rest read 0) the latest frame is the start.
+        for (auto earlier = std::next(start);
+             earlier != before_.rend() && within(*earlier) && earlier->speedCmPerS < start->speedCmPerS; ++earlier)
+            start = earlier;
+    }
+    startMs_ = start->tMs;
+    startPoint_ = start->position;
 }
 
 bool hlMotionSegmenter::heldStill() const
@@ -398,6 +423,7 @@ std::optional<hlMotion> hlMotionSegmenter::interrupt()
 {
     rising_ = false;
     recent_.clear();
+    before_.clear();
     hasLast_ = false; // the next point starts a new track
     if (!current_.inProgress())
         return std::nullopt;

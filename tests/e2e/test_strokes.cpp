@@ -178,3 +178,27 @@ TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
     EXPECT_LT(without.motion.f1, 0.9);
     EXPECT_LT(without.motion.detectedSegments, without.motion.truthSegments); // two strokes merged
 }
+
+// Scene seed 3, a second person: the right hand, not located at rest (the
+// face shadows it), is first found at 0.87 s already on its first stroke;
+// the damped speed, counted from zero at that fix, reads 0, then under the
+// start threshold, and crosses it two frames later: the movement started
+// at 0.93 s and overlapped the stroke (0.5-1.3 s) by 367 of its 800 ms,
+// unmatched (F1 0.75). Started at the speed's last minimum before the rise
+// (hlMotionParams::startAtSpeedMinimum), here the hand's first fix, it
+// overlaps by 433 ms and every stroke is matched. The same mechanism holds
+// strokes clean, skinFurniture and noise at seed 5 (`hot_eval --seeds
+// 1,2,3,4,5 --scenarios strokes`, BENCHMARKS.md "What changed" 70).
+TEST(StrokesSecondPersonE2E, SeedThreeAStrokeStartsAtTheSpeedsLastMinimum)
+{
+    hot::eval::EvalOptions options;
+    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "secondPerson", options, 3);
+    options.config.human.motion.startAtSpeedMinimum = false;
+    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "secondPerson", options, 3);
+    std::printf("strokes/secondPerson seed 3: F1 %.2f (%d/%d matched), %.2f (%d/%d) without the rule\n", with.motion.f1,
+                with.motion.matched, with.motion.truthSegments, without.motion.f1, without.motion.matched,
+                without.motion.truthSegments);
+    hot::e2e::expectAllHold(with);
+    EXPECT_LT(without.motion.f1, 0.9);
+    EXPECT_EQ(without.motion.matched, without.motion.truthSegments - 1); // the first stroke unmatched
+}

@@ -262,12 +262,15 @@ TEST(hlMotion, OneOutlierDoesNotBendAStroke)
 
 // The start is the frame before the first one over the start threshold
 // (the damped speed lags the hand), unless that frame is of another track:
-// after a loss the first frame over the threshold is the start.
+// after a loss the first frame over the threshold is the start. (That
+// frame alone: hlMotionParams::startAtSpeedMinimum off; on, see below.)
 TEST(hlMotionSegmenter, StartsAtTheFrameBeforeTheRise)
 {
     for (bool lost : {false, true}) {
         SCOPED_TRACE(lost);
-        hlMotionSegmenter segmenter;
+        hlMotionParams params;
+        params.startAtSpeedMinimum = false;
+        hlMotionSegmenter segmenter(params);
         const double frameMs = trajectories::kFrameMs;
         const auto at = [](int frame) { return Eigen::Vector3d(3.0 * frame, 100, 70); };
         segmenter.update(0.0, at(0), 0.0);
@@ -281,6 +284,59 @@ TEST(hlMotionSegmenter, StartsAtTheFrameBeforeTheRise)
         EXPECT_DOUBLE_EQ(segmenter.current().startMs(), startFrame * frameMs);
         EXPECT_EQ(segmenter.current().startPoint(), at(startFrame));
     }
+}
+
+// From the frame before the rise, the start reaches back to the speed's
+// last minimum within hlMotionParams::startLeadMs: the damped speed leaves
+// its minimum where the hand sets off and crosses the start threshold one
+// to three frames later. The speeds are strokes clean's at scene seed 5
+// (the third stroke, set off at 3.13 s, read 2.0, 2.1, 2.3, 2.7, 14.4 cm/s
+// before 26.2 over the threshold: the start read the 14.4 frame, 3.27 s,
+// and the movement, lost at 3.53 s, overlapped the stroke by 267 of its
+// 800 ms). Reached back 300 ms at most, to the frame of 2.1 cm/s; a still
+// hand's noise stops it at its last dip (2.3 after 3.5); off, the frame
+// before the rise.
+TEST(hlMotionSegmenter, StartsAtTheSpeedsLastMinimumBeforeTheRise)
+{
+    struct Case {
+        std::vector<double> speeds; // frames 0..; the rise (26.2) is frame 9, 300 ms before it frame 4.5
+        int startAtMinimum;
+    };
+    const Case cases[] = {{{6.0, 4.0, 6.0, 5.0, 2.0, 2.1, 2.3, 2.7, 14.4, 26.2, 33.9, 61.6, 76.1}, 5},
+                          {{6.0, 4.0, 6.0, 5.0, 2.0, 3.5, 2.3, 2.7, 14.4, 26.2, 33.9, 61.6, 76.1}, 6}};
+    for (const Case &c : cases)
+        for (bool atMinimum : {true, false}) {
+            SCOPED_TRACE(testing::Message() << c.startAtMinimum << (atMinimum ? " at the minimum" : " off"));
+            hlMotionParams params;
+            params.startAtSpeedMinimum = atMinimum;
+            hlMotionSegmenter segmenter(params);
+            const double frameMs = trajectories::kFrameMs;
+            const auto at = [](int frame) { return Eigen::Vector3d(frame < 8 ? 0.0 : 3.0 * (frame - 7), 100, 70); };
+            for (size_t frame = 0; frame < c.speeds.size(); ++frame)
+                segmenter.update(frame * frameMs, at(static_cast<int>(frame)), c.speeds[frame]);
+            ASSERT_TRUE(segmenter.inMotion());
+            const int startFrame = atMinimum ? c.startAtMinimum : 8;
+            EXPECT_DOUBLE_EQ(segmenter.current().startMs(), startFrame * frameMs);
+            EXPECT_EQ(segmenter.current().startPoint(), at(startFrame));
+        }
+}
+
+// A hand found afresh reads 0 cm/s at its first fix (hlObject counts its
+// velocity from zero): when the speed rises from there, the track's first
+// frame is the start (strokes clean, scene seed 5: the hand first found at
+// 0.87 s already on its first stroke, then 14.7 and 51.9 cm/s).
+TEST(hlMotionSegmenter, AHandFoundMovingStartsAtItsFirstFix)
+{
+    hlMotionSegmenter segmenter;
+    const double frameMs = trajectories::kFrameMs;
+    const auto at = [](int frame) { return Eigen::Vector3d(4.0 * frame, 100, 70); };
+    segmenter.interrupt(); // the hand was lost before
+    const double speeds[] = {0.0, 14.7, 51.9, 89.8, 96.2}; // frames 13-17
+    for (int k = 0; k < 5; ++k)
+        segmenter.update((13 + k) * frameMs, at(13 + k), speeds[k]);
+    ASSERT_TRUE(segmenter.inMotion());
+    EXPECT_DOUBLE_EQ(segmenter.current().startMs(), 13 * frameMs);
+    EXPECT_EQ(segmenter.current().startPoint(), at(13));
 }
 
 // A hand lost for two frames, within hlObjectParams::lossHoldMs, keeps its

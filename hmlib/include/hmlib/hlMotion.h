@@ -30,6 +30,19 @@ struct hlMotionParams {
     /// as it set off, the first stroke started 200 ms late at 100 and was
     /// not matched). After a longer loss there is no frame before.
     double startLeadMs = 300.0;
+    /// ... and from that frame back to the last minimum of the speed before
+    /// it, within startLeadMs of the first frame over the threshold and on
+    /// the same track (false: that frame alone). A stroke sets off from
+    /// rest; the speed leaves its minimum where the hand does, and the
+    /// damped speed crosses 20 cm/s one to three frames later (strokes
+    /// clean, seed 5: the hand at rest from 3.00 s, the third stroke set
+    /// off at 3.13 s, the speed 2.0, 2.1, 2.3, 2.7, 14.4 cm/s, over the
+    /// threshold at 3.33 s: the start read 3.27 s, the movement lost at
+    /// 3.53 s overlapped the stroke by 267 of its 800 ms, unmatched). A
+    /// hand found afresh reads 0 cm/s at its first fix: the track's first
+    /// frame is the start when the speed rises from it (the first stroke,
+    /// the hand first found at 0.87 s already moving).
+    bool startAtSpeedMinimum = true;
     /// ... and its mean over the last minPauseMs under the end threshold to
     /// close it: longer than the speed dip at the turn of a 2 Hz wave
     /// (< 100 ms), shorter than the half-second pauses of figure 4.13. The
@@ -272,6 +285,11 @@ private:
         double speedCmPerS;
     };
     std::deque<Recent> recent_;
+    // the frames of the last startLeadMs before a movement, on this track
+    std::deque<Recent> before_;
+    /// The movement's start for a rise at `riseMs`: the frame before it
+    /// or, with startAtSpeedMinimum, the last minimum of the speed.
+    void chooseStart(double riseMs, const Eigen::Vector3d &risePoint);
     bool hasLast_ = false; // lastMs_, lastPosition_ are of this track (none since a loss)
     double lastMs_ = 0.0;
     Eigen::Vector3d lastPosition_ = Eigen::Vector3d::Zero();
