@@ -23,6 +23,7 @@ TEST(hlParamsLoad, OverridesNamedMembersOnly)
 {
     const std::string path = writeYaml("hl_ok.yml",
                                        "motion:\n  startSpeedCmPerS: 25.5\n  minIteration: 8\n  stillExtentCm: 0\n"
+                                       "  startAtSpeedMinimum: false\n"
                                        "human:\n  handMemoryMs: 0\n"
                                        "pose:\n  angleDamp: 0.5\n  maxArmGapMs: 300\n"
                                        "module:\n  armLengthCm: 80\n");
@@ -33,6 +34,7 @@ TEST(hlParamsLoad, OverridesNamedMembersOnly)
     EXPECT_DOUBLE_EQ(params.motion.startSpeedCmPerS, 25.5);
     EXPECT_EQ(params.motion.minIteration, 8);
     EXPECT_DOUBLE_EQ(params.motion.stillExtentCm, 0.0); // the held-still end test off
+    EXPECT_FALSE(params.motion.startAtSpeedMinimum);    // the start at the frame before the rise alone
     EXPECT_DOUBLE_EQ(module.armLengthCm, 80.0);
     EXPECT_DOUBLE_EQ(params.handMemoryMs, 0.0); // labels by side only
     EXPECT_DOUBLE_EQ(params.pose.angleDamp, 0.5);

@@ -237,7 +237,8 @@ private:
 /// Velocity-based segmentation of one object's trajectory into movements
 /// (CONTRACTS.md section 3): a movement starts when the speed has stayed over
 /// startSpeedCmPerS for minStartMs (its start is the point before the first
-/// one over the threshold, see startLeadMs) and ends when its mean over the last minPauseMs has fallen
+/// one over the threshold, or the speed's last minimum before it, see
+/// startLeadMs and startAtSpeedMinimum) and ends when its mean over the last minPauseMs has fallen
 /// under endSpeedCmPerS or its points held within stillExtentCm (its end is
 /// the first point of that window under the threshold).
 class hlMotionSegmenter {
