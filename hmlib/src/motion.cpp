@@ -355,17 +355,22 @@ std::optional<hlMotion> hlMotionSegmenter::update(double tMs, const Eigen::Vecto
             }
         }
     }
-    if (current_.inProgress()) {
-        before_.clear();
-    } else {
-        before_.push_back({tMs, position, speedCmPerS});
-        while (before_.front().tMs < tMs - params_.startLeadMs)
-            before_.pop_front();
-    }
+    rememberBefore(tMs, position, speedCmPerS);
     lastMs_ = tMs;
     lastPosition_ = position;
     hasLast_ = true;
     return ended;
+}
+
+void hlMotionSegmenter::rememberBefore(double tMs, const Eigen::Vector3d &position, double speedCmPerS)
+{
+    if (current_.inProgress()) {
+        before_.clear();
+        return;
+    }
+    before_.push_back({tMs, position, speedCmPerS});
+    while (before_.front().tMs < tMs - params_.startLeadMs)
+        before_.pop_front();
 }
 
 void hlMotionSegmenter::chooseStart(double riseMs, const Eigen::Vector3d &risePoint)

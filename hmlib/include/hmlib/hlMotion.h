@@ -291,6 +291,8 @@ private:
     /// The movement's start for a rise at `riseMs`: the frame before it
     /// or, with startAtSpeedMinimum, the last minimum of the speed.
     void chooseStart(double riseMs, const Eigen::Vector3d &risePoint);
+    /// Keeps this frame in before_ while no movement is under way.
+    void rememberBefore(double tMs, const Eigen::Vector3d &position, double speedCmPerS);
     bool hasLast_ = false; // lastMs_, lastPosition_ are of this track (none since a loss)
     double lastMs_ = 0.0;
     Eigen::Vector3d lastPosition_ = Eigen::Vector3d::Zero();
