@@ -40,6 +40,7 @@ int hlHuman::init()
     handSwaps_ = 0;
     headLostMs_ = -1e300;
     rightMemory_ = leftMemory_ = HandMemory{};
+    hiddenBehind_[0] = hiddenBehind_[1] = false;
     return 0;
 }
 
@@ -61,6 +62,7 @@ int hlHuman::update(double tMs)
         return result;
     if (!head_.present())
         headLostMs_ = tMs;
+    const bool wasPresent[2] = {rightHand_.present(), leftHand_.present()};
     for (hlObject *hand : {&rightHand_, &leftHand_}) {
         // No hands without a head: a hand is searched for only next to a
         // head found in this frame, and tracked only while the head is seen.
@@ -73,7 +75,12 @@ int hlHuman::update(double tMs)
             hand->integrate(tMs, hlStatus::Lost, hand->location(), 0.0);
         }
     }
+    noteHiddenHands(wasPresent);
     assignSides(tMs);
+    // Measured again (found afresh or tracked on), a hidden hand has come
+    // out: its label is settled.
+    hiddenBehind_[0] = hiddenBehind_[0] && rightHand_.status() != hlStatus::Ok;
+    hiddenBehind_[1] = hiddenBehind_[1] && leftHand_.status() != hlStatus::Ok;
     rememberHands();
     for (const hlObject *object : {&head_, &rightHand_, &leftHand_})
         if (object->endedMotion())
@@ -126,7 +133,7 @@ void hlHuman::assignSides(double tMs)
         const std::optional<Eigen::Vector3d> &own = rightNew ? rightWas : leftWas;
         const std::optional<Eigen::Vector3d> &others = rightNew ? leftWas : rightWas;
         if (other.present())
-            swap = false;
+            swap = hiddenBehind_[rightNew ? 0 : 1] && onSwappedSides(found, other, rightNew);
         else if (own && others && (found.location() - *others).norm() <= margin &&
                  (found.location() - *own).norm() >= (found.location() - *others).norm() + margin)
             swap = true;
@@ -142,6 +149,36 @@ void hlHuman::assignSides(double tMs)
         rightHand_.swapState(leftHand_);
         ++handSwaps_;
     }
+}
+
+void hlHuman::noteHiddenHands(const bool wasPresent[2])
+{
+    if (params_.handHiddenBehindCm <= 0.0)
+        return;
+    const hlObject *hands[2] = {&rightHand_, &leftHand_};
+    for (int i = 0; i < 2; ++i) {
+        const hlObject &hand = *hands[i], &other = *hands[1 - i];
+        // Tracked this frame and missed: its tracked place is where the
+        // track's refused blob lay.
+        if (!wasPresent[i] || hand.status() == hlStatus::Ok || other.status() != hlStatus::Ok)
+            continue;
+        // Only before the face: hands meeting there part each to its own
+        // side; crossed at the chest they pass on to the other side (crossing
+        // at seeds 1-3: hidden 8-12 cm from the head's centre before the
+        // face, 35-47 cm at the chest).
+        const Eigen::Vector3d missedAt = hlWorld(hand.trackLocation());
+        if ((missedAt - other.measured()).head<2>().norm() < params_.handHiddenBehindCm &&
+            (missedAt - head_.location()).head<2>().norm() < params_.handHiddenBeforeFaceCm)
+            hiddenBehind_[i] = true;
+    }
+}
+
+bool hlHuman::onSwappedSides(const hlObject &found, const hlObject &other, bool right) const
+{
+    // The right hand lies towards -X (CONTRACTS.md section 1).
+    const double headX = head_.location().x(), margin = params_.handSideMarginCm;
+    const double foundSide = right ? 1.0 : -1.0; // the side the found label does not belong to
+    return foundSide * (found.location().x() - headX) > margin && foundSide * (other.location().x() - headX) < margin;
 }
 
 void hlHuman::rememberHands()
@@ -181,6 +218,7 @@ int hlHuman::invertHands()
     rightHand_.swapState(leftHand_);
     // Told that the labels are wrong: what each remembers moves with it.
     std::swap(rightMemory_, leftMemory_);
+    std::swap(hiddenBehind_[0], hiddenBehind_[1]);
     ++handSwaps_;
     return 0;
 }

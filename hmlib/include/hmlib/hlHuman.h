@@ -64,6 +64,22 @@ struct hlParams {
     /// image: a hand measured before the face reads the face's depth.
     /// handLoneMemoryMs 0: off.
     double handLoneMemoryMs = 1000.0;
+    /// A hand missed while its tracked place lay within handHiddenBehindCm
+    /// [cm] of the other hand's measurement, across the image (x, y), and
+    /// within handHiddenBeforeFaceCm [cm] of the head's centre, hid behind
+    /// that hand before the face: from there on the other track holds both hands,
+    /// and either may come out under its label. Found afresh beside it,
+    /// the hidden hand is named by the sides of the head when it lies more
+    /// than handSideMarginCm on the other hand's side and the tracked one
+    /// not as far on its own (crossing weakTexture at seed 2: the right
+    /// hand's track slid onto the left hand hidden behind it before the
+    /// face, the left one was found at the right hand's rest, a 3933 ms
+    /// swap). 0: off (the found hand takes the label the tracked one leaves).
+    /// Hands crossed at the chest pass on to the other side (hidden there
+    /// 35-47 cm from the head's centre in crossing, whose hands meet before
+    /// the face 8-12 cm from it).
+    double handHiddenBehindCm = 10.0;
+    double handHiddenBeforeFaceCm = 20.0;
 };
 
 /// A movement that ended in a frame, with the part that made it.
@@ -132,6 +148,12 @@ private:
     };
     void assignSides(double tMs);
     void rememberHands();
+    /// Marks the hands missed this frame on the other's place; `wasPresent`
+    /// before the frame's update (right, left).
+    void noteHiddenHands(const bool wasPresent[2]);
+    /// Whether the hand found afresh beside the tracked `other` lies on
+    /// the sides of the head of swapped labels (the right one if `right`).
+    bool onSwappedSides(const hlObject &found, const hlObject &other, bool right) const;
     /// The memory's predicted position at tMs, if recent enough.
     std::optional<Eigen::Vector3d> predicted(const HandMemory &memory, double tMs) const;
     /// Whether a hand found alone (the right one if `right`), both hands
@@ -150,6 +172,9 @@ private:
     std::vector<hlMotionEvent> events_;
     int handSwaps_ = 0;
     HandMemory rightMemory_, leftMemory_;
+    /// Whether the right (0) and left (1) hands were last missed hidden
+    /// behind the other one (hlParams::handHiddenBehindCm).
+    bool hiddenBehind_[2] = {false, false};
     /// The last frame's time [ms] without a head (no hands are searched for then).
     double headLostMs_ = -1e300;
 };
