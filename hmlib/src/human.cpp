@@ -96,8 +96,10 @@ void hlHuman::assignSides(double tMs)
     // Labels follow the hands by continuity while they are tracked (hands
     // that cross keep their names). A hand found afresh beside a tracked
     // hand takes the label the tracked one leaves (the hands may be
-    // crossed). Otherwise (the other hand absent, or both found afresh)
-    // clear continuity decides: the hands' search boxes lie on their own
+    // crossed), unless it hid behind that one before the face: then the
+    // sides decide (hlParams::handHiddenBehindCm). Otherwise (the other
+    // hand absent, or both found afresh) clear continuity decides: the
+    // hands' search boxes lie on their own
     // sides of the head, so a crossed hand lost and found again may be found
     // by the other hand's search, on the "right" side for the wrong label;
     // its recent predicted position names it; a hand found alone after the

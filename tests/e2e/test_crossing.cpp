@@ -99,6 +99,28 @@ TEST(CrossingRule, TrackJumpingOntoTheOtherHandIsAMiss)
     EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
 }
 
+// A hand hidden behind the other one before the face and found afresh
+// beside it is named by the sides of the head (hlParams::handHiddenBehindCm,
+// handHiddenBeforeFaceCm). Scene seed 2, weak texture: the left hand hid
+// behind the right one before the face (its track refused as on it), the
+// right hand's track slid with its own prediction onto it as the hands
+// parted, and the left hand's search found the right one at its rest; the
+// found hand took the label the tracked one left (longest swap 3933 ms,
+// left hand 4.8 cm median). With the rule every promise holds.
+TEST(CrossingRule, HandHiddenBeforeTheFaceIsNamedByItsSide)
+{
+    hot::eval::EvalOptions noHidden;
+    noHidden.config.human.handHiddenBehindCm = 0.0;
+    const hot::eval::Metrics &with = runOnce("crossing", "weakTexture", 2);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "weakTexture", noHidden, 2);
+    std::printf("crossing/weakTexture/seed 2: longest swap %.0f ms, left hand %.1f cm; %.0f ms, %.1f cm without "
+                "the rule\n",
+                with.swaps.longestMs, with.leftHand.medianErrorCm, without.swaps.longestMs,
+                without.leftHand.medianErrorCm);
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.swaps.longestMs, 1000.0);
+}
+
 // A hand passing in front of a face still half in view leaves the head
 // tracked (docs/HMLIB.md, the trackLib module): the face regrowing from
 // behind the leaving hand is no size change (hlModuleParams::

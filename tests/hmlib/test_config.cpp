@@ -131,6 +131,18 @@ TEST(hlParamsLoad, ReadsTheCrossingHandsKeys)
     EXPECT_FALSE(module.handLocateBesideMeasuredOnly);  // default true
 }
 
+TEST(hlParamsLoad, ReadsTheHiddenHandKeys)
+{
+    hlParams params;
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_hidden.yml", "human:\n  handHiddenBehindCm: 0\n"
+                                                        "  handHiddenBeforeFaceCm: 30\n"),
+                             &params, nullptr, &error))
+        << error;
+    EXPECT_DOUBLE_EQ(params.handHiddenBehindCm, 0.0);      // default 10
+    EXPECT_DOUBLE_EQ(params.handHiddenBeforeFaceCm, 30.0); // default 20
+}
+
 TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
 {
     hlModuleParams module;

@@ -67,17 +67,18 @@ struct hlParams {
     /// A hand missed while its tracked place lay within handHiddenBehindCm
     /// [cm] of the other hand's measurement, across the image (x, y), and
     /// within handHiddenBeforeFaceCm [cm] of the head's centre, hid behind
-    /// that hand before the face: from there on the other track holds both hands,
-    /// and either may come out under its label. Found afresh beside it,
-    /// the hidden hand is named by the sides of the head when it lies more
-    /// than handSideMarginCm on the other hand's side and the tracked one
-    /// not as far on its own (crossing weakTexture at seed 2: the right
-    /// hand's track slid onto the left hand hidden behind it before the
-    /// face, the left one was found at the right hand's rest, a 3933 ms
-    /// swap). 0: off (the found hand takes the label the tracked one leaves).
-    /// Hands crossed at the chest pass on to the other side (hidden there
-    /// 35-47 cm from the head's centre in crossing, whose hands meet before
-    /// the face 8-12 cm from it).
+    /// that hand before the face: from there on the other track holds both
+    /// hands, and either may come out under its label. Found afresh beside
+    /// it (before it is measured otherwise), the hidden hand is named by the
+    /// sides of the head when it lies more than handSideMarginCm on the
+    /// other hand's side and the tracked one not as far on its own
+    /// (crossing weakTexture at seed 2: the right hand's track slid onto
+    /// the left hand hidden behind it before the face, the left one was
+    /// found at the right hand's rest, a 3933 ms swap). Only before the
+    /// face: hands crossed at the chest pass on to the other side (hidden
+    /// there 35-47 cm from the head's centre in crossing, whose hands meet
+    /// before the face 8-12 cm from it). handHiddenBehindCm 0: off (the
+    /// found hand takes the label the tracked one leaves).
     double handHiddenBehindCm = 10.0;
     double handHiddenBeforeFaceCm = 20.0;
 };
