@@ -89,7 +89,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headFarBlockPx", &m.headFarBlockPx},
           {"headFarMinShiftPx", &m.headFarMinShiftPx}, {"headFarMaxShiftPx", &m.headFarMaxShiftPx},
           {"headFarPlaceBandPx", &m.headFarPlaceBandPx}, {"headFarJumpBandPx", &m.headFarJumpBandPx},
-          {"headFarPlaceFallback", &m.headFarPlaceFallback},
+          {"headFarPlaceFallback", &m.headFarPlaceFallback}, {"headCoveredReportOk", &m.headCoveredReportOk},
           {"headFarFallbackBehindPx", &m.headFarFallbackBehindPx},
           {"headFarFallbackAgreed", &m.headFarFallbackAgreed},
           {"headFarMissPlaceFrames", &m.headFarMissPlaceFrames}, {"headFarMissBandPx", &m.headFarMissBandPx},
@@ -153,6 +153,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headOcclusionHoldMs", &m.headOcclusionHoldMs}, {"trackCoveredHeadFillPct", &m.trackCoveredHeadFillPct},
           {"headCoveredWinCm", &m.headCoveredWinCm}, {"headCoveredMaxJumpCm", &m.headCoveredMaxJumpCm},
           {"headMissedMaxJumpCm", &m.headMissedMaxJumpCm}, {"headCoverBelowCm", &m.headCoverBelowCm},
+          {"headCoverSkinPct", &m.headCoverSkinPct}, {"headCoverNearerPx", &m.headCoverNearerPx},
           {"handOverFaceWinCm", &m.handOverFaceWinCm},
           {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };

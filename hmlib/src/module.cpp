@@ -732,11 +732,15 @@ bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlH
 // visible behind the passing hand does not give, while tracking needs only
 // trackHeadFillPct (crossing: the head came back 1-2 frames after the
 // hand had left). Its velocity is dropped: the head is not extrapolated.
+bool withinCoverHold(const tlTracker *tracker, const hlModuleParams &p, const tlObject &before)
+{
+    return p.headOcclusionHoldMs > 0.0 && tlTrackerTime(tracker) - before.timeMs <= p.headOcclusionHoldMs;
+}
+
 int holdCoveredHead(const tlTracker *tracker, const hlModuleParams &p, bool covered, tlObject *object,
                     const tlObject &before, int status)
 {
-    if (status == TL_OK || !covered || p.headOcclusionHoldMs <= 0.0 ||
-        tlTrackerTime(tracker) - before.timeMs > p.headOcclusionHoldMs)
+    if (status == TL_OK || !covered || !withinCoverHold(tracker, p, before))
         return status;
     object->status = TL_OCCLUDED;
     object->missCount = 1;
@@ -991,10 +995,45 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     return TL_OK;
 }
 
+// A head missed this frame with `status` (the tracker's miss, the shape
+// rule's or a jump onto the covering arm) while covered: by a tracked hand
+// (`covered`), or by skin nearer than the face in its box at its last place
+// with the face's skin still there (headCoverSkinPct: the hand before the
+// face is lost as often as it is tracked there, crossing jpeg at seed 2,
+// and a head track pushed down to the chin leaves the hand above its box,
+// realLens at seed 3), is held (holdCoveredHead). Held with the face's
+// skin at its depth in its box, it is reported at `lastReported`, its last
+// reported place, as found (headCoveredReportOk): the head barely moves
+// while a hand passes before it. RETURN the head's status.
+int holdMissedHead(tlTracker *tracker, hlModule::State &state, bool covered, tlObject *object,
+                   const tlObject &before, int status, tlPoint *location, const tlPoint &lastReported)
+{
+    const hlModuleParams &p = state.params;
+    HeadCoverSkin skin;
+    tlRectified geometry;
+    const bool measured = p.headCoverSkinPct > 0.0 && withinCoverHold(tracker, p, before) &&
+                          tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
+                          headCoverSkin(tracker, state, before, geometry, skin);
+    if (measured)
+        traceLine(state, "head missed: its box %.0f %% skin at its depth, %.0f %% skin nearer", skin.facePct,
+                  skin.nearerPct);
+    const bool skinCovered = measured && skin.nearerPct >= p.headCoverSkinPct;
+    if (!(covered || skinCovered) || !withinCoverHold(tracker, p, before))
+        return status;
+    const int held = holdCoveredHead(tracker, p, true, object, before, status);
+    // Held where it was last reported, not where a refused track went.
+    *location = lastReported;
+    if (!p.headCoveredReportOk || !measured || skin.facePct < p.headCoverSkinPct)
+        return held;
+    traceLine(state, "head covered: reported at its last place (%.1f, %.1f)", lastReported.ix, lastReported.iy);
+    return TL_OK;
+}
+
 int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *objectParam, void *moduleData)
 {
     auto &state = *static_cast<hlModule::State *>(moduleData);
     const tlObject before = *object;
+    const tlPoint lastReported = *location;
     const bool covered = handCoversHead(tracker, state.params, static_cast<const hlHuman *>(objectParam), before);
     bool hidden = false;
     // A covered face is tracked from its visible part: the blob needs only
@@ -1028,7 +1067,9 @@ int trackHead(tlTracker *tracker, tlPoint *location, tlObject *object, void *obj
     // disparity range).
     if (status == TL_OK && covered)
         object->areaPx = std::max(object->areaPx, before.areaPx);
-    return holdCoveredHead(tracker, state.params, covered && hidden, object, before, status);
+    if (status == TL_OK || !hidden)
+        return status;
+    return holdMissedHead(tracker, state, covered, object, before, status, location, lastReported);
 }
 
 // A hand passing in front of the face is tracked within +-trackDispRange of

@@ -270,6 +270,38 @@ bool placeMissedFarHead(tlTracker *tracker, hlModule::State &state, const tlObje
     return true;
 }
 
+bool headCoverSkin(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                   HeadCoverSkin &skin)
+{
+    const hlModuleParams &p = state.params;
+    const tlPoint &at = head.location;
+    if (at.id <= 0.0)
+        return false;
+    const tlWindow box =
+        centredWindow(at.ix, at.iy, tlScaleWorld2Image(&geometry, p.headWidthCm, at.id),
+                      tlScaleWorld2Image(&geometry, p.headHeightCm, at.id), geometry.width, geometry.height);
+    tlImage colour;
+    tlDispImage disp;
+    if (box.width <= 0 || box.height <= 0 || !skinAndDisparity(tracker, state, box, head.color, geometry, colour, disp))
+        return false;
+    int face = 0, nearer = 0;
+    for (int y = box.y; y < box.y + box.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                                           static_cast<std::size_t>(y) * disp.stride);
+        const unsigned char *mask = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = box.x; x < box.x + box.width; ++x) {
+            if (!mask[x] || row[x] == TL_DISP_INVALID)
+                continue;
+            face += std::abs(row[x] - at.id) <= head.trackDispRange;
+            nearer += row[x] - at.id >= p.headCoverNearerPx;
+        }
+    }
+    const double area = static_cast<double>(box.width) * box.height;
+    skin.facePct = 100.0 * face / area;
+    skin.nearerPct = 100.0 * nearer / area;
+    return true;
+}
+
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location)
 {
     const hlModuleParams &p = state.params;

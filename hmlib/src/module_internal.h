@@ -238,6 +238,16 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
 // default (hlModuleParams::handSkinFromFace says why). The mean itself is
 // kept for the face's colour rule (hlModuleParams::handFaceColourMinPct).
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location);
+// The shares [%] of the head's box at its tracked place holding skin at
+// the head's depth (within its tracked disparity range: the face) and skin
+// at least headCoverNearerPx nearer (what is before the face), from the
+// full-range disparity (hlModuleParams::headCoverSkinPct). RETURN false
+// when the box cannot be matched.
+struct HeadCoverSkin {
+    double facePct = 0.0, nearerPct = 0.0;
+};
+bool headCoverSkin(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                   HeadCoverSkin &skin);
 
 // Hand measurements (module_hand.cpp).
 // The hand size rule (the seed's section 5.5.2): the extent

@@ -609,6 +609,20 @@ struct hlModuleParams {
     /// A hand measured up to this much [cm] below the head's box grown by
     /// half a hand still covers the head (0: the box alone).
     double headCoverBelowCm = 3.0;
+    /// A head missed with no tracked hand before it is covered all the same
+    /// when its box at its last place holds at least this share [%] of skin
+    /// headCoverNearerPx nearer than the head (what is before the face) and
+    /// this share at the head's depth (+- its tracked range: the face, not
+    /// gone): the hand before the face is often lost there (0: off).
+    double headCoverSkinPct = 10.0;
+    /// How much nearer than the head [px] skin in its box must lie to cover
+    /// it (headCoverSkinPct).
+    double headCoverNearerPx = 1.5;
+    /// A head held covered (headOcclusionHoldMs) is reported at its last
+    /// place, as found, while its box there still holds headCoverSkinPct of
+    /// skin at its depth: the head barely moves while a hand passes before
+    /// it (false: reported occluded).
+    bool headCoveredReportOk = true;
     /// A hand tracked onto the face it passes in front of is tracked again
     /// with a window margin of handOverFaceWinCm [cm] (instead of
     /// handTrackWinXCm) around its prediction when its last disparity is at
