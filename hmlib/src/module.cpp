@@ -724,6 +724,13 @@ bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlH
     return false;
 }
 
+// Whether a head last seen as `before` may still be held covered: within
+// headOcclusionHoldMs of when it was last seen.
+bool withinCoverHold(const tlTracker *tracker, const hlModuleParams &p, const tlObject &before)
+{
+    return p.headOcclusionHoldMs > 0.0 && tlTrackerTime(tracker) - before.timeMs <= p.headOcclusionHoldMs;
+}
+
 // A head missed while a hand covers it (the tracker found too little of it,
 // the shape rule refused it, or it jumped onto the covering arm) stays occluded (searched for at its last
 // place with the occluded window) for up to headOcclusionHoldMs since
@@ -732,11 +739,6 @@ bool handCoversHead(const tlTracker *tracker, const hlModuleParams &p, const hlH
 // visible behind the passing hand does not give, while tracking needs only
 // trackHeadFillPct (crossing: the head came back 1-2 frames after the
 // hand had left). Its velocity is dropped: the head is not extrapolated.
-bool withinCoverHold(const tlTracker *tracker, const hlModuleParams &p, const tlObject &before)
-{
-    return p.headOcclusionHoldMs > 0.0 && tlTrackerTime(tracker) - before.timeMs <= p.headOcclusionHoldMs;
-}
-
 int holdCoveredHead(const tlTracker *tracker, const hlModuleParams &p, bool covered, tlObject *object,
                     const tlObject &before, int status)
 {
@@ -996,15 +998,15 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
 }
 
 // A head missed this frame with `status` (the tracker's miss, the shape
-// rule's or a jump onto the covering arm) while covered: by a tracked hand
-// (`covered`), or by skin nearer than the face in its box at its last place
-// with the face's skin still there (headCoverSkinPct: the hand before the
-// face is lost as often as it is tracked there, crossing jpeg at seed 2,
-// and a head track pushed down to the chin leaves the hand above its box,
-// realLens at seed 3), is held (holdCoveredHead). Held with the face's
-// skin at its depth in its box, it is reported at `lastReported`, its last
-// reported place, as found (headCoveredReportOk): the head barely moves
-// while a hand passes before it. RETURN the head's status.
+// rule's or a jump onto the covering arm) while covered, by a tracked hand
+// (`covered`) or by skin nearer than the face in its box at its last place
+// (headCoverSkinPct: the hand before the face is lost as often as it is
+// tracked there, crossing jpeg at seed 2, and a head track pushed down to
+// the chin leaves the hand above its box, realLens at seed 3), is held
+// (holdCoveredHead) at `lastReported`, its last reported place, not where
+// a refused track went. Held with the face's skin at its depth still in its
+// box, it is reported there as found (headCoveredReportOk): the head barely
+// moves while a hand passes before it. RETURN the head's status.
 int holdMissedHead(tlTracker *tracker, hlModule::State &state, bool covered, tlObject *object,
                    const tlObject &before, int status, tlPoint *location, const tlPoint &lastReported)
 {
@@ -1021,7 +1023,6 @@ int holdMissedHead(tlTracker *tracker, hlModule::State &state, bool covered, tlO
     if (!(covered || skinCovered) || !withinCoverHold(tracker, p, before))
         return status;
     const int held = holdCoveredHead(tracker, p, true, object, before, status);
-    // Held where it was last reported, not where a refused track went.
     *location = lastReported;
     if (!p.headCoveredReportOk || !measured || skin.facePct < p.headCoverSkinPct)
         return held;

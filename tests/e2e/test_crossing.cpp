@@ -241,3 +241,34 @@ TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
     EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
     EXPECT_LT(without.head.detectionRate, 0.98);
 }
+
+// A head missed with no tracked hand before it is covered all the same by
+// the skin nearer than its face in its box (hlModuleParams::
+// headCoverSkinPct), and a held covered head is reported at its last place
+// while its face's skin is still there (headCoveredReportOk). Scene seed 2
+// under JPEG: the right hand, tracked onto the face's depth, was lost a
+// frame before the head missed; the head was lost and located afresh only
+// once 93 % of it was in view, a frame after it was visible again (69 %):
+// 90 of 92 visible frames. Held, it is reported there in the frames its
+// face beside the hand is still in its box: 92 of 92. Held but reported
+// occluded, it misses as before: in that frame trackLib finds no blob in
+// its window (26 % of its box skin at its depth), and it is reported
+// occluded at its last place, 4.1 cm off.
+TEST(CrossingRule, HeadCoveredByALostHandIsHeld)
+{
+    hot::eval::EvalOptions noCoverSkin, noReport;
+    noCoverSkin.config.module.headCoverSkinPct = 0.0;
+    noReport.config.module.headCoveredReportOk = false;
+    const hot::eval::Metrics &with = runOnce("crossing", "jpeg", 2);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "jpeg", noCoverSkin, 2);
+    const hot::eval::Metrics occluded = hot::e2e::runWith("crossing", "jpeg", noReport, 2);
+    std::printf("crossing/jpeg/seed 2: head %d/%d, median %.2f cm; %d/%d without the skin cover, %d/%d reported "
+                "occluded\n",
+                with.head.detectedFrames, with.head.visibleFrames, with.head.medianErrorCm,
+                without.head.detectedFrames, without.head.visibleFrames, occluded.head.detectedFrames,
+                occluded.head.visibleFrames);
+    hot::e2e::expectAllHold(with);
+    EXPECT_LE(with.head.medianErrorCm, without.head.medianErrorCm + 0.1); // the held frames do not move it
+    EXPECT_LT(without.head.detectionRate, 0.98);
+    EXPECT_LT(occluded.head.detectionRate, 0.98);
+}

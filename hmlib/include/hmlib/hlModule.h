@@ -611,9 +611,11 @@ struct hlModuleParams {
     double headCoverBelowCm = 3.0;
     /// A head missed with no tracked hand before it is covered all the same
     /// when its box at its last place holds at least this share [%] of skin
-    /// headCoverNearerPx nearer than the head (what is before the face) and
-    /// this share at the head's depth (+- its tracked range: the face, not
-    /// gone): the hand before the face is often lost there (0: off).
+    /// headCoverNearerPx nearer than the head (what is before the face): the
+    /// hand before the face is often lost there. A held covered head is
+    /// reported found (headCoveredReportOk) while its box holds this share
+    /// of skin at the head's depth (+- its tracked range: the face beside
+    /// the hand). 0: off, both.
     double headCoverSkinPct = 10.0;
     /// How much nearer than the head [px] skin in its box must lie to cover
     /// it (headCoverSkinPct).
