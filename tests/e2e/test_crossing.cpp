@@ -58,11 +58,15 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // left one's label for 1600 ms (3800 ms before the jump rule,
 // hlModuleParams::handJumpOntoOtherCm), without either one alone for none.
 // At seed 3 the speed rule alone keeps the head: found in 92 of 92 visible
-// frames with it, 90 without.
+// frames with it, 90 without. Since a head covered by skin nearer than its
+// face is held without a tracked hand (hlModuleParams::headCoverSkinPct,
+// "What changed" 70) the head held keeps both (no swap at seed 1, 92 of 92
+// at seed 3 without the rules): the counterfactuals turn it off too.
 TEST(CrossingRule, TrackedHandDoesNotJump)
 {
     hot::eval::EvalOptions neither, noSpeed;
     neither.config.module.handMaxSpeedCmS = noSpeed.config.module.handMaxSpeedCmS = 0.0;
+    neither.config.module.headCoverSkinPct = noSpeed.config.module.headCoverSkinPct = 0.0;
     neither.config.human.handLoneMemoryMs = 0.0;
     const hot::eval::Metrics &with = runOnce("crossing", "tilt");
     const hot::eval::Metrics without = hot::e2e::runWith("crossing", "tilt", neither);
@@ -131,17 +135,24 @@ TEST(CrossingRule, HandHiddenBeforeTheFaceIsNamedByItsSide)
 // (91 of 92 without it), and realLens the regrowing (88 of 92 without it).
 // Since a hand up to 3 cm below the head's box covers it too
 // (hlModuleParams::headCoverBelowCm, "What changed" 34) either rule keeps
-// realLens' head: the counterfactual turns both off.
+// realLens' head: the counterfactual turns both off. The head held covered
+// by the skin nearer than its face (headCoverSkinPct, "What changed" 70)
+// keeps both heads too, and is turned off with them.
 TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 {
     const auto [withRealLens, noRegrow] = counterfactual("crossing", "realLens",
                                                          [](hlModuleParams &m) {
                                                              m.headRegrowWhole = false;
                                                              m.headCoverBelowCm = 0.0;
+                                                             m.headCoverSkinPct = 0.0;
                                                          },
                                                          {measure::headDetected});
-    const auto [withNoise, noCoveredFill] = counterfactual(
-        "crossing", "noise", [](hlModuleParams &m) { m.trackCoveredHeadFillPct = 0.0; }, {measure::headDetected});
+    const auto [withNoise, noCoveredFill] = counterfactual("crossing", "noise",
+                                                           [](hlModuleParams &m) {
+                                                               m.trackCoveredHeadFillPct = 0.0;
+                                                               m.headCoverSkinPct = 0.0;
+                                                           },
+                                                           {measure::headDetected});
     EXPECT_GE(withNoise.head.detectionRate, 0.98);
     EXPECT_LE(withNoise.head.medianErrorCm, 2.0);
     EXPECT_GE(withRealLens.head.detectionRate, 0.98);
@@ -177,13 +188,16 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 // the head is found in every visible frame; without it in 90 of 92. Since a
 // hand up to 3 cm below the head's box covers it too (hlModuleParams::
 // headCoverBelowCm, "What changed" 34) either rule keeps the head: the
-// counterfactual turns both off.
+// counterfactual turns both off, and the head held covered by the skin
+// nearer than its face (headCoverSkinPct, "What changed" 70), which keeps
+// it too.
 TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 {
     const auto [with, without] = counterfactual("crossing", "bareForearms",
                                                 [](hlModuleParams &m) {
                                                     m.handFaceGapPx = 0.0;
                                                     m.headCoverBelowCm = 0.0;
+                                                    m.headCoverSkinPct = 0.0;
                                                 },
                                                 {measure::headDetected});
     EXPECT_GE(with.head.detectionRate, 0.98);
@@ -231,12 +245,17 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 // its top (hlModuleParams::handEndRaisedBandCm): the right hand 5.5 -> 3.8
 // cm on its branch (3.2 merged with changes 45 and 46) and the head found
 // in 91 instead of 89 of its 92 visible frames (the hand measured before
-// the face covers it). Off, both break again.
+// the face covers it). Off, both break again; the head only with the head
+// held covered by the skin nearer than its face off too (headCoverSkinPct,
+// "What changed" 70: it holds the head without the hand measured there).
 TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 {
-    const auto [with, without] =
-        counterfactual("crossing", "hard", [](hlModuleParams &m) { m.handEndRaisedBandCm = 0.0; },
-                       {measure::rightHand, measure::headDetected});
+    const auto [with, without] = counterfactual("crossing", "hard",
+                                                [](hlModuleParams &m) {
+                                                    m.handEndRaisedBandCm = 0.0;
+                                                    m.headCoverSkinPct = 0.0;
+                                                },
+                                                {measure::rightHand, measure::headDetected});
     hot::e2e::expectHolds(with, {"right hand median <= 4 cm", "head detected >= 98%", "head median <= 2 cm"});
     EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
     EXPECT_LT(without.head.detectionRate, 0.98);
