@@ -109,7 +109,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"trackHandDispPx", &m.trackHandDispPx}, {"trackHandFillPct", &m.trackHandFillPct},
           {"headMaxShapeChangePct", &m.headMaxShapeChangePct}, {"headRegrowWhole", &m.headRegrowWhole},
           {"minSeparationCm", &m.minSeparationCm}, {"handJumpOntoOtherCm", &m.handJumpOntoOtherCm},
-          {"handLocateBesideMeasuredOnly", &m.handLocateBesideMeasuredOnly},
+          {"handLocateBesideMeasuredOnly", &m.handLocateBesideMeasuredOnly}, {"handLocateEndOffOther", &m.handLocateEndOffOther},
           {"headMaxDistanceCm", &m.headMaxDistanceCm}, {"headRecheckMs", &m.headRecheckMs}, {"headRecheckGraceDispPx", &m.headRecheckGraceDispPx},
           {"torsoSearchDispPx", &m.torsoSearchDispPx}, {"torsoMinValidPct", &m.torsoMinValidPct},
           {"handBlockPx", &m.handBlockPx}, {"handBehindBlobMaxPx", &m.handBehindBlobMaxPx},

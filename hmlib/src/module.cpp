@@ -504,6 +504,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
     auto &state = *static_cast<hlModule::State *>(moduleData);
     const hlModuleParams &p = state.params;
     const auto *human = static_cast<const hlHuman *>(objectParam);
+    const tlObject unlocated = *object;
     // No hands without a head.
     if (!human || human->head().status() != hlStatus::Ok) {
         traceLine(state, "locate %s: no head", object->type == TL_HL_R_HAND ? "right" : "left");
@@ -612,6 +613,19 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
             memory.push_back({volume, now});
     if (status == TL_OK) {
         correctLocation(state, tracker, object, location, &head, measuredHand(other));
+        // Its end on the other hand's measured point: the blob was the
+        // other hand's forearm (pointing hard at seed 2: the left hand's
+        // blob on the right forearm raised before the face, its end 2 cm
+        // from the right hand; a 3267 ms swap). The candidate was judged on
+        // its blob, before its end was found.
+        const tlPoint *otherAt = measuredHand(other);
+        if (p.handLocateEndOffOther && otherAt && distanceCm(*location, *otherAt) < p.minSeparationCm) {
+            traceLine(state, "locate %s: its end (%.1f, %.1f, %.1f) cm lies on the other hand's: refused", name,
+                      location->wx, location->wy, location->wz);
+            *object = unlocated;
+            object->status = TL_LOST;
+            return TL_LOST;
+        }
         traceLine(state, "locate %s: located at (%.1f, %.1f) d %.2f px", name, location->ix, location->iy, location->id);
     }
     return status;

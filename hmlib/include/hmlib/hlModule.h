@@ -660,6 +660,10 @@ struct hlModuleParams {
     /// next frame: a 3933 ms swap). The tracking rule already compares only
     /// with a measured hand.
     bool handLocateBesideMeasuredOnly = true;
+    /// A located hand whose end (its measured point) lies within
+    /// minSeparationCm of the other hand's measured point is refused: its
+    /// blob was the other hand's forearm (false: judged on the blob alone).
+    bool handLocateEndOffOther = true;
 };
 
 /// Fills `object` with the module's size, filters and thresholds for `type`
