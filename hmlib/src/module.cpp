@@ -617,8 +617,11 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
         // other hand's forearm (pointing hard at seed 2: the left hand's
         // blob on the right forearm raised before the face, its end 2 cm
         // from the right hand; a 3267 ms swap). The candidate was judged on
-        // its blob, before its end was found.
-        const tlPoint *otherAt = measuredHand(other);
+        // its blob, before its end was found. Not beside a hand located
+        // afresh itself: which of the two owns the end is not known then
+        // (typing hard: the desk joined both hands' blobs at the first
+        // frame, and both ends were found between them).
+        const tlPoint *otherAt = other.justLocated() ? nullptr : measuredHand(other);
         if (p.handLocateEndOffOther && otherAt && distanceCm(*location, *otherAt) < p.minSeparationCm) {
             traceLine(state, "locate %s: its end (%.1f, %.1f, %.1f) cm lies on the other hand's: refused", name,
                       location->wx, location->wy, location->wz);
