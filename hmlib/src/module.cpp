@@ -498,6 +498,25 @@ bool otherPlaceTaken(const hlModuleParams &p, const hlObject &other)
     return other.present() && (!p.handLocateBesideMeasuredOnly || other.trackerObject().status == TL_OK);
 }
 
+// Whether a located hand's end, `location` (its measured point), lies on
+// the other hand's measured point (hlModuleParams::handLocateEndOffOther):
+// the blob was the other hand's forearm (pointing hard at seed 2: the left
+// hand's blob on the right forearm raised before the face, its end 2 cm
+// from the right hand; a 3267 ms swap). The candidate was judged on its
+// blob, before its end was found. Not beside a hand located afresh itself:
+// which of the two owns the end is not known then (typing hard: the desk
+// joined both hands' blobs at the first frame, and both ends were found
+// between them).
+bool endsOnOtherHand(const hlModule::State &state, const hlObject &other, const tlPoint &location)
+{
+    const tlPoint *otherAt = other.justLocated() ? nullptr : measuredHand(other);
+    if (!state.params.handLocateEndOffOther || !otherAt || distanceCm(location, *otherAt) >= state.params.minSeparationCm)
+        return false;
+    traceLine(state, "locate %s: its end (%.1f, %.1f, %.1f) cm lies on the other hand's: refused",
+              other.type() == TL_HL_R_HAND ? "left" : "right", location.wx, location.wy, location.wz);
+    return true;
+}
+
 int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *object,
                void *objectParam, void *moduleData)
 {
@@ -613,18 +632,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
             memory.push_back({volume, now});
     if (status == TL_OK) {
         correctLocation(state, tracker, object, location, &head, measuredHand(other));
-        // Its end on the other hand's measured point: the blob was the
-        // other hand's forearm (pointing hard at seed 2: the left hand's
-        // blob on the right forearm raised before the face, its end 2 cm
-        // from the right hand; a 3267 ms swap). The candidate was judged on
-        // its blob, before its end was found. Not beside a hand located
-        // afresh itself: which of the two owns the end is not known then
-        // (typing hard: the desk joined both hands' blobs at the first
-        // frame, and both ends were found between them).
-        const tlPoint *otherAt = other.justLocated() ? nullptr : measuredHand(other);
-        if (p.handLocateEndOffOther && otherAt && distanceCm(*location, *otherAt) < p.minSeparationCm) {
-            traceLine(state, "locate %s: its end (%.1f, %.1f, %.1f) cm lies on the other hand's: refused", name,
-                      location->wx, location->wy, location->wz);
+        if (endsOnOtherHand(state, other, *location)) {
             *object = unlocated;
             object->status = TL_LOST;
             return TL_LOST;
