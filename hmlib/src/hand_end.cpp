@@ -71,6 +71,51 @@ bool raisedEndOf(const ArmSkin &arm, double farthest, double pixelCm, const hlMo
     return true;
 }
 
+// The skin's length [cm] in the image along its principal axis (2nd to
+// 98th percentile of the pixels' projections on it, at `pixelCm` a
+// pixel): the length of a forearm lying across the body, which its
+// distances from the shoulder understate (`order`: scratch).
+double imageSpanCm(const ArmSkin &arm, double pixelCm, std::vector<double> &order)
+{
+    const std::size_t count = arm.u.size();
+    double meanU = 0.0, meanV = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+        meanU += arm.u[i];
+        meanV += arm.v[i];
+    }
+    meanU /= static_cast<double>(count);
+    meanV /= static_cast<double>(count);
+    double uu = 0.0, vv = 0.0, uv = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const double du = arm.u[i] - meanU, dv = arm.v[i] - meanV;
+        uu += du * du;
+        vv += dv * dv;
+        uv += du * dv;
+    }
+    const double angle = 0.5 * std::atan2(2.0 * uv, uu - vv);
+    const double cu = std::cos(angle), cv = std::sin(angle);
+    order.resize(count);
+    for (std::size_t i = 0; i < count; ++i)
+        order[i] = (arm.u[i] - meanU) * cu + (arm.v[i] - meanV) * cv;
+    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1)), low = static_cast<std::size_t>(0.02 * (count - 1));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
+    const double last = order[high];
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
+    return (last - (low < high ? order[low] : last)) * pixelCm;
+}
+
+// Whether skin spanning less than forearmMinExtentCm from the shoulder is a
+// forearm still: bent towards the camera it covers twice a hand's skin or
+// more (forearmMinAreaCm2); lying across the body from a bent elbow (the
+// elbow about an upper arm's length from the shoulder, the hand 13-16 cm
+// farther) it is longer in the image than a hand (forearmMinSpanCm).
+bool shortForearm(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std::vector<double> &order)
+{
+    if (p.forearmMinAreaCm2 > 0.0 && arm.u.size() * pixelCm * pixelCm >= p.forearmMinAreaCm2)
+        return true;
+    return p.forearmMinSpanCm > 0.0 && imageSpanCm(arm, pixelCm, order) >= p.forearmMinSpanCm;
+}
+
 } // namespace
 
 HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std::vector<double> &order,
@@ -88,9 +133,9 @@ HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, s
     const double pixelArea = pixelCm * pixelCm;
     double band = p.handEndBandCm;
     if (farthest - nearest < p.forearmMinExtentCm) {
-        // A forearm bent towards the camera spans little distance from the
-        // shoulder but still twice a hand's skin or more.
-        if (!(p.forearmMinAreaCm2 > 0.0) || count * pixelArea < p.forearmMinAreaCm2)
+        // A forearm short in distance from the shoulder packs its hand's
+        // distances into a shorter range too.
+        if (!shortForearm(arm, pixelCm, p, order))
             return HandEnd::Alone;
         band = p.handEndShortBandCm;
     }

@@ -272,6 +272,14 @@ struct hlModuleParams {
     /// is shoulderOffsetXCm to the hand's side of the head's centre and
     /// shoulderBelowHeadCm below it. forearmMinExtentCm 0: off.
     double forearmMinExtentCm = 16.0;
+    /// Skin joined to the hand that spans less than forearmMinExtentCm from
+    /// the shoulder is a forearm still when it is at least this long [cm]
+    /// in the image (its principal axis, 2nd to 98th percentile, at the
+    /// hand's depth): a forearm lying across the body from a bent elbow
+    /// (the still scene's resting right arm: 13-16 cm from the shoulder,
+    /// 12-14 cm long in the image; a hand alone 2-10 cm), and its hand is
+    /// its last handEndBandCm. 0: off.
+    double forearmMinSpanCm = 11.0;
     double handEndBandCm = 8.0;
     /// A far hand's (handFarRegionSidePx) end band [cm]: at 2.3-3.3 m a
     /// bare forearm's pixels spread in distance from the shoulder (their
