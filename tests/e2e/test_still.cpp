@@ -105,3 +105,27 @@ TEST(StillE2EBareForearms, SeedThreeRightHandBetweenItsFingersAndWrist)
     EXPECT_GT(without.pose.right.horDeg, 5.0);
     EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 1.0);
 }
+
+// Scene seed 3, the hard room: the resting right forearm lies across the
+// body from its bent elbow, its skin 13-16 cm from the shoulder (JPEG
+// takes the elbow's end off the 15-17 cm of bareForearms alone), under
+// forearmMinExtentCm, and 74-93 cm2, under forearmMinAreaCm2: the hand was
+// judged alone in 38 of 90 frames and measured at the tracker's blob,
+// 2.7 cm too deep, its arm hor 8.4 deg in those frames (6.3 median). The
+// skin is 12-14 cm long in the image, a hand alone 2-10
+// (hlModuleParams::forearmMinSpanCm): the hand is the arm's end.
+TEST(StillE2EHard, SeedThreeRightForearmAcrossTheBody)
+{
+    hot::e2e::expectHolds(runOnce("still", "hard", 3),
+                          {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
+    hot::eval::EvalOptions options;
+    options.config.module.forearmMinSpanCm = 0.0;
+    const hot::eval::Metrics without = hot::e2e::runWith("still", "hard", options, 3);
+    const hot::eval::Metrics &with = runOnce("still", "hard", 3);
+    std::printf("still/hard seed 3: right hand %.2f cm, arm hor %.2f deg; %.2f cm, %.2f deg without the rule\n",
+                with.rightHand.medianErrorCm, with.pose.right.horDeg, without.rightHand.medianErrorCm,
+                without.pose.right.horDeg);
+    EXPECT_LT(with.pose.right.horDeg, 5.0);
+    EXPECT_GT(without.pose.right.horDeg, 5.5);
+    EXPECT_LT(with.rightHand.medianErrorCm, without.rightHand.medianErrorCm - 0.3);
+}

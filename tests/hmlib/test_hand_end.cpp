@@ -92,6 +92,17 @@ Mask handWithShortForearm()
     return mask;
 }
 
+// The hand (12 x 10 px, 7.2 x 6 cm) at the right end of a forearm 6 px
+// (3.6 cm) wide lying across the body beyond it: 22 px (13.2 cm) of skin
+// in the image, 65 cm2, as the still scene's resting right arm.
+Mask handWithForearmAcross()
+{
+    Mask mask;
+    mask.ellipse(kHandU, kHandV, 6.0, 5.0);
+    mask.rect(30, 17, 44, 23);
+    return mask;
+}
+
 double meanU(const hlmodule::ArmSkin &arm)
 {
     double sum = 0.0;
@@ -148,7 +159,30 @@ TEST(HandEnd, ForeshortenedArmEndsInTheHand)
     EXPECT_LE(u, kHandU + 6.0);
     EXPECT_NEAR(v, kHandV, 1.0);
     params.forearmMinAreaCm2 = 0.0;
+    params.forearmMinSpanCm = 0.0;
     EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
+}
+
+// A forearm across the body from a bent elbow: 0.5 cm a pixel from the
+// shoulder over 22 px is 11 cm, under forearmMinExtentCm, and its skin
+// covers 65 cm2, under forearmMinAreaCm2, but it is 13 cm long in the
+// image (forearmMinSpanCm 11; a hand alone, 9.6 cm here, stays above): the
+// hand is its last handEndShortBandCm, whose mean lies in the hand's far
+// half, not on the forearm. Without the span rule the point stays.
+TEST(HandEnd, ForearmAcrossTheBodyEndsInTheHand)
+{
+    hlModuleParams params;
+    const hlmodule::ArmSkin arm = handWithForearmAcross().arm(0.5);
+    std::vector<double> order;
+    double u = 0.0, v = 0.0;
+    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
+    EXPECT_GE(u, kHandU);
+    EXPECT_LE(u, kHandU + 6.0);
+    EXPECT_NEAR(v, kHandV, 1.0);
+    params.forearmMinSpanCm = 0.0;
+    u = -1.0;
+    EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
+    EXPECT_EQ(u, -1.0);
 }
 
 // A far end wider on average than handEndMaxWidthCm (skin-coloured

@@ -278,7 +278,9 @@ struct hlModuleParams {
     /// hand's depth): a forearm lying across the body from a bent elbow
     /// (the still scene's resting right arm: 13-16 cm from the shoulder,
     /// 12-14 cm long in the image; a hand alone 2-10 cm), and its hand is
-    /// its last handEndBandCm. 0: off.
+    /// its last handEndShortBandCm, as a foreshortened arm's (below; the
+    /// 8 cm band took in the wrist). 10-11 hold still hard at seeds 1-3,
+    /// 13 does not. 0: off.
     double forearmMinSpanCm = 11.0;
     double handEndBandCm = 8.0;
     /// A far hand's (handFarRegionSidePx) end band [cm]: at 2.3-3.3 m a
