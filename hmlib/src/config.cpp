@@ -124,7 +124,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handDepthBandMaxGapPx", &m.handDepthBandMaxGapPx}, {"handDepthBandWeight", &m.handDepthBandWeight},
           {"handDepthBehindPx", &m.handDepthBehindPx}, {"handDepthFrontPx", &m.handDepthFrontPx},
           {"torsoMaxSkinPct", &m.torsoMaxSkinPct},
-          {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"forearmMinSpanCm", &m.forearmMinSpanCm}, {"handEndBandCm", &m.handEndBandCm},
+          {"forearmMinExtentCm", &m.forearmMinExtentCm}, {"forearmMinSpanCm", &m.forearmMinSpanCm}, {"forearmSpanMinAreaCm2", &m.forearmSpanMinAreaCm2}, {"handEndBandCm", &m.handEndBandCm},
           {"handEndFarBandCm", &m.handEndFarBandCm}, {"handEndArmDepthCm", &m.handEndArmDepthCm},
           {"handEndNearArmDepthCm", &m.handEndNearArmDepthCm},
           {"forearmMinAreaCm2", &m.forearmMinAreaCm2}, {"handEndShortBandCm", &m.handEndShortBandCm},

@@ -108,12 +108,16 @@ double imageSpanCm(const ArmSkin &arm, double pixelCm, std::vector<double> &orde
 // forearm still: bent towards the camera it covers twice a hand's skin or
 // more (forearmMinAreaCm2); lying across the body from a bent elbow (the
 // elbow about an upper arm's length from the shoulder, the hand 13-16 cm
-// farther) it is longer in the image than a hand (forearmMinSpanCm).
+// farther) it is longer in the image than a hand (forearmMinSpanCm) and
+// covers at least forearmSpanMinAreaCm2 (a hand with its finger pointing,
+// or a hand and a sleeve's skin-coloured edge, is long but small).
 bool shortForearm(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, std::vector<double> &order)
 {
-    if (p.forearmMinAreaCm2 > 0.0 && arm.u.size() * pixelCm * pixelCm >= p.forearmMinAreaCm2)
+    const double areaCm2 = arm.u.size() * pixelCm * pixelCm;
+    if (p.forearmMinAreaCm2 > 0.0 && areaCm2 >= p.forearmMinAreaCm2)
         return true;
-    return p.forearmMinSpanCm > 0.0 && imageSpanCm(arm, pixelCm, order) >= p.forearmMinSpanCm;
+    return p.forearmMinSpanCm > 0.0 && areaCm2 >= p.forearmSpanMinAreaCm2 &&
+           imageSpanCm(arm, pixelCm, order) >= p.forearmMinSpanCm;
 }
 
 } // namespace

@@ -88,6 +88,10 @@ INSTANTIATE_TEST_SUITE_P(Variants, StillAllE2E,
 // horizontal angle 7.1 deg. The two weighed together
 // (hlModuleParams::handDepthBandWeight), within 1.2 px of each other, give
 // the hand's depth in every frame: within 2 cm, its arm within 4 deg.
+// Since the arm across the body is judged by its length in the image
+// (hlModuleParams::forearmMinSpanCm) the frames judged alone are at the
+// arm's end too, on the short band, and the band alone costs less: 2.5 cm
+// and 3.7 deg (7.1 deg before).
 TEST(StillE2EBareForearms, SeedThreeRightHandBetweenItsFingersAndWrist)
 {
     hot::e2e::expectHolds(runOnce("still", "bareForearms", 3),
@@ -102,8 +106,8 @@ TEST(StillE2EBareForearms, SeedThreeRightHandBetweenItsFingersAndWrist)
                 without.pose.right.horDeg);
     EXPECT_LT(with.rightHand.medianErrorCm, 2.5);
     EXPECT_LT(with.pose.right.horDeg, 4.0);
-    EXPECT_GT(without.pose.right.horDeg, 5.0);
-    EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 1.0);
+    EXPECT_GT(without.pose.right.horDeg, with.pose.right.horDeg + 0.5);
+    EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.4);
 }
 
 // Scene seed 3, the hard room: the resting right forearm lies across the

@@ -282,6 +282,10 @@ struct hlModuleParams {
     /// 8 cm band took in the wrist). 10-11 hold still hard at seeds 1-3,
     /// 13 does not. 0: off.
     double forearmMinSpanCm = 11.0;
+    /// The long skin (forearmMinSpanCm) must cover at least this [cm2]
+    /// too: without it typing skinFurniture's left hand (seed 1) was lost
+    /// in 12 of 90 frames; 60 and 70 hold still hard at seeds 1-3.
+    double forearmSpanMinAreaCm2 = 60.0;
     double handEndBandCm = 8.0;
     /// A far hand's (handFarRegionSidePx) end band [cm]: at 2.3-3.3 m a
     /// bare forearm's pixels spread in distance from the shoulder (their
