@@ -104,6 +104,19 @@ double imageSpanCm(const ArmSkin &arm, double pixelCm, std::vector<double> &orde
     return (last - (low < high ? order[low] : last)) * pixelCm;
 }
 
+// Whether all of the arm's skin lies below the shoulder's image row
+// (arm.raisedBelowV; unknown: no): a forearm lying across the body, not a
+// hand raised before the face or pointing.
+bool belowShoulder(const ArmSkin &arm)
+{
+    if (arm.raisedBelowV < 0.0)
+        return false;
+    for (float v : arm.v)
+        if (v < arm.raisedBelowV)
+            return false;
+    return true;
+}
+
 // Whether skin spanning less than forearmMinExtentCm from the shoulder is a
 // forearm still: bent towards the camera it covers twice a hand's skin or
 // more (forearmMinAreaCm2); lying across the body from a bent elbow (the
@@ -116,7 +129,7 @@ bool shortForearm(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, s
     const double areaCm2 = arm.u.size() * pixelCm * pixelCm;
     if (p.forearmMinAreaCm2 > 0.0 && areaCm2 >= p.forearmMinAreaCm2)
         return true;
-    return p.forearmMinSpanCm > 0.0 && areaCm2 >= p.forearmSpanMinAreaCm2 &&
+    return p.forearmMinSpanCm > 0.0 && areaCm2 >= p.forearmSpanMinAreaCm2 && belowShoulder(arm) &&
            imageSpanCm(arm, pixelCm, order) >= p.forearmMinSpanCm;
 }
 

@@ -92,14 +92,14 @@ Mask handWithShortForearm()
     return mask;
 }
 
-// The hand (12 x 10 px, 7.2 x 6 cm) at the right end of a forearm 6 px
-// (3.6 cm) wide lying across the body beyond it: 22 px (13.2 cm) of skin
-// in the image, 65 cm2, as the still scene's resting right arm.
+// The hand (12 x 10 px, 7.2 x 6 cm) at the right end of a forearm 8 px
+// (4.8 cm) wide lying across the body beyond it: 22 px (13.2 cm) of skin
+// in the image, 66 cm2, as the still scene's resting right arm.
 Mask handWithForearmAcross()
 {
     Mask mask;
     mask.ellipse(kHandU, kHandV, 6.0, 5.0);
-    mask.rect(30, 17, 44, 23);
+    mask.rect(30, 16, 44, 24);
     return mask;
 }
 
@@ -165,22 +165,31 @@ TEST(HandEnd, ForeshortenedArmEndsInTheHand)
 
 // A forearm across the body from a bent elbow: 0.5 cm a pixel from the
 // shoulder over 22 px is 11 cm, under forearmMinExtentCm, and its skin
-// covers 65 cm2, under forearmMinAreaCm2, but it is 13 cm long in the
+// covers 66 cm2, under forearmMinAreaCm2, but it is 13 cm long in the
 // image (forearmMinSpanCm 11; a hand alone, 9.6 cm here, stays above): the
 // hand is its last handEndShortBandCm, whose mean lies in the hand's far
-// half, not on the forearm. Without the span rule the point stays.
+// half, not on the forearm. Without the span rule, with more skin needed
+// than it covers (forearmSpanMinAreaCm2), or with skin above the
+// shoulder's row (a raised or pointing hand), the point stays.
 TEST(HandEnd, ForearmAcrossTheBodyEndsInTheHand)
 {
     hlModuleParams params;
-    const hlmodule::ArmSkin arm = handWithForearmAcross().arm(0.5);
+    hlmodule::ArmSkin arm = handWithForearmAcross().arm(0.5);
+    arm.raisedBelowV = 10.0; // the shoulder's row, above the skin
     std::vector<double> order;
     double u = 0.0, v = 0.0;
     ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
     EXPECT_GE(u, kHandU);
     EXPECT_LE(u, kHandU + 6.0);
     EXPECT_NEAR(v, kHandV, 1.0);
-    params.forearmMinSpanCm = 0.0;
+    params.forearmSpanMinAreaCm2 = 70.0;
     u = -1.0;
+    EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
+    params = hlModuleParams{};
+    arm.raisedBelowV = 20.0; // a hand raised to the shoulder's row
+    EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
+    arm.raisedBelowV = 10.0;
+    params.forearmMinSpanCm = 0.0;
     EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
     EXPECT_EQ(u, -1.0);
 }

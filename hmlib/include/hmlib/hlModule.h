@@ -279,8 +279,11 @@ struct hlModuleParams {
     /// (the still scene's resting right arm: 13-16 cm from the shoulder,
     /// 12-14 cm long in the image; a hand alone 2-10 cm), and its hand is
     /// its last handEndShortBandCm, as a foreshortened arm's (below; the
-    /// 8 cm band took in the wrist). 10-11 hold still hard at seeds 1-3,
-    /// 13 does not. 0: off.
+    /// 8 cm band took in the wrist). Only skin wholly below the shoulder's
+    /// image row: a hand raised before the face or pointing is no arm
+    /// across the body (with it, crossing motionBlur and realLens at seed 3
+    /// lost their heads in 2-6 frames more, pointing hard's p95 went 18 ->
+    /// 221 cm). 10-11 hold still hard at seeds 1-3, 13 does not. 0: off.
     double forearmMinSpanCm = 11.0;
     /// The long skin (forearmMinSpanCm) must cover at least this [cm2]
     /// too: without it typing skinFurniture's left hand (seed 1) was lost
