@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // At seed 3 the speed rule alone keeps the head: found in 92 of 92 visible
 // frames with it, 90 without. Since a head covered by skin nearer than its
 // face is held without a tracked hand (hlModuleParams::headCoverSkinPct,
-// "What changed" 70) the head held keeps both (no swap at seed 1, 92 of 92
+// "What changed" 72) the head held keeps both (no swap at seed 1, 92 of 92
 // at seed 3 without the rules): the counterfactuals turn it off too.
 TEST(CrossingRule, TrackedHandDoesNotJump)
 {
@@ -136,7 +136,7 @@ TEST(CrossingRule, HandHiddenBeforeTheFaceIsNamedByItsSide)
 // Since a hand up to 3 cm below the head's box covers it too
 // (hlModuleParams::headCoverBelowCm, "What changed" 34) either rule keeps
 // realLens' head: the counterfactual turns both off. The head held covered
-// by the skin nearer than its face (headCoverSkinPct, "What changed" 70)
+// by the skin nearer than its face (headCoverSkinPct, "What changed" 72)
 // keeps both heads too, and is turned off with them.
 TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 {
@@ -189,7 +189,7 @@ TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 // hand up to 3 cm below the head's box covers it too (hlModuleParams::
 // headCoverBelowCm, "What changed" 34) either rule keeps the head: the
 // counterfactual turns both off, and the head held covered by the skin
-// nearer than its face (headCoverSkinPct, "What changed" 70), which keeps
+// nearer than its face (headCoverSkinPct, "What changed" 72), which keeps
 // it too.
 TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 {
@@ -247,7 +247,7 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 // in 91 instead of 89 of its 92 visible frames (the hand measured before
 // the face covers it). Off, both break again; the head only with the head
 // held covered by the skin nearer than its face off too (headCoverSkinPct,
-// "What changed" 70: it holds the head without the hand measured there).
+// "What changed" 72: it holds the head without the hand measured there).
 TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 {
     const auto [with, without] = counterfactual("crossing", "hard",
