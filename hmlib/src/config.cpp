@@ -154,6 +154,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headCoveredWinCm", &m.headCoveredWinCm}, {"headCoveredMaxJumpCm", &m.headCoveredMaxJumpCm},
           {"headMissedMaxJumpCm", &m.headMissedMaxJumpCm}, {"headCoverBelowCm", &m.headCoverBelowCm},
           {"headCoverSkinPct", &m.headCoverSkinPct}, {"headCoverNearerPx", &m.headCoverNearerPx},
+          {"headCoverSkinMaxCm", &m.headCoverSkinMaxCm},
           {"handOverFaceWinCm", &m.handOverFaceWinCm},
           {"handOverFaceMinGapPx", &m.handOverFaceMinGapPx}, {"handCrossedCm", &m.handCrossedCm}}},
     };

@@ -1040,6 +1040,8 @@ int holdMissedHead(tlTracker *tracker, hlModule::State &state, bool covered, tlO
     tlRectified geometry;
     const bool measured = p.headCoverSkinPct > 0.0 && withinCoverHold(tracker, p, before) &&
                           tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
+                          (p.headCoverSkinMaxCm <= 0.0 ||
+                           !beyondCm(geometry, before.location.id, p.headCoverSkinMaxCm)) &&
                           headCoverSkin(tracker, state, before, geometry, skin);
     if (measured)
         traceLine(state, "head missed: its box %.0f %% skin at its depth, %.0f %% skin nearer", skin.facePct,

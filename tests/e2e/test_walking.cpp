@@ -348,3 +348,22 @@ TEST(WalkingE2E, RealLensSeed4HandsFoundTogetherKeepTheirLabels)
     EXPECT_TRUE(hot::e2e::promiseHeld(kept, "no swap > 500 ms"));
     EXPECT_GT(predicted.swaps.longestMs, 1000.0);
 }
+
+// Walking hard at seed 4 (held out): the far head's track slid onto the
+// skin-coloured cabinet behind the face (12.2 px against the face's 13.9)
+// and missed in frame 91. Its box there held the true face as skin 1.5 px
+// nearer than itself (43-67 %), so the skin cover (headCoverSkinPct) held
+// it on the cabinet for 12 frames instead of losing it to be located
+// again: head found in 106 of 120 frames. Within headCoverSkinMaxCm (250
+// cm) only, the far head's rules lose it: found in 117.
+TEST(WalkingE2E, HardSeed4FarHeadOnTheCabinetNotHeldAsCovered)
+{
+    hot::eval::EvalOptions options;
+    const hot::eval::Metrics bounded = hot::e2e::runWith("walking", "hard", options, 4);
+    options.config.module.headCoverSkinMaxCm = 0.0;
+    const hot::eval::Metrics anyDistance = hot::e2e::runWith("walking", "hard", options, 4);
+    std::printf("walking/hard seed 4: head found in %d of %d frames, %d with the cover at any distance\n",
+                bounded.head.detectedFrames, bounded.head.visibleFrames, anyDistance.head.detectedFrames);
+    EXPECT_GE(bounded.head.detectedFrames, 116);
+    EXPECT_LE(anyDistance.head.detectedFrames, 110);
+}

@@ -637,6 +637,15 @@ struct hlModuleParams {
     /// How much nearer than the head [px] skin in its box must lie to cover
     /// it (headCoverSkinPct).
     double headCoverNearerPx = 1.5;
+    /// The skin in a missed head's box covers it (headCoverSkinPct) only
+    /// while the head lies within this distance [cm] of the rig; beyond it
+    /// the far head's own rules (headFarBeyondCm) keep or lose it. A far
+    /// track that slid onto the skin-coloured cabinet behind the face sees
+    /// the true face as skin nearer than itself (walking hard at seed 4,
+    /// frames 91-102: the track at 12.2 px, the face at 13.9, 43-67 % of the
+    /// box nearer) and was held there instead of lost and located again
+    /// (head found 117 -> 106 of 120). 0: any distance.
+    double headCoverSkinMaxCm = 250.0;
     /// A head held covered (headOcclusionHoldMs) is reported at its last
     /// place, as found, while its box there still holds headCoverSkinPct of
     /// skin at its depth: the head barely moves while a hand passes before
