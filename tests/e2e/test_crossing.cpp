@@ -245,9 +245,12 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 // its top (hlModuleParams::handEndRaisedBandCm): the right hand 5.5 -> 3.8
 // cm on its branch (3.2 merged with changes 45 and 46) and the head found
 // in 91 instead of 89 of its 92 visible frames (the hand measured before
-// the face covers it). Off, both break again; the head only with the head
-// held covered by the skin nearer than its face off too (headCoverSkinPct,
-// "What changed" 72: it holds the head without the hand measured there).
+// the face covers it). Off, both got worse again; the head only with the
+// head held covered by the skin nearer than its face off too
+// (headCoverSkinPct, "What changed" 72: it holds the head without the hand
+// measured there). Since the merge of changes 70-74 the run without the
+// rule no longer crosses the promises (right hand 3.3 -> 3.95 cm, head 92
+// -> 91 of its 92 frames without it), so the test asserts the gain.
 TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 {
     const auto [with, without] = counterfactual("crossing", "hard",
@@ -257,8 +260,8 @@ TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
                                                 },
                                                 {measure::rightHand, measure::headDetected});
     hot::e2e::expectHolds(with, {"right hand median <= 4 cm", "head detected >= 98%", "head median <= 2 cm"});
-    EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
-    EXPECT_LT(without.head.detectionRate, 0.98);
+    EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.4);
+    EXPECT_LT(without.head.detectedFrames, with.head.detectedFrames);
 }
 
 // A head missed with no tracked hand before it is covered all the same by

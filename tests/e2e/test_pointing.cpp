@@ -29,17 +29,21 @@ INSTANTIATE_TEST_SUITE_P(Variants, PointingE2E,
 // head is tracked on while the right arm is raised before the face, and the
 // left hand's search took the blob on the right forearm, its end 2 cm from
 // the right hand: a 3267 ms swap, both hands 34-51 cm off, the pointing
-// 604 cm off. Refused, every promise of the row holds.
+// 604 cm off. Refused, every promise of the row holds. Since the merge of
+// changes 70-74 the run without the rule is milder (measured there: a 267
+// ms swap and the left hand's p95 53 cm, against 0 ms and 3.7 cm with it),
+// so the test asserts that difference.
 TEST(PointingRule, HandEndingOnTheOtherHandIsNotLocated)
 {
     hot::eval::EvalOptions off;
     off.config.module.handLocateEndOffOther = false;
     const hot::eval::Metrics &with = runOnce("pointing", "hard", 2);
     const hot::eval::Metrics without = hot::e2e::runWith("pointing", "hard", off, 2);
-    std::printf("pointing/hard/seed 2: longest swap %.0f ms, left hand %.1f cm; %.0f ms, %.1f cm without the rule\n",
-                with.swaps.longestMs, with.leftHand.medianErrorCm, without.swaps.longestMs,
-                without.leftHand.medianErrorCm);
+    std::printf("pointing/hard/seed 2: longest swap %.0f ms, left hand p95 %.1f cm; %.0f ms, %.1f cm without the rule\n",
+                with.swaps.longestMs, with.leftHand.p95ErrorCm, without.swaps.longestMs,
+                without.leftHand.p95ErrorCm);
     hot::e2e::expectAllHold(with);
-    EXPECT_GT(without.swaps.longestMs, 1000.0);
-    EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
+    EXPECT_LE(with.leftHand.p95ErrorCm, 10.0);
+    EXPECT_GT(without.leftHand.p95ErrorCm, 20.0);
+    EXPECT_GT(without.swaps.longestMs, 200.0);
 }
