@@ -111,6 +111,18 @@ double meanU(const hlmodule::ArmSkin &arm)
     return sum / static_cast<double>(arm.u.size());
 }
 
+// The end found on the hand's far half (u within 6 px beyond the hand's
+// centre, on its row), not on the forearm.
+void expectEndInTheHandsFarHalf(const hlmodule::ArmSkin &arm, const hlModuleParams &params)
+{
+    std::vector<double> order;
+    double u = 0.0, v = 0.0;
+    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
+    EXPECT_GE(u, kHandU);
+    EXPECT_LE(u, kHandU + 6.0);
+    EXPECT_NEAR(v, kHandV, 1.0);
+}
+
 } // namespace
 
 // A hand alone is neither long nor large: it is left where it was found,
@@ -154,10 +166,7 @@ TEST(HandEnd, ForeshortenedArmEndsInTheHand)
     const hlmodule::ArmSkin arm = handWithShortForearm().arm(0.55);
     std::vector<double> order;
     double u = 0.0, v = 0.0;
-    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
-    EXPECT_GE(u, kHandU);
-    EXPECT_LE(u, kHandU + 6.0);
-    EXPECT_NEAR(v, kHandV, 1.0);
+    expectEndInTheHandsFarHalf(arm, params);
     params.forearmMinAreaCm2 = 0.0;
     params.forearmMinSpanCm = 0.0;
     EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
@@ -178,10 +187,7 @@ TEST(HandEnd, ForearmAcrossTheBodyEndsInTheHand)
     arm.raisedBelowV = 10.0; // the shoulder's row, above the skin
     std::vector<double> order;
     double u = 0.0, v = 0.0;
-    ASSERT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Found);
-    EXPECT_GE(u, kHandU);
-    EXPECT_LE(u, kHandU + 6.0);
-    EXPECT_NEAR(v, kHandV, 1.0);
+    expectEndInTheHandsFarHalf(arm, params);
     params.forearmSpanMinAreaCm2 = 70.0;
     u = -1.0;
     EXPECT_EQ(hlmodule::handEndOf(arm, kPixelCm, params, order, u, v), hlmodule::HandEnd::Alone);
