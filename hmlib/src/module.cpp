@@ -1036,10 +1036,11 @@ int holdMissedHead(tlTracker *tracker, hlModule::State &state, bool covered, tlO
                    const tlObject &before, int status, tlPoint *location, const tlPoint &lastReported)
 {
     const hlModuleParams &p = state.params;
+    if (!withinCoverHold(tracker, p, before))
+        return status;
     HeadCoverSkin skin;
     tlRectified geometry;
-    const bool measured = p.headCoverSkinPct > 0.0 && withinCoverHold(tracker, p, before) &&
-                          tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
+    const bool measured = p.headCoverSkinPct > 0.0 && tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
                           (p.headCoverSkinMaxCm <= 0.0 ||
                            !beyondCm(geometry, before.location.id, p.headCoverSkinMaxCm)) &&
                           headCoverSkin(tracker, state, before, geometry, skin);
@@ -1047,7 +1048,7 @@ int holdMissedHead(tlTracker *tracker, hlModule::State &state, bool covered, tlO
         traceLine(state, "head missed: its box %.0f %% skin at its depth, %.0f %% skin nearer", skin.facePct,
                   skin.nearerPct);
     const bool skinCovered = measured && skin.nearerPct >= p.headCoverSkinPct;
-    if (!(covered || skinCovered) || !withinCoverHold(tracker, p, before))
+    if (!(covered || skinCovered))
         return status;
     const int held = holdCoveredHead(tracker, p, true, object, before, status);
     *location = lastReported;
