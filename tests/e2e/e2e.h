@@ -118,9 +118,14 @@ inline const Measure headDetected{"head detected", "frames",
 inline const Measure headMedian{"head", "cm", [](const Metrics &m) { return m.head.medianErrorCm; }};
 inline const Measure headP95{"head p95", "cm", [](const Metrics &m) { return m.head.p95ErrorCm; }};
 inline const Measure rightHand{"right hand", "cm", [](const Metrics &m) { return m.rightHand.medianErrorCm; }};
+inline const Measure rightHandFound{"right hand found", "frames",
+                                    [](const Metrics &m) { return 1.0 * m.rightHand.detectedFrames; }};
 inline const Measure rightHandP95{"right hand p95", "cm", [](const Metrics &m) { return m.rightHand.p95ErrorCm; }};
 inline const Measure leftHand{"left hand", "cm", [](const Metrics &m) { return m.leftHand.medianErrorCm; }};
+inline const Measure leftHandFound{"left hand found", "frames",
+                                   [](const Metrics &m) { return 1.0 * m.leftHand.detectedFrames; }};
 inline const Measure leftHandP95{"left hand p95", "cm", [](const Metrics &m) { return m.leftHand.p95ErrorCm; }};
+inline const Measure strokesF1{"strokes F1", "", [](const Metrics &m) { return m.motion.f1; }};
 inline const Measure rightArmHor{"right arm hor", "deg", [](const Metrics &m) { return m.pose.right.horDeg; }};
 inline const Measure leftArmHor{"left arm hor", "deg", [](const Metrics &m) { return m.pose.left.horDeg; }};
 } // namespace measure
@@ -132,23 +137,39 @@ struct Counterfactual {
     hot::eval::Metrics without;
 };
 
-// The counterfactual of `scenario` with scene `variant`: `change` sets the
+// The counterfactual of `scenario` with scene `variant` at scene `seed`:
+// `change` sets the options of the run without the rule, from the defaults
+// (e.g. [](hot::eval::EvalOptions &o) { o.config.human.handPredictMs = 0.0; }).
+// Prints each of `measures` on both runs; the test asserts on them.
+inline Counterfactual counterfactual(const std::string &scenario, const std::string &variant, std::uint64_t seed,
+                                     const std::function<void(hot::eval::EvalOptions &)> &change,
+                                     const std::vector<Measure> &measures)
+{
+    hot::eval::EvalOptions options;
+    change(options);
+    Counterfactual run{runOnce(scenario, variant, seed), runWith(scenario, variant, options, seed)};
+    std::printf("%s/%s", scenario.c_str(), variant.c_str());
+    if (seed != 1)
+        std::printf("/seed %llu", static_cast<unsigned long long>(seed));
+    std::printf(":");
+    for (const Measure &m : measures) {
+        const std::string unit = *m.unit ? std::string(" ") + m.unit : "";
+        std::printf(" %s %.4g%s, %.4g%s without the rule;", m.name, m.of(run.with), unit.c_str(), m.of(run.without),
+                    unit.c_str());
+    }
+    std::printf("\n");
+    return run;
+}
+
+// The counterfactual of a module rule at scene seed 1: `change` sets the
 // module's settings of the run without the rule, from the defaults (e.g.
-// [](hlModuleParams &m) { m.handMaxSpeedCmS = 0.0; }). Prints each of
-// `measures` on both runs; the test asserts on them.
+// [](hlModuleParams &m) { m.handMaxSpeedCmS = 0.0; }).
 inline Counterfactual counterfactual(const std::string &scenario, const std::string &variant,
                                      const std::function<void(hlModuleParams &)> &change,
                                      const std::vector<Measure> &measures)
 {
-    hot::eval::EvalOptions options;
-    change(options.config.module);
-    Counterfactual run{runOnce(scenario, variant), runWith(scenario, variant, options)};
-    std::printf("%s/%s:", scenario.c_str(), variant.c_str());
-    for (const Measure &m : measures)
-        std::printf(" %s %.4g %s, %.4g %s without the rule;", m.name, m.of(run.with), m.unit, m.of(run.without),
-                    m.unit);
-    std::printf("\n");
-    return run;
+    return counterfactual(
+        scenario, variant, 1, [&change](hot::eval::EvalOptions &o) { change(o.config.module); }, measures);
 }
 
 // Whether the promise `name` applies to the run and holds.

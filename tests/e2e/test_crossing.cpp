@@ -64,18 +64,17 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // at seed 3 without the rules): the counterfactuals turn it off too.
 TEST(CrossingRule, TrackedHandDoesNotJump)
 {
-    hot::eval::EvalOptions neither, noSpeed;
-    neither.config.module.handMaxSpeedCmS = noSpeed.config.module.handMaxSpeedCmS = 0.0;
-    neither.config.module.headCoverSkinPct = noSpeed.config.module.headCoverSkinPct = 0.0;
-    neither.config.human.handLoneMemoryMs = 0.0;
-    const hot::eval::Metrics &with = runOnce("crossing", "tilt");
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "tilt", neither);
-    const hot::eval::Metrics &atSeed3 = runOnce("crossing", "tilt", 3);
-    const hot::eval::Metrics atSeed3NoSpeed = hot::e2e::runWith("crossing", "tilt", noSpeed, 3);
-    std::printf("crossing/tilt: longest swap %.0f ms, %.0f ms without both rules; seed 3 head %d/%d, %d/%d "
-                "without the speed rule\n",
-                with.swaps.longestMs, without.swaps.longestMs, atSeed3.head.detectedFrames,
-                atSeed3.head.visibleFrames, atSeed3NoSpeed.head.detectedFrames, atSeed3NoSpeed.head.visibleFrames);
+    const auto noSpeed = [](hot::eval::EvalOptions &o) {
+        o.config.module.handMaxSpeedCmS = 0.0;
+        o.config.module.headCoverSkinPct = 0.0;
+    };
+    const auto [with, without] = counterfactual("crossing", "tilt", 1,
+                                                [&noSpeed](hot::eval::EvalOptions &o) {
+                                                    noSpeed(o);
+                                                    o.config.human.handLoneMemoryMs = 0.0;
+                                                },
+                                                {measure::longestSwap});
+    const auto [atSeed3, atSeed3NoSpeed] = counterfactual("crossing", "tilt", 3, noSpeed, {measure::headDetected});
     EXPECT_LE(with.swaps.longestMs, 500.0);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
     EXPECT_GE(atSeed3.head.detectionRate, 0.98);
@@ -91,13 +90,9 @@ TEST(CrossingRule, TrackedHandDoesNotJump)
 // with the rule every promise holds (no swap over 500 ms).
 TEST(CrossingRule, TrackJumpingOntoTheOtherHandIsAMiss)
 {
-    hot::eval::EvalOptions noJump;
-    noJump.config.module.handJumpOntoOtherCm = 0.0;
-    const hot::eval::Metrics &with = runOnce("crossing", "tilt", 2);
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "tilt", noJump, 2);
-    std::printf("crossing/tilt/seed 2: longest swap %.0f ms, left hand %.1f cm; %.0f ms, %.1f cm without the rule\n",
-                with.swaps.longestMs, with.leftHand.medianErrorCm, without.swaps.longestMs,
-                without.leftHand.medianErrorCm);
+    const auto [with, without] = counterfactual(
+        "crossing", "tilt", 2, [](hot::eval::EvalOptions &o) { o.config.module.handJumpOntoOtherCm = 0.0; },
+        {measure::longestSwap, measure::leftHand});
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
     EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
@@ -113,14 +108,9 @@ TEST(CrossingRule, TrackJumpingOntoTheOtherHandIsAMiss)
 // left hand 4.8 cm median). With the rule every promise holds.
 TEST(CrossingRule, HandHiddenBeforeTheFaceIsNamedByItsSide)
 {
-    hot::eval::EvalOptions noHidden;
-    noHidden.config.human.handHiddenBehindCm = 0.0;
-    const hot::eval::Metrics &with = runOnce("crossing", "weakTexture", 2);
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "weakTexture", noHidden, 2);
-    std::printf("crossing/weakTexture/seed 2: longest swap %.0f ms, left hand %.1f cm; %.0f ms, %.1f cm without "
-                "the rule\n",
-                with.swaps.longestMs, with.leftHand.medianErrorCm, without.swaps.longestMs,
-                without.leftHand.medianErrorCm);
+    const auto [with, without] = counterfactual(
+        "crossing", "weakTexture", 2, [](hot::eval::EvalOptions &o) { o.config.human.handHiddenBehindCm = 0.0; },
+        {measure::longestSwap, measure::leftHand});
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
 }
@@ -278,17 +268,12 @@ TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 // occluded at its last place, 4.1 cm off.
 TEST(CrossingRule, HeadCoveredByALostHandIsHeld)
 {
-    hot::eval::EvalOptions noCoverSkin, noReport;
-    noCoverSkin.config.module.headCoverSkinPct = 0.0;
-    noReport.config.module.headCoveredReportOk = false;
-    const hot::eval::Metrics &with = runOnce("crossing", "jpeg", 2);
-    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "jpeg", noCoverSkin, 2);
-    const hot::eval::Metrics occluded = hot::e2e::runWith("crossing", "jpeg", noReport, 2);
-    std::printf("crossing/jpeg/seed 2: head %d/%d, median %.2f cm; %d/%d without the skin cover, %d/%d reported "
-                "occluded\n",
-                with.head.detectedFrames, with.head.visibleFrames, with.head.medianErrorCm,
-                without.head.detectedFrames, without.head.visibleFrames, occluded.head.detectedFrames,
-                occluded.head.visibleFrames);
+    const auto [with, without] = counterfactual(
+        "crossing", "jpeg", 2, [](hot::eval::EvalOptions &o) { o.config.module.headCoverSkinPct = 0.0; },
+        {measure::headDetected, measure::headMedian});
+    const auto [held, occluded] = counterfactual(
+        "crossing", "jpeg", 2, [](hot::eval::EvalOptions &o) { o.config.module.headCoveredReportOk = false; },
+        {measure::headDetected});
     hot::e2e::expectAllHold(with);
     EXPECT_LE(with.head.medianErrorCm, without.head.medianErrorCm + 0.1); // the held frames do not move it
     EXPECT_LT(without.head.detectionRate, 0.98);

@@ -1,7 +1,9 @@
 // test_pointing.cpp - end-to-end promises on pointing at the board behind the camera from 2 m.
 #include "e2e.h"
 
+using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
+namespace measure = hot::e2e::measure;
 
 // While the straight right arm points at a target, the point the stream
 // reports on the board (Z = -50 cm) is within 20 cm median of the target
@@ -35,13 +37,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, PointingE2E,
 // so the test asserts that difference.
 TEST(PointingRule, HandEndingOnTheOtherHandIsNotLocated)
 {
-    hot::eval::EvalOptions off;
-    off.config.module.handLocateEndOffOther = false;
-    const hot::eval::Metrics &with = runOnce("pointing", "hard", 2);
-    const hot::eval::Metrics without = hot::e2e::runWith("pointing", "hard", off, 2);
-    std::printf("pointing/hard/seed 2: longest swap %.0f ms, left hand p95 %.1f cm; %.0f ms, %.1f cm without the rule\n",
-                with.swaps.longestMs, with.leftHand.p95ErrorCm, without.swaps.longestMs,
-                without.leftHand.p95ErrorCm);
+    const auto [with, without] = counterfactual(
+        "pointing", "hard", 2, [](hot::eval::EvalOptions &o) { o.config.module.handLocateEndOffOther = false; },
+        {measure::longestSwap, measure::leftHandP95});
     hot::e2e::expectAllHold(with);
     EXPECT_LE(with.leftHand.p95ErrorCm, 10.0);
     EXPECT_GT(without.leftHand.p95ErrorCm, 20.0);

@@ -1,7 +1,9 @@
 // test_still.cpp - end-to-end promises on the still standing person, clean, in the hard room and per hard case.
 #include "e2e.h"
 
+using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
+namespace measure = hot::e2e::measure;
 
 // The head is found in >= 98 % of the visible frames and tracked within
 // 2 cm median of its centroid; the priority threshold of a person who does
@@ -96,14 +98,12 @@ TEST(StillE2EBareForearms, SeedThreeRightHandBetweenItsFingersAndWrist)
 {
     hot::e2e::expectHolds(runOnce("still", "bareForearms", 3),
                           {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
-    hot::eval::EvalOptions options;
-    options.config.module.handDepthBandWeight = 1.0;
-    options.config.module.handDepthBandMaxGapPx = 0.65;
-    const hot::eval::Metrics without = hot::e2e::runWith("still", "bareForearms", options, 3);
-    const hot::eval::Metrics &with = runOnce("still", "bareForearms", 3);
-    std::printf("still/bareForearms seed 3: right hand %.2f cm, arm hor %.2f deg; %.2f cm, %.2f deg without the rule\n",
-                with.rightHand.medianErrorCm, with.pose.right.horDeg, without.rightHand.medianErrorCm,
-                without.pose.right.horDeg);
+    const auto [with, without] = counterfactual("still", "bareForearms", 3,
+                                                [](hot::eval::EvalOptions &o) {
+                                                    o.config.module.handDepthBandWeight = 1.0;
+                                                    o.config.module.handDepthBandMaxGapPx = 0.65;
+                                                },
+                                                {measure::rightHand, measure::rightArmHor});
     EXPECT_LT(with.rightHand.medianErrorCm, 2.5);
     EXPECT_LT(with.pose.right.horDeg, 4.0);
     EXPECT_GT(without.pose.right.horDeg, with.pose.right.horDeg + 0.5);
@@ -122,13 +122,9 @@ TEST(StillE2EHard, SeedThreeRightForearmAcrossTheBody)
 {
     hot::e2e::expectHolds(runOnce("still", "hard", 3),
                           {"right hand median <= 4 cm", "right arm angles median <= 5 deg"});
-    hot::eval::EvalOptions options;
-    options.config.module.forearmMinSpanCm = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("still", "hard", options, 3);
-    const hot::eval::Metrics &with = runOnce("still", "hard", 3);
-    std::printf("still/hard seed 3: right hand %.2f cm, arm hor %.2f deg; %.2f cm, %.2f deg without the rule\n",
-                with.rightHand.medianErrorCm, with.pose.right.horDeg, without.rightHand.medianErrorCm,
-                without.pose.right.horDeg);
+    const auto [with, without] = counterfactual(
+        "still", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.forearmMinSpanCm = 0.0; },
+        {measure::rightHand, measure::rightArmHor});
     EXPECT_LT(with.pose.right.horDeg, 5.0);
     EXPECT_GT(without.pose.right.horDeg, 5.5);
     EXPECT_LT(with.rightHand.medianErrorCm, without.rightHand.medianErrorCm - 0.3);

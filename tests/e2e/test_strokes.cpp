@@ -3,7 +3,9 @@
 
 #include <functional>
 
+using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
+namespace measure = hot::e2e::measure;
 
 // Every promise, the four strokes segmented (F1 >= 0.9) and classified
 // included: the hand found in front of the face it was shadowed by
@@ -191,13 +193,9 @@ TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
 // 1,2,3,4,5 --scenarios strokes`, BENCHMARKS.md "What changed" 70).
 TEST(StrokesSecondPersonE2E, SeedThreeAStrokeStartsAtTheSpeedsLastMinimum)
 {
-    hot::eval::EvalOptions options;
-    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "secondPerson", options, 3);
-    options.config.human.motion.startAtSpeedMinimum = false;
-    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "secondPerson", options, 3);
-    std::printf("strokes/secondPerson seed 3: F1 %.2f (%d/%d matched), %.2f (%d/%d) without the rule\n", with.motion.f1,
-                with.motion.matched, with.motion.truthSegments, without.motion.f1, without.motion.matched,
-                without.motion.truthSegments);
+    const auto [with, without] = counterfactual(
+        "strokes", "secondPerson", 3,
+        [](hot::eval::EvalOptions &o) { o.config.human.motion.startAtSpeedMinimum = false; }, {measure::strokesF1});
     hot::e2e::expectAllHold(with);
     EXPECT_LT(without.motion.f1, 0.9);
     EXPECT_EQ(without.motion.matched, without.motion.truthSegments - 1); // the first stroke unmatched

@@ -339,12 +339,9 @@ TEST(WalkingE2E, SkinFurnitureSeed2FaceNotJudgedOnItsSkinInFrontOfTheShoulders)
 // cm). From their last positions (handPredictMs 0) the labels hold.
 TEST(WalkingE2E, RealLensSeed4HandsFoundTogetherKeepTheirLabels)
 {
-    hot::eval::EvalOptions options;
-    const hot::eval::Metrics kept = hot::e2e::runWith("walking", "realLens", options, 4);
-    options.config.human.handPredictMs = 300.0;
-    const hot::eval::Metrics predicted = hot::e2e::runWith("walking", "realLens", options, 4);
-    std::printf("walking/realLens seed 4: longest swap %.0f ms, %.0f ms with the velocity\n", kept.swaps.longestMs,
-                predicted.swaps.longestMs);
+    const auto [kept, predicted] = counterfactual(
+        "walking", "realLens", 4, [](hot::eval::EvalOptions &o) { o.config.human.handPredictMs = 300.0; },
+        {measure::longestSwap});
     EXPECT_TRUE(hot::e2e::promiseHeld(kept, "no swap > 500 ms"));
     EXPECT_GT(predicted.swaps.longestMs, 1000.0);
 }
@@ -358,12 +355,9 @@ TEST(WalkingE2E, RealLensSeed4HandsFoundTogetherKeepTheirLabels)
 // cm) only, the far head's rules lose it: found in 117.
 TEST(WalkingE2E, HardSeed4FarHeadOnTheCabinetNotHeldAsCovered)
 {
-    hot::eval::EvalOptions options;
-    const hot::eval::Metrics bounded = hot::e2e::runWith("walking", "hard", options, 4);
-    options.config.module.headCoverSkinMaxCm = 0.0;
-    const hot::eval::Metrics anyDistance = hot::e2e::runWith("walking", "hard", options, 4);
-    std::printf("walking/hard seed 4: head found in %d of %d frames, %d with the cover at any distance\n",
-                bounded.head.detectedFrames, bounded.head.visibleFrames, anyDistance.head.detectedFrames);
+    const auto [bounded, anyDistance] = counterfactual(
+        "walking", "hard", 4, [](hot::eval::EvalOptions &o) { o.config.module.headCoverSkinMaxCm = 0.0; },
+        {measure::headDetected});
     EXPECT_GE(bounded.head.detectedFrames, 116);
     EXPECT_LE(anyDistance.head.detectedFrames, 110);
 }

@@ -1,7 +1,9 @@
 // test_waving.cpp - end-to-end promises on the waving hand (2 Hz beside the head).
 #include "e2e.h"
 
+using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
+namespace measure = hot::e2e::measure;
 
 // Every promise: head found in >= 98 % of the visible frames within 2 cm
 // median; the waving right hand and the resting left one within 4 cm
@@ -96,13 +98,9 @@ TEST(WavingE2E, HardLeftArmAtSeedTwoWithItsCabinetLeftOut)
 // visible frame; never found without the rule.
 TEST(WavingE2E, JpegSeedThreeRestingHandJudgedOnItsSkinInFrontOfTheFace)
 {
-    hot::eval::EvalOptions options;
-    const hot::eval::Metrics with = hot::e2e::runWith("waving", "jpeg", options, 3);
-    options.config.module.handPastFaceSkinMaxGapPx = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("waving", "jpeg", options, 3);
-    std::printf("waving/jpeg seed 3: left hand found %d/%d, %.2f cm; %d/%d without the rule\n",
-                with.leftHand.detectedFrames, with.leftHand.visibleFrames, with.leftHand.medianErrorCm,
-                without.leftHand.detectedFrames, without.leftHand.visibleFrames);
+    const auto [with, without] = counterfactual(
+        "waving", "jpeg", 3, [](hot::eval::EvalOptions &o) { o.config.module.handPastFaceSkinMaxGapPx = 0.0; },
+        {measure::leftHandFound, measure::leftHand});
     hot::e2e::expectAllHold(with);
     EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);
     EXPECT_EQ(without.leftHand.detectedFrames, 0);
