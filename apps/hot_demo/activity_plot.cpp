@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace hot::demo {
 namespace {
@@ -29,6 +30,37 @@ double tickStep(double span, int targetTicks)
         if (m * power >= raw)
             return m * power;
     return 10.0 * power;
+}
+
+// The legend, ending at x = `rightEdge` on the title's line: the current
+// figure (the only line until the first short period closes) and the three
+// scales, each a line sample and its name.
+void drawLegend(cv::Mat &image, int rightEdge)
+{
+    const double fontScale = 0.45;
+    const int sample = 24, pad = 6, spacing = 18;
+    struct Entry {
+        const char *name;
+        cv::Scalar colour;
+        int thickness;
+    };
+    std::vector<Entry> entries{{"current", kCurrentColour, 1}};
+    for (int s = 0; s < ActivityHistory::ScaleCount; ++s)
+        entries.push_back({kScaleName[s], kScaleColour[s], kScaleThickness[s] + 1});
+    int widthNeeded = 0;
+    for (const Entry &e : entries) {
+        int baseline = 0;
+        widthNeeded += sample + pad +
+                       cv::getTextSize(e.name, cv::FONT_HERSHEY_SIMPLEX, fontScale, 1, &baseline).width + spacing;
+    }
+    int x = rightEdge - widthNeeded + spacing;
+    for (const Entry &e : entries) {
+        int baseline = 0;
+        cv::line(image, cv::Point(x, 17), cv::Point(x + sample, 17), e.colour, e.thickness, cv::LINE_AA);
+        cv::putText(image, e.name, cv::Point(x + sample + pad, 22), cv::FONT_HERSHEY_SIMPLEX, fontScale, kAxis, 1,
+                    cv::LINE_AA);
+        x += sample + pad + cv::getTextSize(e.name, cv::FONT_HERSHEY_SIMPLEX, fontScale, 1, &baseline).width + spacing;
+    }
 }
 
 } // namespace
@@ -92,14 +124,7 @@ cv::Mat renderActivityPlot(const ActivityHistory &history, int width)
 
     cv::putText(image, "H.O.T. activity monitoring", cv::Point(left, 22), cv::FONT_HERSHEY_SIMPLEX,
                 0.6, kAxis, 1, cv::LINE_AA);
-    // Legend, top right.
-    int lx = width - right - 3 * 145;
-    for (int s = 0; s < ActivityHistory::ScaleCount; ++s, lx += 145) {
-        cv::line(image, cv::Point(lx, 17), cv::Point(lx + 24, 17), kScaleColour[s],
-                 kScaleThickness[s] + 1);
-        cv::putText(image, kScaleName[s], cv::Point(lx + 30, 22), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                    kAxis, 1, cv::LINE_AA);
-    }
+    drawLegend(image, width - right);
 
     const double stepSeconds = tickStep(spanMs / 1000.0, 10);
     for (int p = 0; p < ActivityHistory::ParameterCount; ++p) {

@@ -44,8 +44,8 @@ private:
 
 // Draws one graph per parameter (hand agitation, hand motion, body motion)
 // and one of general activity: short term in red (closed periods as steps,
-// the current figure as a thin line), medium in yellow, long in blue, on a
-// time axis in seconds.
+// the current figure as a thin light line), medium in yellow, long in blue, on a
+// time axis in seconds; the legend names all four lines.
 cv::Mat renderActivityPlot(const ActivityHistory &history, int width = 960);
 
 } // namespace hot::demo

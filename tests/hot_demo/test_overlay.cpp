@@ -109,3 +109,20 @@ TEST(ActivityPlot, CurrentFigureShownBeforeTheFirstPeriodCloses)
             light += isColour(plot, u, v, {150, 150, 255}, 25);
     EXPECT_GT(light, 300);
 }
+
+TEST(ActivityPlot, LegendNamesTheCurrentFigure)
+{
+    // The light line is all a short replay shows: the legend says what it
+    // is, beside the three scales, on the title's line (the top 36 rows).
+    ActivityHistory history;
+    history.addCurrent(ActivityHistory::HandMotion, 0.0, 10.0);
+    const cv::Mat plot = renderActivityPlot(history, 800);
+    int light = 0, red = 0;
+    for (int v = 0; v < 36; ++v)
+        for (int u = 0; u < plot.cols; ++u) {
+            light += isColour(plot, u, v, {150, 150, 255}, 25);
+            red += isColour(plot, u, v, {30, 30, 220}, 30);
+        }
+    EXPECT_GE(light, 20); // a 24-px sample line
+    EXPECT_GE(red, 20);
+}
