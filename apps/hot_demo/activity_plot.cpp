@@ -18,7 +18,7 @@ const cv::Scalar kGrid(225, 225, 225);
 const cv::Scalar kScaleColour[] = {cv::Scalar(30, 30, 220), cv::Scalar(0, 190, 230),
                                    cv::Scalar(200, 80, 20)};
 const char *kScaleName[] = {"short term", "medium term", "long term"};
-const cv::Scalar kCurrentColour(150, 150, 255); // light red: the short term as it builds up
+const cv::Scalar kCurrentColour(150, 150, 255); // light red: the open short period as it builds up
 const int kScaleThickness[] = {1, 2, 3};
 
 // A "nice" tick step (1, 2 or 5 times a power of ten) for a span.
@@ -32,8 +32,8 @@ double tickStep(double span, int targetTicks)
     return 10.0 * power;
 }
 
-// The legend, ending at x = `rightEdge` on the title's line: the current
-// figure (the only line until the first short period closes) and the three
+// The legend, ending at x = `rightEdge` on the title's line: the open
+// period's average (the only line until the first one closes) and the three
 // scales, each a line sample and its name.
 void drawLegend(cv::Mat &image, int rightEdge)
 {
@@ -44,7 +44,7 @@ void drawLegend(cv::Mat &image, int rightEdge)
         cv::Scalar colour;
         int thickness;
     };
-    std::vector<Entry> entries{{"current", kCurrentColour, 1}};
+    std::vector<Entry> entries{{"open period", kCurrentColour, 1}};
     for (int s = 0; s < ActivityHistory::ScaleCount; ++s)
         entries.push_back({kScaleName[s], kScaleColour[s], kScaleThickness[s] + 1});
     int widthNeeded = 0;
@@ -152,7 +152,7 @@ cv::Mat renderActivityPlot(const ActivityHistory &history, int width)
         cv::putText(image, ActivityHistory::name(static_cast<ActivityHistory::Parameter>(p)),
                     cv::Point(left + 6, y0 + 16), cv::FONT_HERSHEY_SIMPLEX, 0.5, kAxis, 1,
                     cv::LINE_AA);
-        // The current short-term figure, thin and light, under the steps.
+        // The open period's average so far, thin and light, under the steps.
         const auto &points = history.current(static_cast<ActivityHistory::Parameter>(p));
         for (size_t i = 1; i < points.size(); ++i)
             cv::line(image, cv::Point(xOf(points[i - 1].endMs), yOf(points[i - 1].value)),

@@ -25,8 +25,9 @@ public:
     // Records a closed period of `scale` for `parameter`.
     void add(Parameter parameter, Scale scale, double startMs, double endMs, double value);
 
-    // Records the current short-term figure at `tMs` (every frame): the curve
-    // a short replay shows before its first 4-second period closes.
+    // Records the open short period's average so far at `tMs` (every frame):
+    // how the next short step builds up, and all a replay shorter than one
+    // 4-second period shows.
     void addCurrent(Parameter parameter, double tMs, double value);
 
     const std::vector<Sample> &series(Parameter parameter, Scale scale) const;
@@ -44,8 +45,8 @@ private:
 
 // Draws one graph per parameter (hand agitation, hand motion, body motion)
 // and one of general activity: short term in red (closed periods as steps,
-// the current figure as a thin light line), medium in yellow, long in blue, on a
-// time axis in seconds; the legend names all four lines.
+// the open period's average so far as a thin light line), medium in yellow,
+// long in blue, on a time axis in seconds; the legend names all four lines.
 cv::Mat renderActivityPlot(const ActivityHistory &history, int width = 960);
 
 } // namespace hot::demo

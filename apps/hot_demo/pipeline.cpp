@@ -189,8 +189,13 @@ void Pipeline::recordActivity()
     const double values[ActivityHistory::ParameterCount] = {
         activity.handAgitation(), activity.handMotion(), activity.bodyMotion(),
         activity.activity()};
+    // The current line: how the open short period's average builds up.
+    const double open[3] = {activity.agitationSeries().openShort(), activity.handMotionSeries().openShort(),
+                            activity.bodyMotionSeries().openShort()};
+    const double openValues[ActivityHistory::ParameterCount] = {open[0], open[1], open[2],
+                                                                (open[0] + open[1] + open[2]) / 3.0};
     for (int p = 0; p < ActivityHistory::ParameterCount; ++p)
-        history_.addCurrent(static_cast<ActivityHistory::Parameter>(p), timer.elapsedMs(), values[p]);
+        history_.addCurrent(static_cast<ActivityHistory::Parameter>(p), timer.elapsedMs(), openValues[p]);
     if (timer.doneShort()) {
         const double end = static_cast<double>(timer.shortsDone()) * shortMs;
         for (int p = 0; p < ActivityHistory::ParameterCount; ++p)

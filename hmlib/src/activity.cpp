@@ -65,13 +65,19 @@ void hlActivitySeries::closeSample(const hlTimer &timer, std::int64_t sampleInde
 
 double hlActivitySeries::latestShort() const
 {
-    if (shortsClosed_ > 0)
-        return latestShort_;
-    // Before the first short period ends: the samples so far and the frames
-    // of the open sample, so a stream reader sees a value from the start.
-    const double closed = mean(shortTerm_, static_cast<std::size_t>(samplesClosed_)) * samplesClosed_;
+    // Before the first short period ends: the open one, so a stream reader
+    // sees a value from the start.
+    return shortsClosed_ > 0 ? latestShort_ : openShort();
+}
+
+double hlActivitySeries::openShort() const
+{
+    // A short period starts at a multiple of samplesPerShort, so its closed
+    // samples are the first ones of the short array.
+    const std::int64_t inPeriod = samplesClosed_ - shortsClosed_ * params_.samplesPerShort;
+    const double closed = mean(shortTerm_, static_cast<std::size_t>(inPeriod)) * static_cast<double>(inPeriod);
     const double open = frameCount_ > 0 ? frameSum_ / frameCount_ : 0.0;
-    const double count = static_cast<double>(samplesClosed_) + (frameCount_ > 0 ? 1.0 : 0.0);
+    const double count = static_cast<double>(inPeriod) + (frameCount_ > 0 ? 1.0 : 0.0);
     return count > 0.0 ? (closed + open) / count : 0.0;
 }
 

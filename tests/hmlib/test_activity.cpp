@@ -87,6 +87,25 @@ TEST(hlActivitySeries, MediumAndLongHoldTheSeedsAverages)
     EXPECT_DOUBLE_EQ(series.latestMedium(), 119.5);
 }
 
+TEST(hlActivitySeries, OpenShortIsTheMeanOfThePeriodSoFar)
+{
+    hlTimer timer; // 1 s samples, 4 per short period
+    hlActivitySeries series;
+    timer.update(0.0);
+    // Six seconds of frames every 100 ms, value = index of the second: the
+    // first short period (samples 0-3) closed, samples 4 and 5 closed in the
+    // open one, and sample 6's first frame added.
+    for (int frame = 0; frame <= 60; ++frame) {
+        const double t = frame * 100.0;
+        const int completed = frame == 0 ? 0 : timer.update(t);
+        for (std::int64_t s = timer.samplesDone() - completed; s < timer.samplesDone(); ++s)
+            series.closeSample(timer, s);
+        series.add(std::floor(t / 1000.0));
+    }
+    EXPECT_DOUBLE_EQ(series.latestShort(), 1.5);          // samples 0..3
+    EXPECT_DOUBLE_EQ(series.openShort(), (4 + 5 + 6) / 3.0); // samples 4, 5 and the open one
+}
+
 TEST(hlActivitySeries, GapsRepeatTheLastSample)
 {
     hlTimer timer;

@@ -55,6 +55,10 @@ public:
     /// the mean so far), the latest medium-period average (or the mean of
     /// the short periods so far).
     double latestShort() const;
+    /// The mean of the short period still open: its closed samples and the
+    /// frames of the open sample (0 at its start); a plot of how the next
+    /// short average builds up.
+    double openShort() const;
     double latestMedium() const;
 
 private:
