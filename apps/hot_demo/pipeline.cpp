@@ -231,7 +231,7 @@ bool Pipeline::process(long frame, double tMs, const cv::Mat &left, const cv::Ma
     const tlImage leftView = tlImageView(left), rightView = tlImageView(right);
     // Shared, not copied: every caller keeps the pair until its next frame,
     // and the copy was 8 % of a 640x480 hard tracking frame's instructions
-    // (docs/BENCHMARKS.md, "What changed" 29).
+    // (docs/CHANGES.md, "What changed" 29).
     if (tlTrackerShareImages(tracker_, &leftView, &rightView, tMs) != 0) {
         error_ = tlTrackerError(tracker_);
         return false;

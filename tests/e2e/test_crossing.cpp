@@ -157,7 +157,7 @@ TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 // 467 ms, left arm angles 3/7 -> 2/3 deg (hot_eval). The left arm's
 // angles are no longer asserted: since an arm's skin is placed per tile
 // (hlModuleParams::handEndTilePx) they read hor 6.0 deg (the trade in
-// docs/BENCHMARKS.md "What changed" 33), the left hand 4.0 cm.
+// docs/CHANGES.md "What changed" 33), the left hand 4.0 cm.
 TEST(CrossingRule, RefusedHandIsTrackedAgainNearItsPrediction)
 {
     const auto [with, without] =
@@ -205,7 +205,7 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 // 15 cm below the face did not cover it, and the missed head's track
 // jumped 42 cm onto the left forearm and stayed there 8 frames (head p95
 // 22.9 cm, 88 of 92 frames; now 5.4 cm, 89 of 92, the left hand 4.0 ->
-// 2.9 cm and the left arm within 5 deg; docs/BENCHMARKS.md "What changed"
+// 2.9 cm and the left arm within 5 deg; docs/CHANGES.md "What changed"
 // 34 and 38). Since the raised forearm's hand is found at its top
 // (handEndRaisedBandCm, "What changed" 48) it covers the head, and either
 // rule keeps the head (91 of 92, p95 4.6 cm without the jump bound): the

@@ -45,7 +45,7 @@ TEST(StillE2EBareForearms, HandsAtTheirEnds)
 // at 2 m, as small as walking's far hands: with the far hands' rules on it
 // (hlModuleParams::handFarBeyondCm 0, the blob's size alone) and the far
 // depth from the region alone (handFarRegionWeight 1) the arm reads hor
-// 5.0 deg, just over the promise (docs/BENCHMARKS.md "What changed" 44);
+// 5.0 deg, just over the promise (docs/CHANGES.md "What changed" 44);
 // with the far depth the mean of region and blocks (change 45) the far
 // rules on it no longer break it. Since the head's centroid lies 4.0 cm
 // behind the face ("What changed" 59; 3.5 before) the arm holds either way

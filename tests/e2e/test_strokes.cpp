@@ -24,7 +24,7 @@ namespace measure = hot::e2e::measure;
 // (hlMotionParams::startLeadMs). hard: every promise since its strokes are
 // judged after a miss as located hands are (hlModuleParams::
 // handBehindBlobAfterMiss) and its right hand's skin is matched as a region
-// (docs/BENCHMARKS.md "What changed" 30 and 33). jpeg: every promise since
+// (docs/CHANGES.md "What changed" 30 and 33). jpeg: every promise since
 // a blob found in front of the rejected face must be 1 px nearer than it
 // (hlModuleParams::handPastFaceMinGapPx; "What changed" 39).
 class StrokesE2E : public testing::TestWithParam<std::string> {};
@@ -190,7 +190,7 @@ TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
 // (hlMotionParams::startAtSpeedMinimum), here the hand's first fix, it
 // overlaps by 433 ms and every stroke is matched. The same mechanism holds
 // strokes clean, skinFurniture and noise at seed 5 (`hot_eval --seeds
-// 1,2,3,4,5 --scenarios strokes`, BENCHMARKS.md "What changed" 70).
+// 1,2,3,4,5 --scenarios strokes`, CHANGES.md "What changed" 70).
 TEST(StrokesSecondPersonE2E, SeedThreeAStrokeStartsAtTheSpeedsLastMinimum)
 {
     const auto [with, without] = counterfactual(

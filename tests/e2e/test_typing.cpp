@@ -52,7 +52,7 @@ hot::eval::Metrics lightingAtSeed(std::uint64_t seed, const std::function<void(h
 // the fixed skin box's nr range while the light is warm, and at seed 2 the
 // right hand was located on the desk 30-39 cm beside it and kept there for
 // frames 0-56. With the hands' box following the face's nr
-// (handSkinFromFace, off by default: docs/BENCHMARKS.md "What changed" 58)
+// (handSkinFromFace, off by default: docs/CHANGES.md "What changed" 58)
 // every promise holds. Asserted at seed 2: all hold with the option, the
 // right hand more than 10 cm off without it and without the face's colour
 // rule (handFaceColourMinPct, below; 35 cm measured).
@@ -69,7 +69,7 @@ TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)
 
 // The box stays fixed, and a hand candidate needs a core of the face's own
 // skin colour (handFaceColourMinPct of a hand's area within
-// handFaceColourRadius of the face's mean chromaticity, docs/BENCHMARKS.md
+// handFaceColourRadius of the face's mean chromaticity, docs/CHANGES.md
 // "What changed" 66): the desk pieces the warm light carried into the box
 // hold none (14-16 units off the face) and are refused, located or
 // tracked. At seed 3 both hands were located on the desk and tracked onto

@@ -43,7 +43,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, WalkingAllE2E,
 // measured on their skin's region (handFarRegionSidePx), their end along a
 // bare forearm a 6 cm band (handEndFarBandCm): weakTexture's right hand was
 // never found (now 2.1 cm), bareForearms' hands 4.0/4.4 -> 3.5/3.6 cm
-// (docs/BENCHMARKS.md, "What changed" 43). In the hard room the left hand
+// (docs/CHANGES.md, "What changed" 43). In the hard room the left hand
 // holds too (5.0 -> 3.7 cm), and since the far head keeps the tracker's
 // blob when its placed one is refused and is placed on a face whose
 // tracker's plane slid behind it ("What changed" 53) the head is found in
@@ -56,7 +56,7 @@ TEST(WalkingE2E, HardHandsAndHeadFound)
 }
 
 // In the hard room the left arm's horizontal angle is nearer by two rules
-// (docs/BENCHMARKS.md, "What changed" 55): the face at 2-2.5 m takes its
+// (docs/CHANGES.md, "What changed" 55): the face at 2-2.5 m takes its
 // skin's 7 px blocks' depth when that is nearer than the tracker's
 // (headFarNearerBeyondCm: the head read 3-7 cm too deep in frames 99-106,
 // the arm 6-15 deg off), and a far hand's arm whose end read as furniture
@@ -85,7 +85,7 @@ TEST(WalkingE2E, HardLeftArmNearerByTheFarFaceAndArmRules)
 // skin's region match and its blocks' percentile (handFarRegionWeight
 // 0.65): the region alone read the far hands' skin 3.0 cm too far
 // (median). On its branch the right hand went 5.2 -> 3.8 cm and its arm
-// hor 7.5 -> 5 deg (docs/BENCHMARKS.md "What changed" 45); merged with
+// hor 7.5 -> 5 deg (docs/CHANGES.md "What changed" 45); merged with
 // the far head's placement (47), which loses walking hard's head in frames
 // 15-32, the right hand reads 4.6 cm and the arms hor 6 and 7 deg, 5.3
 // cm and 7.5 deg each with the region alone (weight 1). Since the far
@@ -113,7 +113,7 @@ TEST(WalkingE2E, HardRightHandWeightedFarDepth)
 // the arm 61-76 deg off), with the true hand 1.7 px in front of it never
 // searched. Refused as the face, the hand in front is found (1-3 cm off):
 // on its branch walking hard's right hand 4.6 -> 3.7 cm (p95 68.7 -> 15.4),
-// its arm hor 6.0 -> 5 deg (docs/BENCHMARKS.md "What changed" 52). Merged
+// its arm hor 6.0 -> 5 deg (docs/CHANGES.md "What changed" 52). Merged
 // with the far head's fallback (53), which keeps the head in frames 78-85,
 // walking hard's hand reads 3.7 cm either way; the rule's mark is in the
 // p95s: skinFurniture's right hand 68.1 -> 25.3 cm (the shoulder taken in
@@ -129,7 +129,7 @@ TEST(WalkingE2E, FarRightHandNotOnItsShoulder)
 }
 
 // motionBlur's right hand, never found before, is found (45 % of the
-// frames) since the far hands are located down to 6 px (docs/BENCHMARKS.md
+// frames) since the far hands are located down to 6 px (docs/CHANGES.md
 // "What changed" 43); its arm's horizontal angle read 6.0 deg off, most of
 // it 7 frames where the person's neck, a 6-7 px skin blob of its own under
 // the blurred face, was located as the hand (69 cm off, the arm 13-150 deg
@@ -158,7 +158,7 @@ TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 // arms' skin is matched as regions (hlModuleParams::handRegionCostCap,
 // handEndTilePx): its left hand, at 2-3 m where 0.1 px of disparity is
 // 2-3 cm, 4.02 -> 3.7 cm; bareForearms' and motionBlur's left arms since
-// then too (hor 6 -> 5 and 6 -> 2 deg; docs/BENCHMARKS.md "What changed" 33).
+// then too (hor 6 -> 5 and 6 -> 2 deg; docs/CHANGES.md "What changed" 33).
 
 // In front of the skin-coloured cabinet at 3 m the head's shape is measured
 // on its skin at most 20 cm behind it (hlModuleParams::headShapeDepthCm):
@@ -168,7 +168,7 @@ TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 // before a track that jumped onto the cabinet was placed again in the
 // wider headFarJumpBandPx, frames 25-27); the left hand swung behind the
 // body in those frames takes its region's depth (handFarRegionBehindPx),
-// else its arm breaks (hor 5.5 deg; docs/BENCHMARKS.md, "What changed" 24,
+// else its arm breaks (hor 5.5 deg; docs/CHANGES.md, "What changed" 24,
 // 35, 47 and 54).
 TEST(WalkingE2E, SkinFurnitureEveryPromise)
 {
@@ -213,7 +213,7 @@ TEST(WalkingE2E, FarHandBehindTheBodyTakesItsRegionsDepth)
 // longer slides off the face at 3 m); its head is found in 118 of 120
 // frames since a head tracked last frame that fails the torso recheck at
 // the same depth is rechecked once more (headRecheckGraceDispPx; 117
-// without: frame 90 at 2.6 m; docs/BENCHMARKS.md "What changed" 47, 51).
+// without: frame 90 at 2.6 m; docs/CHANGES.md "What changed" 47, 51).
 TEST(WalkingE2E, JpegEveryPromise)
 {
     hot::e2e::expectAllHoldBut(runOnce("walking", "jpeg"), {});
@@ -234,7 +234,7 @@ TEST(WalkingE2E, JpegHeadMissedWithoutTheRecheckGrace)
 // tracked through the far end (trackLib's core correlation) and measured
 // there by the median of the face's disparities, beyond 2.5 m with 7 px
 // blocks on its skin (hlModuleParams::headFarBeyondCm; realLens 2.4 -> 2.0
-// cm, docs/BENCHMARKS.md "What changed" 40). These variants hold both head
+// cm, docs/CHANGES.md "What changed" 40). These variants hold both head
 // promises (>= 98 % detected, median <= 2 cm).
 class WalkingHeadE2E : public testing::TestWithParam<std::string> {};
 
@@ -271,7 +271,7 @@ hot::eval::Metrics runAtSeed(const std::string &variant, std::uint64_t seed,
 }
 } // namespace
 
-// Walking hard at seed 2 (docs/BENCHMARKS.md, "What changed" 61): the far
+// Walking hard at seed 2 (docs/CHANGES.md, "What changed" 61): the far
 // head's placement caught up with the face walking past the cabinet (frame
 // 19, 14 px), the jump rule refused it and the fallback kept the tracker's
 // blob, which had slid onto the cabinet (its skin 0.9-1 px behind the

@@ -467,7 +467,7 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     // At trackLib's 8 px hands (the rules below were measured there): with
     // the default 6 px the right hand is taken on the cabinet's small pieces
     // in 4 of these 54 frames (31-62 cm off; the hot_eval row still holds,
-    // right hand 2.5 cm median, p95 38 cm: docs/BENCHMARKS.md "What
+    // right hand 2.5 cm median, p95 38 cm: docs/CHANGES.md "What
     // changed" 38).
     hlModuleParams eightPx;
     eightPx.handLocateMinSidePx = 8;
@@ -510,7 +510,7 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
 // skin-coloured, a clothed chest's 0-41 % (hlModuleParams::torsoMaxSkinPct,
 // 50): refused. In these 24 frames the head is never 40 cm off (2 frames
 // without the rule), its median 11.8 cm against 22.4 (the track still
-// slides along the cabinet's edge: docs/BENCHMARKS.md, "What changed" 35).
+// slides along the cabinet's edge: docs/CHANGES.md, "What changed" 35).
 TEST(hlModule, SkinColouredCabinetIsNoTorso)
 {
     hot::scene::SceneOptions options;

@@ -43,7 +43,7 @@ struct hlParams {
     /// behind the body, read 12-23 cm off): walking realLens at seed 4
     /// extrapolated it over 200 ms, both hands found together took each
     /// other's labels by it, a 1400 ms swap; 300 ms and 0 give the same
-    /// cells in every other row at seeds 1-5 (docs/BENCHMARKS.md "What
+    /// cells in every other row at seeds 1-5 (docs/CHANGES.md "What
     /// changed" 69).
     double handMemoryMs = 300.0;
     double handPredictMs = 0.0;

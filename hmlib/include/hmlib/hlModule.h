@@ -33,7 +33,7 @@ struct hlModuleParams {
     /// found motionBlur's and weakTexture's right hand in no frame); their
     /// depth is their skin's region match (handFarRegionSidePx) and their
     /// speed bound holds after a miss (handMaxSpeedAfterMiss): without
-    /// those the arm angles and swaps broke (docs/BENCHMARKS.md, "What
+    /// those the arm angles and swaps broke (docs/CHANGES.md, "What
     /// changed" 32 and 38). 5 let lightingChanges swap.
     int handLocateMinSidePx = 6;
     /// The skin blob of a head is the face: below the head's centroid (hair
@@ -65,7 +65,7 @@ struct hlModuleParams {
     /// is the blocks' noise, and the hands keep the tracker's depth, so
     /// that the arm's angle shares its error) and by less than
     /// headFarMaxShiftPx (more is another surface). 0 (beyond): off.
-    /// docs/BENCHMARKS.md "What changed" 40 has the sweep.
+    /// docs/CHANGES.md "What changed" 40 has the sweep.
     double headFarBeyondCm = 250.0;
     /// A face between this distance [cm] and headFarBeyondCm is matched
     /// on its skin as a far one is, and its skin's depth is taken only when
@@ -193,7 +193,7 @@ struct hlModuleParams {
     /// too much disparity) and the arm's horizontal angle moves 2.3 deg a
     /// cm; the region reads them within 1.5 cm. The gap: 2 px let the
     /// noise variant's far hands jump 20 cm in depth from frame to frame,
-    /// 0.5 px left the blocks' bias in (walking sweep, docs/BENCHMARKS.md
+    /// 0.5 px left the blocks' bias in (walking sweep, docs/CHANGES.md
     /// "What changed" 43). 0: off.
     int handFarRegionSidePx = 8;
     double handFarRegionMaxGapPx = 1.0;
@@ -203,7 +203,7 @@ struct hlModuleParams {
     /// hands' skin 3.0 cm too far (median; 4.0 cm off), the blocks 0.3 cm
     /// (2.9 cm off); in the walking variants alone the mean of the two was
     /// as close as the region or closer but realLens. A narrow window
-    /// (walking sweep, docs/BENCHMARKS.md "What changed" 45): 0.5 and 0.6
+    /// (walking sweep, docs/CHANGES.md "What changed" 45): 0.5 and 0.6
     /// broke realLens' right arm (5.2 deg), 0.7 left hard's right hand at
     /// 4.0 cm.
     double handFarRegionWeight = 0.65;
@@ -218,7 +218,7 @@ struct hlModuleParams {
     /// handFarBeyondCm [cm] as well: the still person's hands at 2 m are
     /// 7-8 px blobs too, and still hard's right arm read 5.0 deg with them
     /// far; 200 left it so, 220 broke walking hard's left hand (docs/
-    /// BENCHMARKS.md "What changed" 44). 0: the blob's size alone.
+    /// CHANGES.md "What changed" 44). 0: the blob's size alone.
     double handFarBeyondCm = 210.0;
     /// The arm's pixels' distances from the shoulder (findHandEnd) are
     /// taken at one disparity per square tile of handEndTilePx [px] holding
@@ -398,7 +398,7 @@ struct hlModuleParams {
     /// JPEG and motion blur lose their blended edge pixels that the warm
     /// light lifted into the fixed box, and still, strokes and crossing
     /// hard break at seed 1 as they do without the lighting drift
-    /// (docs/BENCHMARKS.md "What changed" 58).
+    /// (docs/CHANGES.md "What changed" 58).
     bool handSkinFromFace = false;
     double handSkinMaxShift = 8.0;
     double handSkinMaxShiftNg = 0.0;
