@@ -7,6 +7,8 @@ add_library(trackLib
   src/calib.cpp
   src/utility.cpp
   src/stereo.cpp
+  src/stereo_prefilter.cpp
+  src/tracker_disparity.cpp
   src/region_match.cpp
   src/filter.cpp
   src/fusion.cpp

@@ -1,5 +1,5 @@
-/* stereo.cpp - block-matching disparity (SAD on an x-Sobel prefilter), windowed or full-frame, and the tracker's per-frame cache. */
-#include "tracker_internal.h"
+/* stereo.cpp - block-matching disparity (SAD on an x-Sobel prefilter) over a window and a range: the lane and narrow matchers, the range guard and tlStereoCompute. */
+#include "stereo_internal.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -38,18 +38,11 @@
  * matching", IJCV 2005) analyse the locking and which fit suits which cost:
  * the parabola SSD, the equiangular line SAD. */
 
+namespace tl_stereo {
 namespace {
 
-/* The prefilter clips the x-Sobel response to [-cap, cap] (StereoBM's
- * preFilterCap default), so one absolute difference is at most 2 * cap. */
-constexpr int kPrefilterCap = 31;
-/* Block sums live in int16 (SSE2 has signed 16-bit min/compare only):
- * blockSize^2 * 2 * cap must stay below 32767, so at most 21. */
-constexpr int kMaxBlockSize = 21;
-constexpr int kMinBlockSize = 3;
 /* Disparity lanes are padded to a multiple of this (one SSE2 register of int16). */
 constexpr int kLanes = 8;
-constexpr int kMaxDisparities = 1024;
 /* A lane that may not win: above any real block cost. */
 constexpr int16_t kCostExcluded = 0x7FFF;
 /* The range guard rejects a pixel when a disparity past the range costs
@@ -69,104 +62,6 @@ constexpr int kGuardCostFactor = 6;
  * as well as the head, but neither well (SAD 0.8 of the texture; a face's
  * own match 0.2): those pixels stay. */
 constexpr int kGuardGoodMatchFactor = 4;
-
-/* GCC vector types for the prefilter's interior (the matchers' own follow
- * below). */
-#pragma GCC diagnostic ignored "-Wpsabi"
-typedef uint8_t PrefilterBytes __attribute__((vector_size(16)));
-typedef uint8_t PrefilterWideBytes __attribute__((vector_size(32)));
-typedef int16_t PrefilterWords __attribute__((vector_size(32)));
-constexpr int kPrefilterStep = 16;
-
-/* 16 bytes from `p` as int16 (zero-extended: one vpmovzxbw on AVX2) */
-inline __attribute__((always_inline)) PrefilterWords widenBytes(const uint8_t *p)
-{
-    PrefilterBytes bytes;
-    std::memcpy(&bytes, p, sizeof bytes);
-    const PrefilterWideBytes wide = __builtin_shufflevector(bytes, PrefilterBytes{}, 0, 16, 1, 16, 2, 16, 3, 16, 4, 16,
-                                                            5, 16, 6, 16, 7, 16, 8, 16, 9, 16, 10, 16, 11, 16, 12,
-                                                            16, 13, 16, 14, 16, 15, 16);
-    PrefilterWords words;
-    std::memcpy(&words, &wide, sizeof words);
-    return words;
-}
-
-/* The prefilter of the 16 interior pixels x .. x+15 of one row (`above`,
- * `row`, `below` its rows; x - 1 >= 0 and x + 16 < the image's width),
- * written to out[0 .. 15]: the scalar formula below, 16 at a time. */
-inline __attribute__((always_inline)) void filtered16(const uint8_t *above, const uint8_t *row, const uint8_t *below,
-                                                      int x, uint8_t *out)
-{
-    PrefilterWords v = (widenBytes(above + x + 1) - widenBytes(above + x - 1)) +
-                       2 * (widenBytes(row + x + 1) - widenBytes(row + x - 1)) +
-                       (widenBytes(below + x + 1) - widenBytes(below + x - 1));
-    const PrefilterWords low = PrefilterWords{} - kPrefilterCap, high = PrefilterWords{} + kPrefilterCap;
-    v = v < low ? low : v;
-    v = v > high ? high : v;
-    v += kPrefilterCap;
-    PrefilterWideBytes bytes;
-    std::memcpy(&bytes, &v, sizeof bytes);
-    const PrefilterBytes narrow = __builtin_shufflevector(bytes, bytes, 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24,
-                                                         26, 28, 30);
-    std::memcpy(out, &narrow, sizeof narrow);
-}
-
-/* x-Sobel of `gray` over `roi` (3x3: [-1 0 1] across, [1 2 1] down),
- * clipped to [-cap, cap] and shifted by cap (so 0..2cap in a uint8),
- * written to `out` (roi.height rows of roi.width bytes, `outStride` apart).
- * Neighbours outside the ROI are the image's own pixels, and beyond the
- * image's edges reflected without repeating the edge (BORDER_REFLECT_101),
- * so a window gives exactly the full-frame values. Integer arithmetic,
- * identical to cv::Sobel(CV_16S) then clipping; written out because the
- * four OpenCV calls and their temporaries cost more than the filter itself
- * on a tracking window. */
-/* Compiled for SSE2 and AVX2 (target_clones picks at load time): the
- * interior's 16 pixels a step are one AVX2 register of int16 (two SSE2
- * ones), integer arithmetic either way, so the same bytes. */
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-__attribute__((target_clones("avx2", "default")))
-#endif
-void prefilter(const cv::Mat &gray, const cv::Rect &roi, uint8_t *out, size_t outStride)
-{
-    const int cols = gray.cols, rows = gray.rows;
-    auto reflect = [](int i, int n) { return n == 1 ? 0 : i < 0 ? -i : i >= n ? 2 * n - 2 - i : i; };
-    for (int y = roi.y; y < roi.y + roi.height; ++y) {
-        const uint8_t *above = gray.ptr<uint8_t>(reflect(y - 1, rows));
-        const uint8_t *row = gray.ptr<uint8_t>(y);
-        const uint8_t *below = gray.ptr<uint8_t>(reflect(y + 1, rows));
-        uint8_t *dst = out + static_cast<size_t>(y - roi.y) * outStride - roi.x;
-        auto filtered = [&](int left, int right) {
-            int v = (above[right] - above[left]) + 2 * (row[right] - row[left]) + (below[right] - below[left]);
-            v = std::min(std::max(v, -kPrefilterCap), kPrefilterCap);
-            return static_cast<uint8_t>(v + kPrefilterCap);
-        };
-        const int x0 = roi.x, x1 = roi.x + roi.width;
-        const int inner0 = std::max(x0, 1), inner1 = std::min(x1, cols - 1);
-        for (int x = x0; x < std::min(inner0, x1); ++x)
-            dst[x] = filtered(reflect(x - 1, cols), reflect(x + 1, cols));
-        /* the interior 16 pixels a step, the last step overlapping the one
-         * before (the same bytes again) rather than a scalar tail */
-        int x = inner0;
-        if (inner1 - inner0 >= kPrefilterStep) {
-            for (; x + kPrefilterStep <= inner1; x += kPrefilterStep)
-                filtered16(above, row, below, x, dst + x);
-            if (x < inner1)
-                filtered16(above, row, below, inner1 - kPrefilterStep, dst + inner1 - kPrefilterStep);
-            x = inner1;
-        }
-        for (; x < inner1; ++x)
-            dst[x] = filtered(x - 1, x + 1);
-        for (int x = std::max(inner1, x0); x < x1; ++x)
-            dst[x] = filtered(reflect(x - 1, cols), reflect(x + 1, cols));
-    }
-}
-
-cv::Mat prefilter(const cv::Mat &gray, const cv::Rect &roi)
-{
-    cv::Mat clipped(roi.height, roi.width, CV_8U);
-    prefilter(gray, roi, clipped.data, clipped.step);
-    return clipped;
-}
 
 /* GCC vector types, for both matchers: one source, compiled for SSE2 and
  * AVX2 where the caller has target_clones. Every vector function here has
@@ -455,6 +350,8 @@ inline __attribute__((always_inline)) Winner slideAndSearch(int16_t *__restrict 
 #endif
 }
 
+} // namespace
+
 bool validParams(const tlStereoParams &params)
 {
     return params.blockSize >= kMinBlockSize && params.blockSize <= kMaxBlockSize &&
@@ -463,17 +360,6 @@ bool validParams(const tlStereoParams &params)
            params.rangeGuard >= 0 && params.rangeGuard <= kMaxDisparities;
 }
 
-/* What the matcher computes and reads for a window (already clipped) of a
- * width x height pair: output pixels [firstX, outX1) x [outY0, outY1), left
- * columns [xa, xb) and right columns [rightX0, rightX1) over rows [ya, yb)
- * (the x-Sobel reads one pixel more around those). */
-struct MatchGeometry {
-    bool empty;
-    int outX0, outX1, outY0, outY1, firstX;
-    int numDisp, lanes;
-    int xa, xb, columns, ya, yb;
-    int rightX0, rightX1;
-};
 
 MatchGeometry matchGeometry(int width, int height, const tlWindow &window, int minDisp, int maxDisp,
                             int blockSize)
@@ -504,6 +390,8 @@ MatchGeometry matchGeometry(int width, int height, const tlWindow &window, int m
     g.rightX0 = std::max(g.xa - minDisp - g.lanes + 1, 0);
     return g;
 }
+
+namespace {
 
 /* A guarded narrow range searched in one pass (see computeDisparity): the
  * range's lanes among the searched ones; the others are the guard's bands. */
@@ -1080,6 +968,8 @@ void computeDisparityInRange(const cv::Mat &left, const cv::Mat &right, const tl
     }
 }
 
+} // namespace
+
 /* Span of the search for [minDisp, maxDisp]: rangeGuard more on each side,
  * not below 0, for a narrow range (minDisp > 0: a tracking window). A range
  * from 0 is a full-frame search, whose near end is the rig's working limit:
@@ -1170,7 +1060,9 @@ void computeDisparity(const cv::Mat &left, const cv::Mat &right, const tlWindow 
     reject(maxDisp + 1, searchMax);
 }
 
-} // namespace
+} // namespace tl_stereo
+
+using namespace tl_stereo;
 
 extern "C" void tlStereoParamsDefault(tlStereoParams *params)
 {
@@ -1212,139 +1104,5 @@ extern "C" int tlStereoCompute(const tlImage *left, const tlImage *right, const 
     const cv::Mat leftMat = _tlMat(*left), rightMat = _tlMat(*right);
     cv::Mat outMat = _tlMat(*out);
     computeDisparity(leftMat, rightMat, clipped, minDisp, maxDisp, *params, outMat);
-    return TL_SUCCESS;
-}
-
-namespace {
-
-bool contains(const tlWindow &outer, const tlWindow &inner)
-{
-    return inner.x >= outer.x && inner.y >= outer.y &&
-           inner.x + inner.width <= outer.x + outer.width &&
-           inner.y + inner.height <= outer.y + outer.height;
-}
-
-bool overlaps(const tlWindow &a, const tlWindow &b)
-{
-    return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
-}
-
-} // namespace
-
-extern "C" int tlTrackerDisparity(tlTracker *tracker, const tlWindow *window, int minDisp,
-                                  int maxDisp, tlDispImage *view)
-{
-    if (!tracker || !view)
-        return TL_EINVAL;
-    if (!tracker->hasImages)
-        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
-    if (minDisp < 0 || maxDisp < minDisp || maxDisp - minDisp + 1 > kMaxDisparities)
-        return _tlFail(tracker, TL_EINVAL, "disparity range [%d, %d] is invalid (0 <= min <= max, at most %d values)",
-                       minDisp, maxDisp, kMaxDisparities);
-    if (window && (window->width < 0 || window->height < 0))
-        return _tlFail(tracker, TL_EINVAL, "window has a negative size");
-    if (!validParams(tracker->params.stereo))
-        return _tlFail(tracker, TL_EINVAL, "stereo block size %d is not odd in [%d, %d]",
-                       tracker->params.stereo.blockSize, kMinBlockSize, kMaxBlockSize);
-    cv::Mat &disparity = tracker->disparity;
-    const tlWindow clipped = _tlClipWindow(window, disparity.cols, disparity.rows);
-    *view = _tlDispView(disparity);
-    if (clipped.width == 0 || clipped.height == 0)
-        return TL_SUCCESS;
-
-    /* Covered: a region of this frame holds the window, searched over a
-     * range that includes the one asked for. */
-    for (const _tlDispRegion &region : tracker->dispRegions)
-        if (contains(region.window, clipped) && region.minDisp <= minDisp && region.maxDisp >= maxDisp)
-            return TL_SUCCESS;
-
-    /* The grey pair exists only where something asked for it: make the
-     * matcher's reads (plus the x-Sobel's one-pixel border) valid first. */
-    int searchMin = minDisp, searchMax = maxDisp;
-    guardedRange(minDisp, maxDisp, tracker->params.stereo.rangeGuard, searchMin, searchMax);
-    const MatchGeometry g = matchGeometry(disparity.cols, disparity.rows, clipped, searchMin, searchMax,
-                                          tracker->params.stereo.blockSize);
-    if (!g.empty) {
-        _tlEnsureGray(tracker, false, cv::Rect(g.xa - 1, g.ya - 1, g.columns + 2, g.yb - g.ya + 2));
-        _tlEnsureGray(tracker, true, cv::Rect(g.rightX0 - 1, g.ya - 1, g.rightX1 - g.rightX0 + 2, g.yb - g.ya + 2));
-    }
-    computeDisparity(tracker->leftGray, tracker->rightGray, clipped, minDisp, maxDisp,
-                     tracker->params.stereo, disparity);
-    tracker->dispWritten.push_back(clipped);
-    /* The new values overwrite part of any overlapping region, which then no
-     * longer holds what its range promised: forget it. */
-    auto &regions = tracker->dispRegions;
-    regions.erase(std::remove_if(regions.begin(), regions.end(),
-                                 [&](const _tlDispRegion &region) { return overlaps(region.window, clipped); }),
-                  regions.end());
-    regions.push_back(_tlDispRegion{clipped, minDisp, maxDisp});
-    return TL_SUCCESS;
-}
-
-/* Rows of one strip of tlTrackerMaskedDisparity: each strip costs the
- * block's height (15 rows by default) of column sums beyond its own rows,
- * so short strips waste that and tall ones take in the gaps between the
- * mask's parts. */
-constexpr int kMaskStripRows = 40;
-
-extern "C" int tlTrackerMaskedDisparity(tlTracker *tracker, const tlImage *mask, const tlWindow *window,
-                                        int minDisp, int maxDisp, tlDispImage *view)
-{
-    if (!tracker || !view)
-        return TL_EINVAL;
-    if (!window)
-        return _tlFail(tracker, TL_EINVAL, "tlTrackerMaskedDisparity: NULL window");
-    /* an empty request: the argument checks and the view, nothing matched */
-    const tlWindow none{0, 0, 0, 0};
-    if (const int status = tlTrackerDisparity(tracker, &none, minDisp, maxDisp, view); status != TL_SUCCESS)
-        return status;
-    if (!_tlValidImage(mask, 1) || mask->width != view->width || mask->height != view->height)
-        return _tlFail(tracker, TL_EINVAL, "tlTrackerMaskedDisparity: mask must be a 1-channel full-frame image");
-    if (window->width < 0 || window->height < 0)
-        return _tlFail(tracker, TL_EINVAL, "window has a negative size");
-    const tlWindow clipped = _tlClipWindow(window, mask->width, mask->height);
-    const cv::Mat maskMat(mask->height, mask->width, CV_8U, mask->data, static_cast<size_t>(mask->stride));
-    for (int y = clipped.y; y < clipped.y + clipped.height; y += kMaskStripRows) {
-        const cv::Rect strip(clipped.x, y, clipped.width, std::min(kMaskStripRows, clipped.y + clipped.height - y));
-        const cv::Rect part = cv::boundingRect(maskMat(strip)) + strip.tl();
-        if (part.empty())
-            continue;
-        const tlWindow partWindow{part.x, part.y, part.width, part.height};
-        if (const int status = tlTrackerDisparity(tracker, &partWindow, minDisp, maxDisp, view); status != TL_SUCCESS)
-            return status;
-    }
-    return TL_SUCCESS;
-}
-
-extern "C" int tlTrackerMatchWindow(tlTracker *tracker, const tlWindow *window, int minDisp,
-                                    int maxDisp, const tlStereoParams *params, tlDispImage *out)
-{
-    if (!tracker || !out)
-        return TL_EINVAL;
-    if (!tracker->hasImages)
-        return _tlFail(tracker, TL_ENOIMAGES, "no stereo pair: call tlTrackerSetImages first");
-    const tlStereoParams &stereo = params ? *params : tracker->params.stereo;
-    if (!_tlValidDisp(out) || out->width != tracker->geometry.width ||
-        out->height != tracker->geometry.height)
-        return _tlFail(tracker, TL_EINVAL, "tlTrackerMatchWindow: output must be a full-frame map");
-    if (!validParams(stereo) || minDisp < 0 || maxDisp < minDisp ||
-        maxDisp - minDisp + 1 > kMaxDisparities)
-        return _tlFail(tracker, TL_EINVAL, "tlTrackerMatchWindow: block %d, range [%d, %d] invalid",
-                       stereo.blockSize, minDisp, maxDisp);
-    if (window && (window->width < 0 || window->height < 0))
-        return _tlFail(tracker, TL_EINVAL, "window has a negative size");
-    const tlWindow clipped = _tlClipWindow(window, out->width, out->height);
-    if (clipped.width == 0 || clipped.height == 0)
-        return TL_SUCCESS;
-    int searchMin = minDisp, searchMax = maxDisp;
-    guardedRange(minDisp, maxDisp, stereo.rangeGuard, searchMin, searchMax);
-    const MatchGeometry g = matchGeometry(out->width, out->height, clipped, searchMin, searchMax,
-                                          stereo.blockSize);
-    if (!g.empty) {
-        _tlEnsureGray(tracker, false, cv::Rect(g.xa - 1, g.ya - 1, g.columns + 2, g.yb - g.ya + 2));
-        _tlEnsureGray(tracker, true, cv::Rect(g.rightX0 - 1, g.ya - 1, g.rightX1 - g.rightX0 + 2, g.yb - g.ya + 2));
-    }
-    cv::Mat outMat = _tlMat(*out);
-    computeDisparity(tracker->leftGray, tracker->rightGray, clipped, minDisp, maxDisp, stereo, outMat);
     return TL_SUCCESS;
 }
