@@ -18,14 +18,18 @@ bool overlap(const tlWindow &a, const tlWindow &b)
 } // namespace
 
 int chooseCandidate(const std::vector<AcceptedCandidate> &accepted, const tlPoint *reference,
-                    const tlPoint *shoulder)
+                    const tlPoint *shoulder, double armEndMaxApartCm)
 {
+    auto oneArm = [armEndMaxApartCm](const AcceptedCandidate &a, const AcceptedCandidate &b) {
+        return overlap(a.extent, b.extent) &&
+               (armEndMaxApartCm <= 0.0 || distanceCm(a.found, b.found) <= armEndMaxApartCm);
+    };
     int best = -1;
     double bestDistance = 0.0;
     for (std::size_t i = 0; i < accepted.size(); ++i) {
         const AcceptedCandidate &c = accepted[i];
         if (shoulder && std::any_of(accepted.begin(), accepted.end(), [&](const AcceptedCandidate &o) {
-                return &o != &c && overlap(o.extent, c.extent) &&
+                return &o != &c && oneArm(o, c) &&
                        distanceCm(o.found, *shoulder) > distanceCm(c.found, *shoulder);
             }))
             continue;

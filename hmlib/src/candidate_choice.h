@@ -21,8 +21,10 @@ struct AcceptedCandidate {
 /// (world, cm; hands), a candidate whose extent overlaps another's in the
 /// image while lying nearer the shoulder than it is that one's bare forearm,
 /// and does not win: the hand is the arm's end, farthest from the shoulder.
+/// Only a pair at most `armEndMaxApartCm` apart in 3D (> 0) is one arm: a
+/// surface far behind the hand, overlapping it in the image, is not.
 int chooseCandidate(const std::vector<AcceptedCandidate> &accepted, const tlPoint *reference,
-                    const tlPoint *shoulder);
+                    const tlPoint *shoulder, double armEndMaxApartCm = 0.0);
 
 } // namespace hlmodule
 

@@ -142,6 +142,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handFaceColourMinPct", &m.handFaceColourMinPct},
           {"handFaceColourRadius", &m.handFaceColourRadius},
           {"handLocateArmEnd", &m.handLocateArmEnd},
+          {"handArmEndMaxApartCm", &m.handArmEndMaxApartCm},
           {"furnitureMinAreaCm2", &m.furnitureMinAreaCm2}, {"furnitureMinSideCm", &m.furnitureMinSideCm},
           {"furnitureMemoryMs", &m.furnitureMemoryMs}, {"furnitureSkinGapPx", &m.furnitureSkinGapPx},
           {"handPastFaceMinGapPx", &m.handPastFaceMinGapPx},

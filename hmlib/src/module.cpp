@@ -412,7 +412,7 @@ int locateConstrained(tlTracker *tracker, hlModule::State &state, tlPoint *locat
         queue.push_back({search.x0, search.y0, search.x1, search.y1,
                          found.id - object->locateDispTolerance - 1.0, search.farDisp, search.excluded});
     }
-    if (const int best = chooseCandidate(accepted, reference, shoulder); best >= 0) {
+    if (const int best = chooseCandidate(accepted, reference, shoulder, state.params.handArmEndMaxApartCm); best >= 0) {
         *object = acceptedObjects[static_cast<std::size_t>(best)];
         *location = accepted[static_cast<std::size_t>(best)].found;
         return TL_OK;

@@ -105,3 +105,21 @@ TEST(WavingE2E, JpegSeedThreeRestingHandJudgedOnItsSkinInFrontOfTheFace)
     EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);
     EXPECT_EQ(without.leftHand.detectedFrames, 0);
 }
+
+// JPEG at scene seed 4: at the first frame the raised right hand (d 19.0
+// px) and a skin-coloured surface 64 cm behind it (d 14.2 px), the same
+// blob in the image, were both accepted, and the surface, farther from the
+// shoulder, won as the arm's end (hlModuleParams::handLocateArmEnd); the
+// hand was tracked at its depth onto the background below it (right hand
+// 29.5 cm median, its arm 33.5 deg). Two candidates are one arm only
+// within handArmEndMaxApartCm (45 cm) of each other: every promise holds.
+// Seed 4 is no longer held out for this rule.
+TEST(WavingE2E, JpegSeedFourSurfaceBehindTheRaisedHandIsNotItsArm)
+{
+    const auto [with, without] = counterfactual(
+        "waving", "jpeg", 4, [](hot::eval::EvalOptions &o) { o.config.module.handArmEndMaxApartCm = 0.0; },
+        {measure::rightHand, measure::rightHandP95});
+    hot::e2e::expectAllHold(with);
+    EXPECT_LE(with.rightHand.medianErrorCm, 2.5);
+    EXPECT_GT(without.rightHand.medianErrorCm, 15.0);
+}

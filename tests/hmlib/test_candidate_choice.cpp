@@ -84,6 +84,24 @@ TEST(CandidateChoice, ArmEndAmongThreeOnOneArm)
     EXPECT_EQ(hlmodule::chooseCandidate({elbow, kForearm, kHand}, &kReference, &kShoulder), 2);
 }
 
+TEST(CandidateChoice, SurfaceFarBehindTheHandIsNotItsArm)
+{
+    // Waving under JPEG (scene seed 4), as one frame placed them: the raised
+    // right hand (d 19.0 px) and, the same blob in the image, a skin-coloured
+    // wall patch 66 cm behind it (d 14.2 px), farther from the shoulder. As
+    // one arm the patch is the arm's end and wins; 45 cm apart at most, the
+    // hand is no forearm and wins by the reference.
+    const tlPoint head = at(0.0, 150.0, 200.0);
+    const tlPoint shoulder = at(head.wx - 18.0, head.wy - 28.0, head.wz);
+    const tlPoint reference = at(head.wx - 15.0, head.wy - 50.0, head.wz - 20.0);
+    const AcceptedCandidate hand = candidate(-35.0, 148.0, 188.0, 19.0, 92, 35, 8, 8);
+    const AcceptedCandidate patch = candidate(-44.0, 160.0, 253.0, 14.2, 94, 31, 6, 6);
+    EXPECT_EQ(hlmodule::chooseCandidate({hand, patch}, &reference, &shoulder), 1);
+    EXPECT_EQ(hlmodule::chooseCandidate({hand, patch}, &reference, &shoulder, 45.0), 0);
+    // The typing forearm, 31 cm behind its hand, is still one arm with it.
+    EXPECT_EQ(hlmodule::chooseCandidate({kHand, kForearm}, &kReference, &kShoulder, 45.0), 0);
+}
+
 TEST(CandidateChoice, NearestTheCameraWithoutReference)
 {
     const AcceptedCandidate poster = candidate(0.0, 150.0, 450.0, 10.0, 10, 10, 20, 20);

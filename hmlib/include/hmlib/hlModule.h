@@ -425,6 +425,13 @@ struct hlModuleParams {
     /// could not move it: the lit desk joined the arm's end; left hand
     /// 18.1 -> 3.5 cm).
     bool handLocateArmEnd = true;
+    /// ... only for two candidates at most this far apart in 3D [cm]: a
+    /// forearm and its hand (26 + 19 cm) are one arm, a skin-coloured
+    /// surface 64 cm behind the hand, the same blob in the image, is not
+    /// (waving jpeg, scene seed 4: the raised right hand located on it, d
+    /// 14.2 px against the hand's 19.0, and tracked at that depth onto the
+    /// background below: right hand 29.5 cm median). 0: any distance.
+    double handArmEndMaxApartCm = 45.0;
     double shoulderOffsetXCm = 18.0;
     double shoulderBelowHeadCm = 28.0;
 
