@@ -43,9 +43,10 @@ void traceHand(std::ostream &out, const char *name, const hot::scene::ObjectTrut
     if (report.hasPosition()) {
         const Eigen::Vector3d off = report.world - truth.world;
         const Eigen::Vector3d skinOff = report.world - truth.visibleSkin;
-        std::snprintf(text, sizeof text, " (%.1f, %.1f) d %.2f px, %.1f cm off (x %.1f, y %.1f, z %.1f; skin z %.1f)",
+        std::snprintf(text, sizeof text,
+                      " (%.1f, %.1f) d %.2f px, %.1f cm off (x %.1f, y %.1f, z %.1f; skin z %.1f, skin d %.2f px)",
                       report.image.x(), report.image.y(), report.image.z(), off.norm(), off.x(), off.y(), off.z(),
-                      skinOff.z());
+                      skinOff.z(), rig.project(truth.visibleSkin).z());
         out << text;
     }
     out << "\n";
