@@ -75,6 +75,7 @@ void tlParamsDefault(tlParams *params)
     params->locateDilateCoeff = 4;
     params->locateDispTolerance = 4.0;
     params->locateThreshold = 80.0;
+    params->locateSurfaceBandPx = 1.0;
     params->trackErodeCoeff = 2;
     params->trackDilateCoeff = 4;
     params->trackHistThreshold = 0.66;

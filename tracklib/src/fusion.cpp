@@ -340,6 +340,37 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
     return TL_SUCCESS;
 }
 
+int _tlSurfaceLocation(const tlDispImage *disp, const tlImage *mask, const tlWindow *window, double disparity,
+                       double band, tlPoint *location)
+{
+    if (!_tlValidImage(mask, 1) || !_tlValidDisp(disp) || !_tlSameSize(mask, disp) || !location || !(band > 0.0))
+        return TL_EINVAL;
+    const tlWindow roi = _tlClipWindow(window, mask->width, mask->height);
+    const float low = static_cast<float>(disparity - band), high = static_cast<float>(disparity + band);
+    long long sumU = 0, sumV = 0;
+    std::vector<float> disparities;
+    for (int row = roi.y; row < roi.y + roi.height; ++row) {
+        const unsigned char *maskRow = mask->data + static_cast<size_t>(row) * mask->stride;
+        const float *dispRow = _tlDispRow(disp, row);
+        for (int col = roi.x; col < roi.x + roi.width; ++col) {
+            if (!maskRow[col] || !(dispRow[col] >= low && dispRow[col] <= high))
+                continue;
+            sumU += col;
+            sumV += row;
+            disparities.push_back(dispRow[col]);
+        }
+    }
+    if (disparities.size() < static_cast<size_t>(_TL_MIN_SURFACE_PIXELS))
+        return TL_ENOTFOUND;
+    const size_t middle = disparities.size() / 2;
+    std::nth_element(disparities.begin(), disparities.begin() + static_cast<long>(middle), disparities.end());
+    const double count = static_cast<double>(disparities.size());
+    location->ix = static_cast<double>(sumU) / count;
+    location->iy = static_cast<double>(sumV) / count;
+    location->id = disparities[middle];
+    return TL_SUCCESS;
+}
+
 double _tlPairCorrelation(tlTracker *tracker, const tlPoint *location, int width, int height)
 {
     if (!(location->id > 0.0))

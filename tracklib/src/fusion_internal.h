@@ -30,4 +30,17 @@ int _tlFindBlobExtent(const tlDispImage *disp, const tlImage *mask, int blobWidt
                       double dispCenter, double tolerance, double threshold, const tlWindow *window,
                       tlPoint *location, double *confidence, tlWindow *extent);
 
+/* The fewest pixels of a histogram peak's own surface located by
+ * _tlSurfaceLocation: a 2x2 clump, the smallest that survives the mask's
+ * opening. */
+#define _TL_MIN_SURFACE_PIXELS 4
+
+/* The centroid (ix, iy) and median disparity (id) of the mask pixels of
+ * `window` within `band` of `disparity`: where one surface's pixels lie in
+ * a blob whose plane (the locate tolerance) also took in another's.
+ * RETURN TL_SUCCESS, TL_ENOTFOUND under _TL_MIN_SURFACE_PIXELS pixels, or
+ * TL_EINVAL. */
+int _tlSurfaceLocation(const tlDispImage *disp, const tlImage *mask, const tlWindow *window, double disparity,
+                       double band, tlPoint *location);
+
 #endif /* TRACKLIB_FUSION_INTERNAL_H */

@@ -40,6 +40,9 @@ typedef struct tlParams {
     int locateDilateCoeff;  /* TL_LOCATE_DIL_COEFF 4 */
     double locateDispTolerance; /* TL_LOCATE_STD_DISP 4 */
     double locateThreshold;     /* TL_LOCATE_STD_THRES 80 */
+    double locateSurfaceBandPx; /* a blob failing its pair correlation is
+                                   judged again on its peak's own pixels
+                                   within this of the peak; 0: off [px] (1.0) */
 
     /* standard tracking (tlTrack.h) */
     int trackErodeCoeff;    /* TL_TRACK_ER_COEFF  2 */
