@@ -200,3 +200,25 @@ TEST(StrokesSecondPersonE2E, SeedThreeAStrokeStartsAtTheSpeedsLastMinimum)
     EXPECT_LT(without.motion.f1, 0.9);
     EXPECT_EQ(without.motion.matched, without.motion.truthSegments - 1); // the first stroke unmatched
 }
+
+// Seed 5: the right hand resting at the triangle's first corner (frames
+// 0-12 and 55-73) is 9 px, smaller than the 15 px stereo block, and its
+// upper skin pixels read the shirt's disparity behind it: trackLib's blob
+// at the hand's peak (21.5 px) was centred between the two surfaces at the
+// shirt's 18.8 px, its pair correlation there 0.42, and the hand was never
+// located at rest. Judged again on the peak's own pixels (tlParams::
+// locateSurfaceBandPx) it is located at 21.7 px (truth 21.8), 2.5 cm off:
+// found in 77 of 90 frames, 56 without (measured at 1.0 px; the same at
+// 0.5 and 0.75).
+TEST(StrokesCleanE2E, SeedFiveTheRestingHandIsLocatedOnItsOwnSurface)
+{
+    hot::eval::EvalOptions options;
+    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "clean", options, 5);
+    options.config.tracker.locateSurfaceBandPx = 0.0;
+    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "clean", options, 5);
+    std::printf("strokes/clean seed 5: right hand found in %d of %d frames, %.2f cm; %d, %.2f cm without the rule\n",
+                with.rightHand.detectedFrames, with.rightHand.visibleFrames, with.rightHand.medianErrorCm,
+                without.rightHand.detectedFrames, without.rightHand.medianErrorCm);
+    hot::e2e::expectAllHold(with);
+    EXPECT_GE(with.rightHand.detectedFrames, without.rightHand.detectedFrames + 15);
+}

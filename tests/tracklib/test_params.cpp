@@ -87,6 +87,18 @@ TEST(Params, OverrideChangesOnlyTheNamedKeys)
     EXPECT_EQ(params.trackDispRange, 3.0);
 }
 
+// Not one of the seed's constants: the peak's own surface a blob measured
+// on another is judged on again (locate.cpp, _tlPeakSurfaceCorrelates).
+TEST(Params, TheLocateSurfaceBandDefaultsToOnePixelAndCanBeSwitchedOff)
+{
+    EXPECT_EQ(defaults().locateSurfaceBandPx, 1.0);
+    const std::string path = writeConfig("band.yml", "locate: { surface_band: 0 }\n");
+    tlParams params = defaults();
+    char err[512] = "";
+    ASSERT_EQ(tlParamsLoad(path.c_str(), &params, err, sizeof err), TL_SUCCESS) << err;
+    EXPECT_EQ(params.locateSurfaceBandPx, 0.0);
+}
+
 TEST(Params, OtherLayersSectionsAreIgnored)
 {
     const std::string path = writeConfig("shared.yml",
