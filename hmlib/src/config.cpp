@@ -101,6 +101,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handErodeCoeff", &m.handErodeCoeff}, {"handDilateCoeff", &m.handDilateCoeff},
           {"headMinHeightCm", &m.headMinHeightCm},
           {"locateHeadDispPx", &m.locateHeadDispPx}, {"locateHeadFillPct", &m.locateHeadFillPct},
+          {"headLocateSurfaceBandPx", &m.headLocateSurfaceBandPx},
           {"locateTorsoDispPx", &m.locateTorsoDispPx}, {"locateTorsoFillPct", &m.locateTorsoFillPct},
           {"locateHandDispPx", &m.locateHandDispPx}, {"handLocateMinSidePx", &m.handLocateMinSidePx}, {"locateHandFillPct", &m.locateHandFillPct},
           {"headMinRatio", &m.headMinRatio}, {"headMaxRatio", &m.headMaxRatio}, {"headShapeDepthCm", &m.headShapeDepthCm},

@@ -1316,6 +1316,7 @@ void hlModuleObjectDefaults(const hlModuleParams *params, tlObjectType type, tlO
         object->dilateCoeff = p.headDilateCoeff;
         object->locateThreshold = p.locateHeadFillPct;
         object->locateDispTolerance = p.locateHeadDispPx;
+        object->locateSurfaceBandPx = p.headLocateSurfaceBandPx;
         object->trackThreshold = p.trackHeadFillPct;
         object->trackDispRange = p.trackHeadDispPx;
         object->trackWinExtraCm = p.headTrackWinXCm;

@@ -338,6 +338,7 @@ void tlObjectInit(const tlTracker *tracker, tlObject *object, tlObjectType type)
     object->dilateCoeff = params->trackDilateCoeff;
     object->locateThreshold = params->locateThreshold;
     object->locateDispTolerance = params->locateDispTolerance;
+    object->locateSurfaceBandPx = params->locateSurfaceBandPx;
     object->trackThreshold = params->trackThreshold;
     object->trackDispRange = params->trackDispRange;
     object->trackWinExtraCm = params->trackWinExtraCm;

@@ -98,16 +98,15 @@ static void _tlExclude(tlImage *mask, const tlDispImage *disp, const tlWindow &w
  * centred between them and measured at the other surface's disparity, and
  * its pair correlation there fails (0.42 at 18.8 px, the peak at 21.5)
  * though the peak's own pixels correlate at 0.9 around their own centroid.
- * A blob measured farther than params.locateSurfaceBandPx from its peak
+ * A blob measured farther than `band` (tlObject::locateSurfaceBandPx) from its peak
  * is judged again on the peak's own surface (its mask pixels within the
  * band of the peak, inside the blob's extent): when that correlates,
  * *found moves to its centroid and median disparity (the world point with
  * it). RETURN whether it does. */
 static bool _tlPeakSurfaceCorrelates(tlTracker *tracker, const tlDispImage *disp, const tlImage *mask,
-                                     const tlWindow &extent, double peakDisparity, int width, int height,
-                                     tlPoint *found)
+                                     const tlWindow &extent, double peakDisparity, double band, int width,
+                                     int height, tlPoint *found)
 {
-    const double band = tracker->params.locateSurfaceBandPx;
     /* a blob measured at its own peak's disparity failed on its own
      * surface (a far alias's peak: its blob reads 14.0 px, the peak 14.3) */
     if (!(band > 0.0) || std::abs(found->id - peakDisparity) <= band)
@@ -245,8 +244,8 @@ int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBo
             continue; /* d <= 0: not in front of the rig */
         /* a surface outside [minDisp, maxDisp] matched at a wrong shift */
         if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) < _TL_MIN_PAIR_CORRELATION &&
-            !_tlPeakSurfaceCorrelates(tracker, &disp, &binaryMask, foundExtent, peak.disparity, searchedWidth,
-                                      searchedHeight, &found))
+            !_tlPeakSurfaceCorrelates(tracker, &disp, &binaryMask, foundExtent, peak.disparity,
+                                      object->locateSurfaceBandPx, searchedWidth, searchedHeight, &found))
             continue;
         *location = found;
         object->status = TL_OK;

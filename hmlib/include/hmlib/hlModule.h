@@ -460,6 +460,13 @@ struct hlModuleParams {
     /// 3 cm off its truth, moved 0.53 px nearer and failed it once. 0: off.
     double headRecheckGraceDispPx = 0.6;
     double locateHeadDispPx = 4.0, locateHeadFillPct = 80.0;
+    /// The head's tlObject::locateSurfaceBandPx (trackLib's locate judges a
+    /// blob measured off its histogram peak again on the peak's own pixels;
+    /// the hands take trackLib's locate.surface_band). 0: off, the default:
+    /// the far face 0.8 px before the skin-coloured cabinet was located on
+    /// its own pixels where trackLib refused it, and then lost in 6 more of
+    /// test_module's FarHeadBeforeSkinColouredCabinet frames (47 -> 41).
+    double headLocateSurfaceBandPx = 0.0;
     double locateTorsoDispPx = 4.0;
     /// The torso's fill: the share of the chest's (upper half of the torso
     /// window) valid-disparity pixels within locateTorsoDispPx of the head's.

@@ -119,6 +119,11 @@ typedef struct tlObject {
     double trackWinExtraCm; /* margin around the object in the window [cm]  */
     int locateMinSidePx;    /* smallest blob side located [px]; 0: trackLib's
                              * default (8 px, the speckle bound)           */
+    double locateSurfaceBandPx; /* a blob measured farther than this [px]
+                             * from its histogram peak and failing its pair
+                             * correlation is judged again on the peak's own
+                             * pixels within this of it; 0: off
+                             * (tlParams::locateSurfaceBandPx)             */
 
     /* result of the last locate/track */
     tlPoint location;     /* where it is now                                 */
