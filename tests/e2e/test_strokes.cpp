@@ -212,13 +212,9 @@ TEST(StrokesSecondPersonE2E, SeedThreeAStrokeStartsAtTheSpeedsLastMinimum)
 // 0.5 and 0.75).
 TEST(StrokesCleanE2E, SeedFiveTheRestingHandIsLocatedOnItsOwnSurface)
 {
-    hot::eval::EvalOptions options;
-    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "clean", options, 5);
-    options.config.tracker.locateSurfaceBandPx = 0.0;
-    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "clean", options, 5);
-    std::printf("strokes/clean seed 5: right hand found in %d of %d frames, %.2f cm; %d, %.2f cm without the rule\n",
-                with.rightHand.detectedFrames, with.rightHand.visibleFrames, with.rightHand.medianErrorCm,
-                without.rightHand.detectedFrames, without.rightHand.medianErrorCm);
+    const auto [with, without] = counterfactual(
+        "strokes", "clean", 5, [](hot::eval::EvalOptions &o) { o.config.tracker.locateSurfaceBandPx = 0.0; },
+        {measure::rightHandFound, measure::rightHand});
     hot::e2e::expectAllHold(with);
     EXPECT_GE(with.rightHand.detectedFrames, without.rightHand.detectedFrames + 15);
 }
