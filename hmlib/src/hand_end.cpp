@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 namespace hlmodule {
 
@@ -71,37 +72,58 @@ bool raisedEndOf(const ArmSkin &arm, double farthest, double pixelCm, const hlMo
     return true;
 }
 
+// The arm's skin's principal axis in the image: its pixels' mean (meanU,
+// meanV) [px] and the axis's unit direction (cu, cv).
+struct ImageAxis {
+    double meanU = 0.0, meanV = 0.0, cu = 1.0, cv = 0.0;
+};
+
+ImageAxis principalAxisOf(const ArmSkin &arm)
+{
+    const std::size_t count = arm.u.size();
+    ImageAxis axis;
+    for (std::size_t i = 0; i < count; ++i) {
+        axis.meanU += arm.u[i];
+        axis.meanV += arm.v[i];
+    }
+    axis.meanU /= static_cast<double>(count);
+    axis.meanV /= static_cast<double>(count);
+    double uu = 0.0, vv = 0.0, uv = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const double du = arm.u[i] - axis.meanU, dv = arm.v[i] - axis.meanV;
+        uu += du * du;
+        vv += dv * dv;
+        uv += du * dv;
+    }
+    const double angle = 0.5 * std::atan2(2.0 * uv, uu - vv);
+    axis.cu = std::cos(angle);
+    axis.cv = std::sin(angle);
+    return axis;
+}
+
+// The 2nd and 98th percentiles [px] of the arm's pixels' projections on
+// `axis` (`order`: scratch).
+std::pair<double, double> axisSpanOf(const ArmSkin &arm, const ImageAxis &axis, std::vector<double> &order)
+{
+    const std::size_t count = arm.u.size();
+    order.resize(count);
+    for (std::size_t i = 0; i < count; ++i)
+        order[i] = (arm.u[i] - axis.meanU) * axis.cu + (arm.v[i] - axis.meanV) * axis.cv;
+    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1)), low = static_cast<std::size_t>(0.02 * (count - 1));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
+    const double last = order[high];
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
+    return {low < high ? order[low] : last, last};
+}
+
 // The skin's length [cm] in the image along its principal axis (2nd to
 // 98th percentile of the pixels' projections on it, at `pixelCm` a
 // pixel): the length of a forearm lying across the body, which its
 // distances from the shoulder understate (`order`: scratch).
 double imageSpanCm(const ArmSkin &arm, double pixelCm, std::vector<double> &order)
 {
-    const std::size_t count = arm.u.size();
-    double meanU = 0.0, meanV = 0.0;
-    for (std::size_t i = 0; i < count; ++i) {
-        meanU += arm.u[i];
-        meanV += arm.v[i];
-    }
-    meanU /= static_cast<double>(count);
-    meanV /= static_cast<double>(count);
-    double uu = 0.0, vv = 0.0, uv = 0.0;
-    for (std::size_t i = 0; i < count; ++i) {
-        const double du = arm.u[i] - meanU, dv = arm.v[i] - meanV;
-        uu += du * du;
-        vv += dv * dv;
-        uv += du * dv;
-    }
-    const double angle = 0.5 * std::atan2(2.0 * uv, uu - vv);
-    const double cu = std::cos(angle), cv = std::sin(angle);
-    order.resize(count);
-    for (std::size_t i = 0; i < count; ++i)
-        order[i] = (arm.u[i] - meanU) * cu + (arm.v[i] - meanV) * cv;
-    const std::size_t high = static_cast<std::size_t>(0.98 * (count - 1)), low = static_cast<std::size_t>(0.02 * (count - 1));
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(high), order.end());
-    const double last = order[high];
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(low), order.begin() + static_cast<std::ptrdiff_t>(high));
-    return (last - (low < high ? order[low] : last)) * pixelCm;
+    const auto [first, last] = axisSpanOf(arm, principalAxisOf(arm), order);
+    return (last - first) * pixelCm;
 }
 
 // Whether all of the arm's skin lies below the shoulder's image row
@@ -173,6 +195,23 @@ HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &p, s
     u = sumU / inBand;
     v = sumV / inBand;
     return HandEnd::Found;
+}
+
+std::optional<ArmLead> armLeadOf(const ArmSkin &arm, double handU, double handV, double pixelCm,
+                                 std::vector<double> &order)
+{
+    if (arm.u.size() < 6 || arm.v.size() != arm.u.size() || !(pixelCm > 0.0))
+        return std::nullopt;
+    const ImageAxis axis = principalAxisOf(arm);
+    const auto [first, last] = axisSpanOf(arm, axis, order);
+    const double atHand = (handU - axis.meanU) * axis.cu + (handV - axis.meanV) * axis.cv;
+    const double farEnd = std::abs(first - atHand) > std::abs(last - atHand) ? first : last;
+    ArmLead lead;
+    lead.spanCm = (last - first) * pixelCm;
+    // The image's u grows with the world's X, its v downwards.
+    lead.dxCm = (axis.meanU + farEnd * axis.cu - handU) * pixelCm;
+    lead.dyCm = -(axis.meanV + farEnd * axis.cv - handV) * pixelCm;
+    return lead;
 }
 
 void handPixelsOf(const ArmSkin &arm, double withinCm, std::vector<double> &order, std::vector<float> &u,

@@ -4,6 +4,7 @@
 
 #include <hmlib/hlModule.h>
 
+#include <optional>
 #include <vector>
 
 namespace hlmodule {
@@ -49,6 +50,19 @@ enum class HandEnd {
 /// the other hand.
 HandEnd handEndOf(const ArmSkin &arm, double pixelCm, const hlModuleParams &params, std::vector<double> &order,
                   double &u, double &v);
+
+/// Where the arm's skin leads from its hand: the end of its principal
+/// axis in the image farther from the hand (2nd or 98th percentile of the
+/// pixels' projections), as an offset from the hand [cm] (dxCm towards
+/// the world's +X, dyCm up), and the skin's length along the axis [cm].
+struct ArmLead {
+    double spanCm = 0.0, dxCm = 0.0, dyCm = 0.0;
+};
+
+/// The lead of `arm` from its hand at image point (handU, handV) [px], at
+/// `pixelCm` a pixel (`order`: scratch); none under 6 pixels.
+std::optional<ArmLead> armLeadOf(const ArmSkin &arm, double handU, double handV, double pixelCm,
+                                 std::vector<double> &order);
 
 /// The image points [px] of the arm's pixels within `withinCm` [cm] of its
 /// farthest from the shoulder (the 98th percentile, as handEndOf; up to

@@ -326,6 +326,7 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     const hlModuleParams &p = state.params;
     state.handPixelU.clear();
     state.handPixelV.clear();
+    state.armLead.reset();
     if (p.forearmMinExtentCm <= 0.0 || measured.id <= 0.0)
         return HandEnd::Unjudged;
     const tlPoint shoulder = shoulderOf(p, head, object.type);
@@ -533,6 +534,18 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
     }
     const HandEnd end = handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), adjusted ? *adjusted : p,
                                   state.handEndOrder, u, v);
+    if (end != HandEnd::Unjudged) {
+        const double pixelCm = tlScaleImage2World(&geometry, 1.0, measured.id);
+        state.armLead = end == HandEnd::Found ? armLeadOf(arm, u, v, pixelCm, state.handEndOrder)
+                                              : armLeadOf(arm, measured.ix, measured.iy, pixelCm, state.handEndOrder);
+        // The world's X of an image column at the arm's depth.
+        const double handU = end == HandEnd::Found ? u : measured.ix, handV = end == HandEnd::Found ? v : measured.iy;
+        const double handX = (handU - geometry.cx) * geometry.baselineCm / measured.id;
+        if (state.armLead)
+            traceLine(state, "arm lead %s at (%.1f, %.1f) px: span %.1f cm, far end (%+.1f, %+.1f) cm from the hand, the hand %+.1f cm from the head",
+                      object.type == TL_HL_R_HAND ? "right" : "left", handU, handV, state.armLead->spanCm,
+                      state.armLead->dxCm, state.armLead->dyCm, handX - head.wx);
+    }
     if (end == HandEnd::Found) {
         measured.ix = u;
         measured.iy = v;

@@ -40,6 +40,9 @@ struct hlModule::State {
     // end (handPixelsOf, handDepthBandCm; empty when it found none), which
     // refineHandDepth matches instead of all skin around the point.
     std::vector<float> handPixelU, handPixelV;
+    // Where the arm's skin findHandEnd last judged leads from its hand
+    // (armLeadOf; none when it was not judged).
+    std::optional<hlmodule::ArmLead> armLead;
     cv::Mat extentJoined, extentLabels; // planeExtentPx's scratch: the plane with gaps closed, its components
     // Where each hand's search (index 0 left, 1 right) last found a
     // candidate refused as on the other hand, and when [ms] (-1: never):
