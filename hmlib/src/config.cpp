@@ -111,6 +111,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headMaxShapeChangePct", &m.headMaxShapeChangePct}, {"headRegrowWhole", &m.headRegrowWhole},
           {"minSeparationCm", &m.minSeparationCm}, {"handJumpOntoOtherCm", &m.handJumpOntoOtherCm},
           {"handLocateBesideMeasuredOnly", &m.handLocateBesideMeasuredOnly}, {"handLocateEndOffOther", &m.handLocateEndOffOther},
+          {"handArmLeadCm", &m.handArmLeadCm},
           {"headMaxDistanceCm", &m.headMaxDistanceCm}, {"headRecheckMs", &m.headRecheckMs}, {"headRecheckGraceDispPx", &m.headRecheckGraceDispPx},
           {"torsoSearchDispPx", &m.torsoSearchDispPx}, {"torsoMinValidPct", &m.torsoMinValidPct},
           {"handBlockPx", &m.handBlockPx}, {"handBehindBlobMaxPx", &m.handBehindBlobMaxPx},

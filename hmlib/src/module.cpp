@@ -152,9 +152,15 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
             // (hlModuleParams::handEndArmDepthCm, handEndNearArmDepthCm).
             if (end == HandEnd::Wide) {
                 if (const std::optional<ArmJoin> join = armJoinRetry(p, *object, geometry, measured.id)) {
+                    // Where the arm leads is read on all the skin joined to
+                    // the hand: the narrower join keeps the hand alone when
+                    // the blob's depth is off (crossing hard, seed 4: a
+                    // candidate 6 px behind the crossed left hand).
+                    const std::optional<ArmLead> lead = state.armLead;
                     measured = *location;
                     end = findHandEnd(tracker, state, *object, *head, geometry, excludeFace, measured, otherHand,
                                       *join);
+                    state.armLead = lead;
                 }
             }
             tlImage2WorldGeom(&geometry, &measured, &measured);
@@ -517,6 +523,38 @@ bool endsOnOtherHand(const hlModule::State &state, const hlObject &other, const 
     return true;
 }
 
+// How far beyond its own shoulder [cm] a hand is still judged by its arm
+// (armLeadsToOtherShoulder): the other hand crossed over passes that
+// shoulder (crossing hard, seed 4: the left hand 20 cm on the right of the
+// head, its arm leading 20 cm back towards the left shoulder).
+constexpr double kArmLeadBeyondShoulderCm = 5.0;
+
+// Whether a located hand's arm (State::armLead, as findHandEnd measured it)
+// leads to the other hand's shoulder (hlModuleParams::handArmLeadCm): the
+// hand lies between the shoulders (or up to kArmLeadBeyondShoulderCm
+// beyond its own), where each hand's forearm runs back towards its own
+// shoulder, and its skin's far end lies at least handArmLeadCm across the
+// image towards the other one. Farther out a hand's forearm runs inwards
+// to its elbow (an arm stretched sideways); beyond the other shoulder a
+// crossed hand's forearm runs back across the body, a resting one's
+// outwards and up (crossing at seeds 1-3, sleeved: 72 of 340 such leads
+// named the wrong hand there).
+bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &object, const tlPoint &head,
+                             const tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    if (!(p.handArmLeadCm > 0.0) || !state.armLead)
+        return false;
+    const double ownSide = object.type == TL_HL_R_HAND ? -1.0 : 1.0; // the right hand's shoulder towards -X
+    const double outwards = ownSide * (location.wx - head.wx);      // towards its own shoulder [cm]
+    if (outwards <= -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm || outwards >= p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm ||
+        -ownSide * state.armLead->dxCm < p.handArmLeadCm)
+        return false;
+    traceLine(state, "locate %s: its arm leads %.1f cm towards the other shoulder: refused",
+              object.type == TL_HL_R_HAND ? "right" : "left", std::abs(state.armLead->dxCm));
+    return true;
+}
+
 int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *object,
                void *objectParam, void *moduleData)
 {
@@ -632,7 +670,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
             memory.push_back({volume, now});
     if (status == TL_OK) {
         correctLocation(state, tracker, object, location, &head, measuredHand(other));
-        if (endsOnOtherHand(state, other, *location)) {
+        if (endsOnOtherHand(state, other, *location) || armLeadsToOtherShoulder(state, *object, head, *location)) {
             *object = unlocated;
             object->status = TL_LOST;
             return TL_LOST;
