@@ -523,22 +523,23 @@ bool endsOnOtherHand(const hlModule::State &state, const hlObject &other, const 
     return true;
 }
 
-// How far beyond its own shoulder [cm] a hand is still judged by its arm
-// (armLeadsToOtherShoulder): the other hand crossed over passes that
-// shoulder (crossing hard, seed 4: the left hand 20 cm on the right of the
-// head, its arm leading 20 cm back towards the left shoulder).
+// How far beyond either shoulder [cm] a hand is still judged by its arm
+// (armLeadsToOtherShoulder): the other hand crossed over passes it
+// (crossing hard, seed 4: the left hand 20 cm on the right of the head,
+// its arm leading 20 cm back towards the left shoulder).
 constexpr double kArmLeadBeyondShoulderCm = 5.0;
 
 // Whether a located hand's arm (State::armLead, as findHandEnd measured it)
 // leads to the other hand's shoulder (hlModuleParams::handArmLeadCm): the
 // hand lies between the shoulders (or up to kArmLeadBeyondShoulderCm
-// beyond its own), where each hand's forearm runs back towards its own
+// beyond either), where each hand's forearm runs back towards its own
 // shoulder, and its skin's far end lies at least handArmLeadCm across the
-// image towards the other one. Farther out a hand's forearm runs inwards
-// to its elbow (an arm stretched sideways); beyond the other shoulder a
-// crossed hand's forearm runs back across the body, a resting one's
-// outwards and up (crossing at seeds 1-3, sleeved: 72 of 340 such leads
-// named the wrong hand there).
+// image towards the other one, no steeper upwards than across. Farther
+// out a hand's forearm may run either way (an arm stretched sideways
+// inwards to its elbow, a resting one outwards and up); skin rising from
+// the point to its far end is a hanging forearm seen from its blob, not its
+// hand (strokes bareForearms, seed 1: the right forearm's blob below the
+// hand, its far end the hand itself 11 cm inwards and 16 cm up).
 bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &object, const tlPoint &head,
                              const tlPoint &location)
 {
@@ -547,11 +548,13 @@ bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &objec
         return false;
     const double ownSide = object.type == TL_HL_R_HAND ? -1.0 : 1.0; // the right hand's shoulder towards -X
     const double outwards = ownSide * (location.wx - head.wx);      // towards its own shoulder [cm]
-    if (outwards <= -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm || outwards >= p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm ||
-        -ownSide * state.armLead->dxCm < p.handArmLeadCm)
+    const ArmLead &lead = *state.armLead;
+    if (outwards <= -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm ||
+        outwards >= p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm || -ownSide * lead.dxCm < p.handArmLeadCm ||
+        lead.dyCm > std::abs(lead.dxCm))
         return false;
     traceLine(state, "locate %s: its arm leads %.1f cm towards the other shoulder: refused",
-              object.type == TL_HL_R_HAND ? "right" : "left", std::abs(state.armLead->dxCm));
+              object.type == TL_HL_R_HAND ? "right" : "left", std::abs(lead.dxCm));
     return true;
 }
 

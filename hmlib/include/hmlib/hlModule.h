@@ -704,13 +704,13 @@ struct hlModuleParams {
     /// minSeparationCm of the other hand's measured point is refused: its
     /// blob was the other hand's forearm (false: judged on the blob alone).
     bool handLocateEndOffOther = true;
-    /// A located hand lying between the shoulders whose arm's skin leads
-    /// at least handArmLeadCm across the image (towards the world's X)
-    /// to the other hand's shoulder is refused: a forearm comes from its
-    /// own shoulder, and the hands crossed before the body are told apart
-    /// by where their forearms lead (crossing hard, seed 2: the right
-    /// hand's search took the crossed left hand, its arm leading 20 cm
-    /// towards the left shoulder). 0: off.
+    /// A located hand lying between the shoulders (or up to 5 cm beyond
+    /// either) whose arm's skin leads at least handArmLeadCm [cm] across
+    /// the image (along the world's X) towards the other hand's shoulder
+    /// is refused: a forearm comes from its own shoulder, and the hands
+    /// crossed before the body are told apart by where their forearms lead
+    /// (crossing hard, seed 2: the right hand's search took the crossed
+    /// left hand, its arm leading 20 cm towards the left shoulder). 0: off.
     double handArmLeadCm = 10.0;
 };
 
