@@ -115,6 +115,24 @@ TEST(CrossingRule, HandHiddenBeforeTheFaceIsNamedByItsSide)
     EXPECT_GT(without.swaps.longestMs, 1000.0);
 }
 
+// Crossed hands are named by where their arms lead
+// (hlModuleParams::handArmLeadCm): a located hand between the shoulders
+// whose bare forearm runs back towards the other shoulder is that hand's.
+// Crossing hard at scene seed 3 swapped the labels for 600 ms without the
+// rule (133 ms with it, every promise held).
+TEST(CrossingRule, CrossedHandsAreNamedByTheirArms)
+{
+    hot::eval::EvalOptions noLead;
+    noLead.config.module.handArmLeadCm = 0.0;
+    const hot::eval::Metrics &with = runOnce("crossing", "hard", 3);
+    const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", noLead, 3);
+    std::printf("crossing/hard/seed 3: longest swap %.0f ms, %.0f ms without the rule\n", with.swaps.longestMs,
+                without.swaps.longestMs);
+    hot::e2e::expectAllHold(with);
+    EXPECT_LE(with.swaps.longestMs, 300.0);
+    EXPECT_GT(without.swaps.longestMs, 500.0);
+}
+
 // A hand passing in front of a face still half in view leaves the head
 // tracked (docs/HMLIB.md, the trackLib module): the face regrowing from
 // behind the leaving hand is no size change (hlModuleParams::

@@ -143,6 +143,15 @@ TEST(hlParamsLoad, ReadsTheHiddenHandKeys)
     EXPECT_DOUBLE_EQ(params.handHiddenBeforeFaceCm, 30.0); // default 20
 }
 
+TEST(hlParamsLoad, ReadsTheArmLeadKey)
+{
+    hlModuleParams module;
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_arm_lead.yml", "module:\n  handArmLeadCm: 0\n"), nullptr, &module, &error))
+        << error;
+    EXPECT_DOUBLE_EQ(module.handArmLeadCm, 0.0); // default 10
+}
+
 TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
 {
     hlModuleParams module;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace {
@@ -290,4 +291,28 @@ TEST(HandEnd, HandPixelsAreTheArmsLastCentimetres)
     EXPECT_EQ(u.size(), arm.u.size());
     hlmodule::handPixelsOf(arm, 0.0, order, u, v);
     EXPECT_TRUE(u.empty() && v.empty());
+}
+
+// Where the arm leads from its hand (armLeadOf): the forearm's far end, 24
+// px (14.4 cm) of forearm and the hand's far half beyond the hand's end,
+// across the image (towards -X, the image's left) and level; a hand alone
+// leads no farther than its own half length (under handArmLeadCm), and
+// under 6 pixels nothing is measured.
+TEST(HandEnd, ForearmLeadsBackFromItsHand)
+{
+    std::vector<double> order;
+    const hlmodule::ArmSkin arm = handWithForearm().arm(kPixelCm);
+    const std::optional<hlmodule::ArmLead> lead = hlmodule::armLeadOf(arm, kHandU + 6.0, kHandV, kPixelCm, order);
+    ASSERT_TRUE(lead.has_value());
+    EXPECT_NEAR(lead->dxCm, -(kHandU + 6.0 - 14.0) * kPixelCm, 1.5);
+    EXPECT_NEAR(lead->dyCm, 0.0, 1.0);
+    EXPECT_NEAR(lead->spanCm, (kHandU + 8.0 - 14.0) * kPixelCm, 1.5);
+    const std::optional<hlmodule::ArmLead> alone =
+        hlmodule::armLeadOf(handAlone().arm(kPixelCm), kHandU, kHandV, kPixelCm, order);
+    ASSERT_TRUE(alone.has_value());
+    EXPECT_LT(std::abs(alone->dxCm), hlModuleParams{}.handArmLeadCm);
+    hlmodule::ArmSkin few;
+    few.u = {1, 2, 3, 4, 5};
+    few.v = {1, 1, 1, 1, 1};
+    EXPECT_FALSE(hlmodule::armLeadOf(few, 1.0, 1.0, kPixelCm, order).has_value());
 }
