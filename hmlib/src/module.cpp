@@ -540,11 +540,15 @@ constexpr double kArmLeadBeyondShoulderCm = 5.0;
 // the point to its far end is a hanging forearm seen from its blob, not its
 // hand (strokes bareForearms, seed 1: the right forearm's blob below the
 // hand, its far end the hand itself 11 cm inwards and 16 cm up).
-bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &object, const tlPoint &head,
-                             const tlPoint &location)
+bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &object, const hlObject &other,
+                             const tlPoint &head, const tlPoint &location)
 {
     const hlModuleParams &p = state.params;
-    if (!(p.handArmLeadCm > 0.0) || !state.armLead)
+    // Not beside a hand located afresh itself, as endsOnOtherHand: the skin
+    // may join both hands then (typing hard at seed 3: the lit desk joined
+    // them in the first frame, the left hand's skin leading 20 cm to the
+    // right one; left hand 3.4 -> 19.0 cm).
+    if (!(p.handArmLeadCm > 0.0) || !state.armLead || other.justLocated())
         return false;
     const double ownSide = object.type == TL_HL_R_HAND ? -1.0 : 1.0; // the right hand's shoulder towards -X
     const double outwards = ownSide * (location.wx - head.wx);      // towards its own shoulder [cm]
@@ -673,7 +677,7 @@ int locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, tlObject *o
             memory.push_back({volume, now});
     if (status == TL_OK) {
         correctLocation(state, tracker, object, location, &head, measuredHand(other));
-        if (endsOnOtherHand(state, other, *location) || armLeadsToOtherShoulder(state, *object, head, *location)) {
+        if (endsOnOtherHand(state, other, *location) || armLeadsToOtherShoulder(state, *object, other, head, *location)) {
             *object = unlocated;
             object->status = TL_LOST;
             return TL_LOST;
