@@ -129,6 +129,7 @@ void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *objec
     if (isHead) {
         measureFaceColour(tracker, state, *object, *location);
         refineFarFaceDepth(tracker, state, *object, geometry, *location);
+        farHeadSkinRow(tracker, state, *object, geometry, *location);
     }
     if (!isHead) {
         // The measurement moves (image point to the hand's end, depth to

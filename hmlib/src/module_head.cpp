@@ -170,6 +170,72 @@ bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObje
     return taken && moveToDisparity(geometry, faceDisp, face);
 }
 
+namespace {
+
+// The mean row of the skin in the columns of the far head's blob at
+// (u, v): the run of rows with skin there that holds row v, whatever
+// their disparity. The blob's own centroid counts only the skin within
+// its disparity band, and JPEG loses the band at the face's top (the
+// hair line and the eyes match off by more than half a pixel, the neck
+// below keeps it): walking jpeg seed 2, the blob 0.4 px lower than in
+// the clean frames, the head's |y| 1.0 cm against 0.5. A run longer
+// than `maxRows` or reaching the window's edge is not a face and neck
+// (walking hard: the skin-coloured cabinet behind the head fills the
+// window): RETURN v then, and when no skin lies at row v.
+double skinRowCentre(const tlImage &colour, const tlWindow &window, double u, double v, double widthPx,
+                     double maxRows)
+{
+    const int x0 = std::max(window.x, static_cast<int>(std::lround(u - widthPx / 2.0)));
+    const int x1 = std::min(window.x + window.width, static_cast<int>(std::lround(u + widthPx / 2.0)));
+    auto skinIn = [&](int row) {
+        int count = 0;
+        for (int x = x0; x < x1; ++x)
+            count += colour.data[static_cast<size_t>(row) * colour.stride + x] != 0;
+        return count;
+    };
+    const int at = static_cast<int>(std::lround(v));
+    if (x1 <= x0 || at < window.y || at >= window.y + window.height || skinIn(at) == 0)
+        return v;
+    double sum = 0.0, pixels = 0.0;
+    int rows = 0;
+    for (int step : {-1, 1}) {
+        int row = step < 0 ? at : at + 1;
+        for (; row >= window.y && row < window.y + window.height; row += step, ++rows) {
+            const int count = skinIn(row);
+            if (count == 0)
+                break;
+            sum += static_cast<double>(count) * row;
+            pixels += count;
+        }
+        if (row < window.y || row >= window.y + window.height)
+            return v;
+    }
+    return rows > maxRows ? v : sum / pixels;
+}
+
+} // namespace
+
+void farHeadSkinRow(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                    tlPoint &location)
+{
+    const hlModuleParams &p = state.params;
+    tlPoint image;
+    tlImage colour;
+    if (p.headFarSkinRowsRatio <= 0.0 || tlWorld2ImageGeom(&geometry, &location, &image) != TL_SUCCESS ||
+        !isFarHead(p, geometry, image.id) || head.window.width <= 0 || head.window.height <= 0 ||
+        !skinInWindow(tracker, state, head.window, head.color, geometry, colour))
+        return;
+    const double row =
+        skinRowCentre(colour, head.window, image.ix, image.iy, head.sizePx[0], p.headFarSkinRowsRatio * head.sizePx[1]);
+    traceLine(state, "far head: its skin's rows centre at %.1f px, the blob's at %.1f px", row, image.iy);
+    image.iy = row;
+    if (tlImage2WorldGeom(&geometry, &image, &image) != TL_SUCCESS)
+        return;
+    location.wx = image.wx;
+    location.wy = image.wy;
+    location.wz = image.wz;
+}
+
 bool placeFarHead(tlTracker *tracker, hlModule::State &state, const tlObject &before, const tlRectified &geometry,
                   double bandPx, bool takeDepth, tlObject &object, tlPoint &location)
 {

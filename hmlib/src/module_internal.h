@@ -196,6 +196,12 @@ double farSkinDisparity(tlTracker *tracker, hlModule::State &state, const tlObje
 // stay. RETURN true when it moved.
 bool refineFarFaceDepth(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
                         tlPoint &face);
+// A far head's measured point (`location`'s world members) moved to the
+// mean row of the skin in `head`'s blob columns, the run of skin rows
+// through it (hlModuleParams::headFarSkinRowsRatio); the image members
+// stay, so the track follows the blob as before.
+void farHeadSkinRow(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlRectified &geometry,
+                    tlPoint &location);
 // A far tracked head placed again on its face's own depth
 // (hlModuleParams::headFarPlaceBandPx, headFarJumpBandPx): in `object`'s
 // tracking window, the blob of its size filling trackHeadFillPct (or

@@ -130,6 +130,17 @@ struct hlModuleParams {
     /// band filled 47 %: walking hard frame 26, then 8 frames on the
     /// cabinet). Otherwise trackHeadFillPct. 0: trackHeadFillPct always.
     double headFarPlaceFillPct = 40.0;
+    /// A placed far head's image row is the mean row of the skin in its
+    /// blob's columns (the run of skin rows through the blob), not the
+    /// blob's centroid, which counts only the skin within the disparity
+    /// band: JPEG loses the band at the face's top and the blob sits low
+    /// (walking jpeg seed 2: head |y| 1.0 cm, clean 0.5). The run counts
+    /// as the face and neck when no longer than this many times the head
+    /// box's height (face and neck at 3 m: 1.1; 1.25 loses walking hard
+    /// and skinFurniture's gains, 2-100 the same) and not reaching the
+    /// window's edge (walking hard: the skin-coloured cabinet behind the
+    /// head fills the window). 0: the blob's centroid always.
+    double headFarSkinRowsRatio = 2.0;
     /// A far head whose track jumped (by half a head or a pixel of
     /// disparity) and was not placed within headFarPlaceBandPx is placed
     /// again within this band [px] around the face's last disparity before
