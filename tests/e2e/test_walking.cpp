@@ -318,6 +318,21 @@ TEST(WalkingE2E, RealLensHeadAtSeed2PlacedInTheWiderBand)
         runAtSeed("realLens", 2, [](hlModuleParams &m) { m.headFarMissBandPx = 0.0; }), "head detected >= 98%"));
 }
 
+// Walking jpeg at seed 2: the far head's blob (its skin within 0.5 px of
+// the face's disparity) sat low under JPEG, whose blocks move the face's
+// top rows (hair line, eyes) out of the band while the neck below keeps
+// it: the head's |y| 1.0 cm beyond 2.5 m against 0.5 cm clean. Its row
+// read from the skin in the blob's columns, whatever their disparity
+// (hlModuleParams::headFarSkinRowsRatio): |y| 0.7 cm, the head's median
+// 2.25 -> 2.12 cm (measured; the depth's 2.2 cm |z| is left).
+TEST(WalkingE2E, JpegSeed2FarHeadRowFromItsSkin)
+{
+    const hot::eval::Metrics skin = runAtSeed("jpeg", 2);
+    const hot::eval::Metrics blob = runAtSeed("jpeg", 2, [](hlModuleParams &m) { m.headFarSkinRowsRatio = 0.0; });
+    EXPECT_GE(skin.head.detectedFrames, blob.head.detectedFrames);
+    EXPECT_LT(skin.head.medianErrorCm, blob.head.medianErrorCm - 0.1);
+}
+
 // Walking skinFurniture at seed 2: at 1.33 s the far face itself (6 cm from
 // the head) was found by the search in front of the far person's shoulders
 // (refused as the face), its blob under the 1 px gate, its skin over it;
