@@ -94,7 +94,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headFarFallbackAgreed", &m.headFarFallbackAgreed},
           {"headFarMissPlaceFrames", &m.headFarMissPlaceFrames}, {"headFarMissBandPx", &m.headFarMissBandPx},
           {"headFarPlaceDepth", &m.headFarPlaceDepth},
-          {"headFarSkinRowsRatio", &m.headFarSkinRowsRatio},
+          {"headFarSkinRowsRatio", &m.headFarSkinRowsRatio}, {"headFarSkinRowsAboveCm", &m.headFarSkinRowsAboveCm},
           {"headFarPlaceFillPct", &m.headFarPlaceFillPct},
           {"headTrackWinXCm", &m.headTrackWinXCm}, {"headTrackWinYCm", &m.headTrackWinYCm},
           {"handTrackWinXCm", &m.handTrackWinXCm}, {"handTrackWinYCm", &m.handTrackWinYCm},

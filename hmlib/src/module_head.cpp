@@ -228,7 +228,7 @@ void farHeadSkinRow(tlTracker *tracker, hlModule::State &state, const tlObject &
     const double row =
         skinRowCentre(colour, head.window, image.ix, image.iy, head.sizePx[0], p.headFarSkinRowsRatio * head.sizePx[1]);
     traceLine(state, "far head: its skin's rows centre at %.1f px, the blob's at %.1f px", row, image.iy);
-    image.iy = row;
+    image.iy = row - (row != image.iy ? tlScaleWorld2Image(&geometry, p.headFarSkinRowsAboveCm, image.id) : 0.0);
     if (tlImage2WorldGeom(&geometry, &image, &image) != TL_SUCCESS)
         return;
     location.wx = image.wx;

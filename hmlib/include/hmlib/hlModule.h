@@ -141,6 +141,11 @@ struct hlModuleParams {
     /// window's edge (walking hard: the skin-coloured cabinet behind the
     /// head fills the window). 0: the blob's centroid always.
     double headFarSkinRowsRatio = 2.0;
+    /// The skin's mean row lies this far [cm] below the head's (the neck
+    /// lowers it): walking clean at seeds 1-3, the far head's y -0.8 to
+    /// -0.9 cm median with the skin's rows. Over walking's 15 rows at
+    /// seeds 1-3: 0.3-0.8 break 13 promises, 1.2 14, 0 16.
+    double headFarSkinRowsAboveCm = 0.5;
     /// A far head whose track jumped (by half a head or a pixel of
     /// disparity) and was not placed within headFarPlaceBandPx is placed
     /// again within this band [px] around the face's last disparity before
