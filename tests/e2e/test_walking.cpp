@@ -323,9 +323,8 @@ TEST(WalkingE2E, RealLensHeadAtSeed2PlacedInTheWiderBand)
 // top rows (hair line, eyes) out of the band while the neck below keeps
 // it: the head's |y| 1.0 cm beyond 2.5 m against 0.5 cm clean. Its row
 // read from the skin in the blob's columns, whatever their disparity
-// (hlModuleParams::headFarSkinRowsRatio, raised headFarSkinRowsAboveCm
-// for the neck): |y| 0.7 cm, the head's median 2.25 -> 2.09 cm
-// (measured; the depth's 2.2 cm |z| is left).
+// (hlModuleParams::headFarSkinRowsRatio): |y| 0.7 cm, the head's median
+// 2.25 -> 2.12 cm (measured; the depth's 2.2 cm |z| is left).
 TEST(WalkingE2E, JpegSeed2FarHeadRowFromItsSkin)
 {
     const hot::eval::Metrics skin = runAtSeed("jpeg", 2);
@@ -342,13 +341,9 @@ TEST(WalkingE2E, JpegSeed2FarHeadRowFromItsSkin)
 // deg median). A candidate inside the face rule's box is judged on its
 // blob alone (hlModuleParams::handPastFaceSkinMaxGapPx): every promise
 // holds, as with the blob's gate alone.
-// Measured on the far head's skin row without its raise: with
-// headFarSkinRowsAboveCm 0.5 the head reads 0.5 cm higher, the hands'
-// search windows move a pixel, and the right hand is located off again
-// at 1.33 s (right arm hor 9.1 deg; "What changed" 75 names the trade).
 TEST(WalkingE2E, SkinFurnitureSeed2FaceNotJudgedOnItsSkinInFrontOfTheShoulders)
 {
-    hot::e2e::expectAllHold(runAtSeed("skinFurniture", 2, [](hlModuleParams &m) { m.headFarSkinRowsAboveCm = 0.0; }));
+    hot::e2e::expectAllHold(runAtSeed("skinFurniture", 2));
 }
 
 // Walking realLens at seed 4 (a seed no rule was fitted on): both hands

@@ -144,8 +144,10 @@ struct hlModuleParams {
     /// The skin's mean row lies this far [cm] below the head's (the neck
     /// lowers it): walking clean at seeds 1-3, the far head's y -0.8 to
     /// -0.9 cm median with the skin's rows. Over walking's 15 rows at
-    /// seeds 1-3: 0.3-0.8 break 13 promises, 1.2 14, 0 16.
-    double headFarSkinRowsAboveCm = 0.5;
+    /// seeds 1-3: 0.3-0.8 break 13 promises, 1.2 14, 0 15; off by
+    /// default: 0.5 moves the hands' search windows and breaks walking
+    /// skinFurniture seed 2's right arm (9.1 deg), and two e2e tests.
+    double headFarSkinRowsAboveCm = 0.0;
     /// A far head whose track jumped (by half a head or a pixel of
     /// disparity) and was not placed within headFarPlaceBandPx is placed
     /// again within this band [px] around the face's last disparity before
