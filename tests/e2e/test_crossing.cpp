@@ -119,12 +119,18 @@ TEST(CrossingRule, HandHiddenBeforeTheFaceIsNamedByItsSide)
 // (hlModuleParams::handArmLeadCm): a located hand between the shoulders
 // whose bare forearm runs back towards the other shoulder is that hand's.
 // Crossing hard at scene seed 3 swapped the labels for 600 ms without the
-// rule (400 ms with it, every promise held).
+// rule (400 ms with it, every promise held), as measured on its branch.
+// Merged with change 75 (handArmEndMaxApartCm, CHANGES.md 75) the right
+// hand's search takes the crossed left hand in frame 83 instead of the
+// surface behind it that this rule then refused: 533 ms. Both runs keep
+// the situation the rule was made in, with that bound off.
 TEST(CrossingRule, CrossedHandsAreNamedByTheirArms)
 {
-    hot::eval::EvalOptions noLead;
+    hot::eval::EvalOptions lead;
+    lead.config.module.handArmEndMaxApartCm = 0.0;
+    const hot::eval::Metrics with = hot::e2e::runWith("crossing", "hard", lead, 3);
+    hot::eval::EvalOptions noLead = lead;
     noLead.config.module.handArmLeadCm = 0.0;
-    const hot::eval::Metrics &with = runOnce("crossing", "hard", 3);
     const hot::eval::Metrics without = hot::e2e::runWith("crossing", "hard", noLead, 3);
     std::printf("crossing/hard/seed 3: longest swap %.0f ms, %.0f ms without the rule\n", with.swaps.longestMs,
                 without.swaps.longestMs);

@@ -34,12 +34,18 @@ INSTANTIATE_TEST_SUITE_P(Variants, PointingE2E,
 // 604 cm off. Refused, every promise of the row holds. Since the merge of
 // changes 70-74 the run without the rule is milder (measured there: a 267
 // ms swap and the left hand's p95 53 cm, against 0 ms and 3.7 cm with it),
-// so the test asserts that difference.
+// so the test asserts that difference. Since crossed hands are named by
+// where their arms lead (handArmLeadCm, CHANGES.md 77) that rule refuses
+// the same blob (its skin leads to the other shoulder): the counterfactual
+// turns both off.
 TEST(PointingRule, HandEndingOnTheOtherHandIsNotLocated)
 {
-    const auto [with, without] = counterfactual(
-        "pointing", "hard", 2, [](hot::eval::EvalOptions &o) { o.config.module.handLocateEndOffOther = false; },
-        {measure::longestSwap, measure::leftHandP95});
+    const auto [with, without] = counterfactual("pointing", "hard", 2,
+                                                [](hot::eval::EvalOptions &o) {
+                                                    o.config.module.handLocateEndOffOther = false;
+                                                    o.config.module.handArmLeadCm = 0.0;
+                                                },
+                                                {measure::longestSwap, measure::leftHandP95});
     hot::e2e::expectAllHold(with);
     EXPECT_LE(with.leftHand.p95ErrorCm, 10.0);
     EXPECT_GT(without.leftHand.p95ErrorCm, 20.0);

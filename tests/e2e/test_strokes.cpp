@@ -124,12 +124,15 @@ TEST(StrokesHardE2E, WithoutTheCheckAfterAMissTheFirstStrokeIsMissed)
 // movement covered 733-1067 ms of the script's 500-1300 and was not
 // matched. With the 1 px gate (default) that blob is refused and the hand
 // is located at 0.87 s at 21.4 px; with the former 0.5 px, the stroke is
-// missed again.
+// missed again. Since trackLib judges a blob measured off its peak again on
+// the peak's own pixels (locate.surface_band, CHANGES.md 76) the hand is
+// located on its own surface either way: these runs turn that off too.
 // Strokes jpeg at seed 1 with the module's settings changed by `change`:
 // its first stroke is missed (not matched, F1 under the promise's 0.9).
 static void expectFirstStrokeMissed(const std::function<void(hlModuleParams &)> &change)
 {
     hot::eval::EvalOptions options;
+    options.config.tracker.locateSurfaceBandPx = 0.0;
     change(options.config.module);
     const hot::eval::Metrics m = hot::e2e::runWith("strokes", "jpeg", options);
     EXPECT_LT(m.motion.f1, 0.9);
