@@ -532,19 +532,17 @@ HandEnd findHandEnd(tlTracker *tracker, hlModule::State &state, const tlObject &
             adjusted = p;
         adjusted->handEndBandCm = p.handEndFarBandCm;
     }
-    const HandEnd end = handEndOf(arm, tlScaleImage2World(&geometry, 1.0, measured.id), adjusted ? *adjusted : p,
-                                  state.handEndOrder, u, v);
+    const double pixelCm = tlScaleImage2World(&geometry, 1.0, measured.id);
+    const HandEnd end = handEndOf(arm, pixelCm, adjusted ? *adjusted : p, state.handEndOrder, u, v);
     if (end != HandEnd::Unjudged) {
-        const double pixelCm = tlScaleImage2World(&geometry, 1.0, measured.id);
-        state.armLead = end == HandEnd::Found ? armLeadOf(arm, u, v, pixelCm, state.handEndOrder)
-                                              : armLeadOf(arm, measured.ix, measured.iy, pixelCm, state.handEndOrder);
-        // The world's X of an image column at the arm's depth.
+        // The lead from the hand: its end when found, else the measured point.
         const double handU = end == HandEnd::Found ? u : measured.ix, handV = end == HandEnd::Found ? v : measured.iy;
-        const double handX = (handU - geometry.cx) * geometry.baselineCm / measured.id;
+        state.armLead = armLeadOf(arm, handU, handV, pixelCm, state.handEndOrder);
         if (state.armLead)
             traceLine(state, "arm lead %s at (%.1f, %.1f) px: span %.1f cm, far end (%+.1f, %+.1f) cm from the hand, the hand %+.1f cm from the head",
                       object.type == TL_HL_R_HAND ? "right" : "left", handU, handV, state.armLead->spanCm,
-                      state.armLead->dxCm, state.armLead->dyCm, handX - head.wx);
+                      state.armLead->dxCm, state.armLead->dyCm,
+                      tlScaleImage2World(&geometry, handU - geometry.cx, measured.id) - head.wx);
     }
     if (end == HandEnd::Found) {
         measured.ix = u;
