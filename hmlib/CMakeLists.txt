@@ -10,6 +10,10 @@ add_library(hmLib
   src/human.cpp
   src/backend.cpp
   src/module.cpp
+  src/module_locate.cpp
+  src/module_rules.cpp
+  src/module_track_hand.cpp
+  src/module_track_head.cpp
   src/module_window.cpp
   src/module_head.cpp
   src/module_hand.cpp
