@@ -4,6 +4,7 @@
 #include "grown_fill.h"
 #include "hand_end.h"
 
+#include <tracklib/tlFilter.h>
 #include <tracklib/tlStereo.h>
 #include <tracklib/tlUtility.h>
 
@@ -623,6 +624,54 @@ bool onSkinFurniture(tlTracker *tracker, hlModule::State &state, const tlObject 
                       widthCm, heightCm))
         return false;
     return heightCm > p.furnitureMinSideCm;
+}
+
+void measureHandShape(tlTracker *tracker, hlModule::State &state, tlObject &object, const tlPoint &location,
+                      const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    const int index = object.type == TL_HL_R_HAND ? 1 : 0;
+    const double now = tlTrackerTime(tracker);
+    const double lastAreaCm2 = state.handShapeAreaCm2[index], lastMs = state.handShapeMs[index];
+    state.handShapeMs[index] = -1.0;
+    if (!p.handShapeFromSkin || location.id <= 0.0)
+        return;
+    // The skin in a window two hands wide and high: the hand whatever its
+    // shape, and what of its forearm the window holds. The colour alone:
+    // the far hands' disparities made a count at their depth swing from 2
+    // to 33 px a frame.
+    const double widthPx = 2.0 * tlScaleWorld2Image(&geometry, p.handWidthCm, location.id);
+    const double heightPx = 2.0 * tlScaleWorld2Image(&geometry, p.handHeightCm, location.id);
+    const tlWindow window = centredWindow(location.ix, location.iy, widthPx, heightPx, geometry.width, geometry.height);
+    tlImage colour;
+    if (window.width < 2 || window.height < 2 || !skinInWindow(tracker, state, window, object.color, geometry, colour))
+        return;
+    int pixels = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = window.x; x < window.x + window.width; ++x)
+            pixels += skin[x] ? 1 : 0;
+    }
+    if (pixels <= 0)
+        return;
+    const double pixelCm = tlScaleImage2World(&geometry, 1.0, location.id);
+    const double areaCm2 = pixels * pixelCm * pixelCm;
+    state.handShapeAreaCm2[index] = areaCm2;
+    state.handShapeMs[index] = now;
+    // Measured against the hand's last tracked frame only: after a miss or
+    // a fresh location there is nothing to compare with.
+    if (lastMs < 0.0 || now - lastMs > p.handShapeMaxGapMs || lastAreaCm2 <= 0.0) {
+        object.shapeChange = 0.0;
+        return;
+    }
+    // A blob's outline moving handShapeOutlinePx all round changes a
+    // square blob of n pixels by 4 * outline / sqrt(n) of its area: a far
+    // hand of 36 px by a third with no change of shape.
+    const double changePct = 100.0 * std::abs(areaCm2 - lastAreaCm2) / lastAreaCm2;
+    const double outlinePct = 100.0 * 4.0 * p.handShapeOutlinePx / std::sqrt(static_cast<double>(pixels));
+    object.shapeChange = std::max(0.0, changePct - outlinePct);
+    traceLine(state, "hand shape %s: %d px, %.1f cm2, changed %.1f %% (outline %.1f %%)",
+              object.type == TL_HL_R_HAND ? "right" : "left", pixels, areaCm2, changePct, outlinePct);
 }
 
 } // namespace hlmodule

@@ -78,6 +78,10 @@ struct hlModule::State {
     // measured when it was last located or tracked (measureFaceColour, for
     // hlModuleParams::handFaceColourMinPct), and when [ms] (-1: none yet).
     double faceNr = 0.0, faceNg = 0.0, faceChromaMs = -1.0;
+    // Each hand's apparent skin area [cm2] when it was last tracked (index 0
+    // left, 1 right), and when [ms] (-1: not since it was located), from
+    // which its shape change is measured (hlModuleParams::handShapeFromSkin).
+    double handShapeAreaCm2[2] = {0.0, 0.0}, handShapeMs[2] = {-1.0, -1.0};
     hlModule::Trace trace; // hlModule::setTrace; empty: no tracing
 };
 
@@ -259,6 +263,13 @@ bool headCoverSkin(tlTracker *tracker, hlModule::State &state, const tlObject &h
                    HeadCoverSkin &skin);
 
 // Hand measurements (module_hand.cpp).
+// The hand's shape change [%] since it was last tracked, beyond what its
+// pixels' outline alone gives (hlModuleParams::handShapeFromSkin,
+// handShapeOutlinePx): written to object.shapeChange, the agitation hlObject
+// integrates. trackLib's own measure is the fill of the hand's box, which
+// a near hand fills whole whatever its shape.
+void measureHandShape(tlTracker *tracker, hlModule::State &state, tlObject &object, const tlPoint &location,
+                      const tlRectified &geometry);
 // The hand size rule (the seed's section 5.5.2): the extent
 // (planeExtentPx) of the candidate's skin at its depth (+- handExtentDispPx,
 // the full-range disparity) is at most handMaxExtentCm each way. RETURN

@@ -303,6 +303,14 @@ int locateConstrained(tlTracker *tracker, hlModule::State &state, tlPoint *locat
             past.pastFace = true;
             queue.push_back(std::move(past));
         }
+        if (verdict == Verdict::Face && state.params.handBesideFace) {
+            // At the face's own depths without the face's extent: a hand
+            // hanging beside the body of a far person is at the face's
+            // depth, and the face, the fuller blob, takes the plane.
+            Search beside = search;
+            beside.excluded.push_back(volume);
+            queue.push_back(std::move(beside));
+        }
         if (searchAround) {
             queue.push_back({search.x0, search.y0, bx0, search.y1, search.nearDisp, search.farDisp, search.excluded});
             queue.push_back({bx1, search.y0, search.x1, search.y1, search.nearDisp, search.farDisp, search.excluded});

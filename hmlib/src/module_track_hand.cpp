@@ -265,14 +265,19 @@ int hlmodule::trackHand(tlTracker *tracker, tlPoint *location, tlObject *object,
         object->color = state.handColour;
     const tlObject before = *object;
     bool elsewhere = false;
-    const int status = trackHandRules(tracker, location, object, state, human, elsewhere);
-    if (!elsewhere || p.handRetrackWinCm <= 0.0 || before.trackWinExtraCm <= p.handRetrackWinCm)
-        return status;
-    if (human && human->head().present() && onFace(p, before.location, human->head().trackerObject().location))
-        return status;
-    bool elsewhereAgain = false;
-    auto track = [&](tlPoint *at, tlObject *again) {
-        return trackHandRules(tracker, at, again, state, human, elsewhereAgain) == TL_OK;
-    };
-    return trackAgainInWindow(before, p.handRetrackWinCm, before.location, track, object, location) ? TL_OK : status;
+    int status = trackHandRules(tracker, location, object, state, human, elsewhere);
+    if (elsewhere && p.handRetrackWinCm > 0.0 && before.trackWinExtraCm > p.handRetrackWinCm &&
+        !(human && human->head().present() &&
+          onFace(p, before.location, human->head().trackerObject().location))) {
+        bool elsewhereAgain = false;
+        auto track = [&](tlPoint *at, tlObject *again) {
+            return trackHandRules(tracker, at, again, state, human, elsewhereAgain) == TL_OK;
+        };
+        if (trackAgainInWindow(before, p.handRetrackWinCm, before.location, track, object, location))
+            status = TL_OK;
+    }
+    tlRectified geometry;
+    if (status == TL_OK && tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS)
+        measureHandShape(tracker, state, *object, object->location, geometry);
+    return status;
 }

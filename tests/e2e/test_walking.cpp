@@ -376,3 +376,26 @@ TEST(WalkingE2E, HardSeed4FarHeadOnTheCabinetNotHeldAsCovered)
     EXPECT_GE(bounded.head.detectedFrames, 116);
     EXPECT_LE(anyDistance.head.detectedFrames, 110);
 }
+
+// A far person's hands hang at the face's depth: a hand's search that
+// finds the face first (the fuller blob takes the plane) can search the
+// same depths again without the face (hlModuleParams::handBesideFace, off
+// by default: it also takes furniture beside the body). Without it, at
+// seed 9 under the beige shirt, the right hand was never located beside
+// the body and the left track slid onto it (frame 27); the right search
+// then took the left hand: both hands 49-51 cm off, a 2533 ms swap.
+TEST(WalkingE2E, BeigeShirtSeed9HandsAtTheFacesDepthFoundBesideTheFace)
+{
+    hot::eval::EvalOptions besideOptions;
+    besideOptions.config.module.handBesideFace = true;
+    const hot::eval::Metrics beside = hot::e2e::runWith("walking", "beigeShirt", besideOptions, 9);
+    const hot::eval::Metrics inFrontOnly = hot::e2e::runOnce("walking", "beigeShirt", 9);
+    std::printf("walking/beigeShirt/seed 9: hands %.1f and %.1f cm, swap %.0f ms beside the face; %.1f, %.1f cm, "
+                "%.0f ms in front of it only\n",
+                beside.rightHand.medianErrorCm, beside.leftHand.medianErrorCm, beside.swaps.longestMs,
+                inFrontOnly.rightHand.medianErrorCm, inFrontOnly.leftHand.medianErrorCm, inFrontOnly.swaps.longestMs);
+    EXPECT_LE(beside.rightHand.medianErrorCm, 4.0);
+    EXPECT_LE(beside.leftHand.medianErrorCm, 4.0);
+    EXPECT_LE(beside.swaps.longestMs, 500.0);
+    EXPECT_GT(inFrontOnly.rightHand.medianErrorCm, 20.0);
+}

@@ -46,6 +46,7 @@ struct RunErrors {
     std::vector<hlMotionEvent> events;
     hlMotion rightInProgress;
     Eigen::Vector3d headBias = Eigen::Vector3d::Zero(), handBias = Eigen::Vector3d::Zero();
+    double handAgitation = 0.0; // hlActivity's at the end, 0-100
 };
 
 RunErrors runScene(const hot::scene::SceneOptions &options, const hlModuleParams &params = {},
@@ -103,6 +104,7 @@ RunErrors runScene(const hot::scene::SceneOptions &options, const hlModuleParams
         }
     }
     errors.swaps = human.handSwaps();
+    errors.handAgitation = human.activity().handAgitation();
     errors.rightInProgress = human.rightHand().currentMotion();
     return errors;
 }
@@ -727,4 +729,36 @@ TEST(hlModule, FarWalkingHandIsLocatedAndMeasuredOnItsRegion)
     EXPECT_EQ(at8.rightOk, 0);
     EXPECT_EQ(count("locate right: located at"), 0);
     EXPECT_GT(count("locate right: no candidate accepted"), at8.frames / 2);
+}
+
+// Hand agitation is the hands' change of shape (table 4.6: typing is
+// agitation without motion). The typing scene's hands change their radii by
+// 20-25 % at 4-5.5 Hz; trackLib's box fill reads 100 % on them every frame,
+// so without hlModuleParams::handShapeFromSkin typing showed no agitation
+// at all and was classified as still. The walking person's far hands change
+// no shape, but their 20-40 px of skin change by 10-30 % a frame when their
+// outline moves half a pixel: the outline's share is taken off.
+TEST(hlModule, HandAgitationIsTheHandsChangeOfShape)
+{
+    hot::scene::SceneOptions typing;
+    typing.scenario = "typing";
+    typing.seconds = 4.5;
+    hlModuleParams boxFill;
+    boxFill.handShapeFromSkin = false;
+    const RunErrors skin = runScene(typing), box = runScene(typing, boxFill);
+    std::printf("typing: hand agitation %.1f (skin's area), %.1f (trackLib's box fill)\n", skin.handAgitation,
+                box.handAgitation);
+    EXPECT_GE(skin.handAgitation, 25.0);
+    EXPECT_LE(box.handAgitation, 5.0);
+
+    hot::scene::SceneOptions walking;
+    walking.scenario = "walking";
+    walking.seconds = 4.5;
+    hlModuleParams noOutline;
+    noOutline.handShapeOutlinePx = 0.0;
+    const RunErrors walked = runScene(walking), outline = runScene(walking, noOutline);
+    std::printf("walking: hand agitation %.1f, %.1f without the outline's share\n", walked.handAgitation,
+                outline.handAgitation);
+    EXPECT_LE(walked.handAgitation, 10.0);
+    EXPECT_GE(outline.handAgitation, 12.0);
 }

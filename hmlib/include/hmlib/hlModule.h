@@ -577,6 +577,29 @@ struct hlModuleParams {
     /// sleeve's disparity, 19.2 px for 21.8, tracked there and lost
     /// mid-stroke; refused, it is located two frames later at 21.4 px).
     double handPastFaceMinGapPx = 1.0;
+    /// A hand candidate rejected as the face is also searched past at the
+    /// same depths, the face's extent at its depth (+- 2 px) left out: a
+    /// far person's hands hang at the face's depth, where the face, the
+    /// fuller blob, takes their plane (walking beigeShirt at seed 9: both
+    /// hands 49-51 cm off, a 2533 ms swap; 1.9 and 2.4 cm with it). Off by
+    /// default: it also finds skin-coloured furniture beside the body
+    /// (walking skinFurniture at seed 1: the right arm 5.1 deg), and over
+    /// seeds 1-5 it holds 427 rows to 426 but breaks 53 promises to 51.
+    bool handBesideFace = false;
+    /// A tracked hand's shape change (tlObject::shapeChange, the agitation
+    /// hlObject integrates) is the change of its skin's area (the colour
+    /// mask; the far hands' disparities swing) in a window two hands wide
+    /// and high, in cm2,
+    /// less what its outline moving handShapeOutlinePx [px] all round gives
+    /// a blob of that many pixels, against its last tracked frame within
+    /// handShapeMaxGapMs [ms]. trackLib's own measure is the fill of the
+    /// hand's box, which a near hand fills whole whatever its shape (typing:
+    /// 100 % every frame, no agitation), and a far hand's 6 x 6 px blob
+    /// changes by a third when its outline moves half a pixel (walking:
+    /// agitation 12-24 of 100 with no change of shape).
+    bool handShapeFromSkin = true;
+    double handShapeOutlinePx = 0.35;
+    double handShapeMaxGapMs = 150.0;
     /// The gap above judged on the candidate's own skin (refineHandDepth's
     /// depth: the 7 px blocks' near percentile, the region's when nearer)
     /// when that lies at most this much [px] in front of its blob (0: the
