@@ -9,6 +9,7 @@
 #include "module_rules.h"
 
 #include <tracklib/tlModule.h>
+#include <tracklib/tlTrack.h>
 
 #include <memory>
 #include <utility>
@@ -61,6 +62,8 @@ hlModule::~hlModule()
 {
     if (!tracker_)
         return;
+    if (state_->trace)
+        tlTrackerSetTrace(tracker_, nullptr, nullptr);
     tlUnregisterModule(tracker_, TL_HL_HEAD);
     tlUnregisterModule(tracker_, TL_HL_R_HAND);
     tlUnregisterModule(tracker_, TL_HL_L_HAND);
@@ -74,4 +77,9 @@ const hlModuleParams &hlModule::params() const
 void hlModule::setTrace(Trace trace)
 {
     state_->trace = std::move(trace);
+    // trackLib's own tracking steps join the trace, indented under the
+    // hand or head decision they precede.
+    auto forward = [](void *user, const char *line) { traceLine(*static_cast<State *>(user), "    trackLib %s", line); };
+    if (tracker_)
+        tlTrackerSetTrace(tracker_, state_->trace ? +forward : nullptr, state_.get());
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 using hot_test::colourFromChromaticity;
 using hot_test::Layer;
@@ -222,4 +223,41 @@ TEST(TrackStdObject, RejectsAnObjectNeverLocated)
               TL_EINVAL);
     EXPECT_EQ(tlTrack(fixture.tracker.get(), &fixture.location, TL_STD, fixture.object.get(), nullptr),
               TL_EINVAL);
+}
+
+// The trace (tlTrackerSetTrace) says what each search measured: the
+// prediction, range and histogram, then the blob kept (or why it missed);
+// tracking with it set gives the same track as without, and cleared it
+// receives nothing.
+TEST(TrackStdObject, TraceSaysWhatEachSearchMeasured)
+{
+    std::vector<std::string> lines;
+    auto collect = [](void *user, const char *line) { static_cast<std::vector<std::string> *>(user)->push_back(line); };
+    Fixture traced, plain;
+    ASSERT_TRUE(traced.tracker && plain.tracker);
+    tlTrackerSetTrace(traced.tracker.get(), collect, &lines);
+    ASSERT_EQ(traced.locate(0), TL_OK);
+    ASSERT_EQ(plain.locate(0), TL_OK);
+    for (int frame = 1; frame <= 3; ++frame) {
+        ASSERT_EQ(traced.track(frame), TL_OK);
+        ASSERT_EQ(plain.track(frame), TL_OK);
+        EXPECT_EQ(traced.location.ix, plain.location.ix);
+        EXPECT_EQ(traced.location.iy, plain.location.iy);
+        EXPECT_EQ(traced.location.id, plain.location.id);
+    }
+    // two lines a kept frame: the histogram's, then the blob's
+    ASSERT_EQ(lines.size(), 6u);
+    EXPECT_NE(lines[0].find("predicted ("), std::string::npos) << lines[0];
+    EXPECT_NE(lines[0].find("histogram "), std::string::npos) << lines[0];
+    EXPECT_NE(lines[1].find(": kept"), std::string::npos) << lines[1];
+    // the object gone: the blob's miss is said
+    EXPECT_EQ(traced.track(4, false), TL_OCCLUDED);
+    ASSERT_GT(lines.size(), 6u);
+    EXPECT_EQ(lines.back().find("blob (") == std::string::npos || lines.back().find(": kept") == std::string::npos,
+              true)
+        << lines.back();
+    const std::size_t before = lines.size();
+    tlTrackerSetTrace(traced.tracker.get(), nullptr, &lines);
+    traced.track(5);
+    EXPECT_EQ(lines.size(), before);
 }

@@ -37,6 +37,26 @@ void _tlWriteError(char *err, int errLen, const char *format, ...)
     va_end(args);
 }
 
+void _tlTrace(const tlTracker *tracker, const char *format, ...)
+{
+    if (!tracker || !tracker->trace)
+        return;
+    char line[512];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(line, sizeof line, format, args);
+    va_end(args);
+    tracker->trace(tracker->traceUser, line);
+}
+
+void tlTrackerSetTrace(tlTracker *tracker, tlTraceFn trace, void *user)
+{
+    if (!tracker)
+        return;
+    tracker->trace = trace;
+    tracker->traceUser = trace ? user : nullptr;
+}
+
 bool _tlValidImage(const tlImage *image, int channels)
 {
     return image && image->data && image->width > 0 && image->height > 0 &&

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 /* Histogram resolution in the tracking window [px of disparity]. */
 static const double kTrackBinPx = 1.0;
@@ -56,6 +58,21 @@ int tlTrackWindow(const tlTracker *tracker, const tlObject *object, double tMs, 
     const tlWindow unclipped{x0, y0, x1 - x0, y1 - y0};
     *window = _tlClipWindow(&unclipped, geometry.width, geometry.height);
     return TL_SUCCESS;
+}
+
+/* The trace's line of one search's histogram: the prediction, the range
+ * searched, each whole-pixel bin's count in it and the plane's centre. */
+static void _tlTraceHistogram(const tlTracker *tracker, const tlObject &object, const double predicted[3], int minDisp,
+                              int maxDisp, const int *histogram, int bins, double planeDisp)
+{
+    std::string counts;
+    char bin[32];
+    for (int k = std::max(0, minDisp); k <= maxDisp && k < bins; ++k) {
+        std::snprintf(bin, sizeof bin, " %d:%d", k, histogram[k]);
+        counts += bin;
+    }
+    _tlTrace(tracker, "track type %d: predicted (%.1f, %.1f) d %.2f px, range [%d, %d], histogram%s, plane %.2f px",
+             object.type, predicted[0], predicted[1], predicted[2], minDisp, maxDisp, counts.c_str(), planeDisp);
 }
 
 /* Records a failed search: first occluded, then lost. */
@@ -117,8 +134,10 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
      * hand: tlTrackerMaskedDisparity skips the parts of the box's rows that
      * hold no mask pixel). */
     const cv::Rect colourBox = cv::boundingRect(tracker->scratchBinary(rect)) + rect.tl();
-    if (colourBox.empty())
+    if (colourBox.empty()) {
+        _tlTrace(tracker, "track type %d: no pixel of its colour in the window", object->type);
         return _tlTrackMiss(object, window);
+    }
     const tlWindow stereoWindow{colourBox.x, colourBox.y, colourBox.width, colourBox.height};
     tlDispImage disp;
     const int status = tlTrackerMaskedDisparity(tracker, &binaryMask, &stereoWindow, minDisp, maxDisp, &disp);
@@ -131,14 +150,18 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
     int histogram[256];
     const int bins = std::min(256, static_cast<int>(std::ceil((maxDisp + 1) / kTrackBinPx)) + 1);
     const int peak = tlBuildHistogram(&binaryMask, &disp, &stereoWindow, kTrackBinPx, histogram, bins);
-    if (peak < 0)
+    if (peak < 0) {
+        _tlTrace(tracker, "track type %d: no disparity in [%d, %d] on its colour", object->type, minDisp, maxDisp);
         return _tlTrackMiss(object, window);
+    }
     double weighted = 0.0, weight = 0.0;
     for (int k = std::max(0, peak - 1); k <= std::min(bins - 1, peak + 1); ++k) {
         weighted += histogram[k] * (k + 0.5) * kTrackBinPx;
         weight += histogram[k];
     }
     const double planeDisp = weighted / weight;
+    if (tracker->trace)
+        _tlTraceHistogram(tracker, *object, predicted, minDisp, maxDisp, histogram, bins, planeDisp);
 
     const int blobWidth = std::max(1, static_cast<int>(std::lround(
                                           tlScaleWorld2Image(&geometry, object->widthCm, planeDisp))));
@@ -148,8 +171,11 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
     double confidence = 0.0;
     if (tlFindBlob(&disp, &binaryMask, blobWidth, blobHeight, planeDisp, object->trackDispRange,
                    object->trackThreshold, &window, &found, &confidence) != TL_SUCCESS ||
-        tlImage2World(tracker, &found, &found) != TL_SUCCESS)
+        tlImage2World(tracker, &found, &found) != TL_SUCCESS) {
+        _tlTrace(tracker, "track type %d: no %d x %d px blob filled to %.0f %% at d %.2f +- %.1f px", object->type,
+                 blobWidth, blobHeight, object->trackThreshold, planeDisp, object->trackDispRange);
         return _tlTrackMiss(object, window);
+    }
     const int searchedWidth = std::min(blobWidth, window.width);
     const int searchedHeight = std::min(blobHeight, window.height);
     /* The blob's box holds the background around the object's outline, a
@@ -161,9 +187,14 @@ int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object)
      * mostly one flat colour and correlates by chance). */
     const int coreWidth = searchedWidth * 2 / 3, coreHeight = searchedHeight * 2 / 3;
     const bool coreJudged = std::min(coreWidth, coreHeight) >= kCoreMinSidePx;
-    if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) < _TL_MIN_PAIR_CORRELATION &&
-        (!coreJudged ||
-         _tlPairCorrelation(tracker, &found, coreWidth, coreHeight) < _TL_MIN_PAIR_CORRELATION))
+    const double correlation = _tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight);
+    const bool correlates = correlation >= _TL_MIN_PAIR_CORRELATION ||
+                            (coreJudged &&
+                             _tlPairCorrelation(tracker, &found, coreWidth, coreHeight) >= _TL_MIN_PAIR_CORRELATION);
+    _tlTrace(tracker, "track type %d: blob (%.1f, %.1f) d %.2f px, %d x %d px filled %.0f %%, pair correlation %.2f: %s",
+             object->type, found.ix, found.iy, found.id, searchedWidth, searchedHeight, confidence, correlation,
+             correlates ? "kept" : "not a surface there");
+    if (!correlates)
         return _tlTrackMiss(object, window);
     const double area = confidence / 100.0 * searchedWidth * searchedHeight;
     const double dtSeconds = (now - object->timeMs) / 1000.0;

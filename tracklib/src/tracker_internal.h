@@ -103,6 +103,10 @@ struct tlTracker {
     int locateMaskErode = 0, locateMaskDilate = 0;
 
     _tlRegionScratch regionScratch;
+
+    /* tlTrackerSetTrace's function and its argument (NULL: off) */
+    tlTraceFn trace = nullptr;
+    void *traceUser = nullptr;
 };
 
 /* Makes the current rectified images valid over `rect` (clipped to the
@@ -120,6 +124,10 @@ tlImage _tlLeftView(tlTracker *tracker, const tlWindow *window);
 /* Records a message for tlTrackerError and returns `code` (printf format). */
 int _tlFail(tlTracker *tracker, int code, const char *format, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* One printf-style line to the tracker's trace (tlTrackerSetTrace); nothing
+ * is formatted while none is set. */
+void _tlTrace(const tlTracker *tracker, const char *format, ...) __attribute__((format(printf, 2, 3)));
 
 /* Writes a printf-style message into a caller buffer (may be NULL). */
 void _tlWriteError(char *err, int errLen, const char *format, ...)

@@ -34,6 +34,14 @@ int tlTrack(tlTracker *tracker, tlPoint *location, tlObjectType type,
  * RETURN TL_OK, TL_OCCLUDED, TL_LOST or a negative tlError. */
 int tlTrackStdObject(tlTracker *tracker, tlPoint *location, tlObject *object);
 
+/* Receives one line per step of tlTrackStdObject's search (the prediction,
+ * the disparity range, the histogram over it and the plane's centre; the
+ * blob found, its fill and pair correlation, or why it missed), for tracing
+ * what the tracker measured on a frame. `user` is passed back unchanged.
+ * NULL (the default): off, nothing is formatted. */
+typedef void (*tlTraceFn)(void *user, const char *line);
+void tlTrackerSetTrace(tlTracker *tracker, tlTraceFn trace, void *user);
+
 /* The image position (u, v, d) tlTrackStdObject predicts for `object` at
  * time `tMs` [ms]: its last location moved by its image velocity (no move
  * for a time before its last). */
