@@ -364,9 +364,12 @@ Metrics evaluate(const hot::scene::SceneOptions &scene, const EvalOptions &optio
         metrics.humanOkFrames += report.human == "ok";
 
         // swaps: a run of frames where either hand carries the other's label
-        const bool isSwapped =
-            swapped(report.rightHand, truth.rightHand, truth.leftHand, options.swapGateCm) ||
-            swapped(report.leftHand, truth.leftHand, truth.rightHand, options.swapGateCm);
+        const bool rightSwapped = swapped(report.rightHand, truth.rightHand, truth.leftHand, options.swapGateCm);
+        const bool leftSwapped = swapped(report.leftHand, truth.leftHand, truth.rightHand, options.swapGateCm);
+        const bool isSwapped = rightSwapped || leftSwapped;
+        if (options.trace && isSwapped)
+            *options.trace << "  swapped:" << (rightSwapped ? " right nearer the left truth" : "")
+                           << (leftSwapped ? " left nearer the right truth" : "") << "\n";
         if (isSwapped) {
             ++metrics.swaps.swappedFrames;
             if (swapRun++ == 0)
