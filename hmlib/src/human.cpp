@@ -134,8 +134,10 @@ void hlHuman::assignSides(double tMs)
         const hlObject &other = rightNew ? leftHand_ : rightHand_;
         const std::optional<Eigen::Vector3d> &own = rightNew ? rightWas : leftWas;
         const std::optional<Eigen::Vector3d> &others = rightNew ? leftWas : rightWas;
+        const HandMemory &othersMemory = rightNew ? leftMemory_ : rightMemory_;
         if (other.present())
-            swap = hiddenBehind_[rightNew ? 0 : 1] && onSwappedSides(found, other, rightNew);
+            swap = hiddenBehind_[rightNew ? 0 : 1] && (atOthersPrediction(found, other, othersMemory, rightNew, tMs) ||
+                                                       onSwappedSides(found, other, rightNew));
         else if (own && others && (found.location() - *others).norm() <= margin &&
                  (found.location() - *own).norm() >= (found.location() - *others).norm() + margin)
             swap = true;
@@ -183,11 +185,38 @@ bool hlHuman::onSwappedSides(const hlObject &found, const hlObject &other, bool 
     return foundSide * (found.location().x() - headX) > margin && foundSide * (other.location().x() - headX) < margin;
 }
 
+bool hlHuman::atOthersPrediction(const hlObject &found, const hlObject &other, const HandMemory &others, bool right,
+                                 double tMs) const
+{
+    const double margin = params_.handHiddenContinuityCm;
+    if (margin <= 0.0 || !others.valid || other.status() != hlStatus::Ok || tMs - others.tMs > params_.handMemoryMs)
+        return false;
+    // The hands in the order the exchange gives them: the found one on the
+    // other label's side of the tracked one (the right hand towards -X). A
+    // velocity read from two measurements carries their depth noise (crossing
+    // weakTexture at seed 3: 68 cm/s in depth, the prediction 10 cm deep).
+    const double foundSide = right ? 1.0 : -1.0;
+    if (foundSide * (found.measured().x() - other.measured().x()) <= 0.0)
+        return false;
+    const Eigen::Vector3d heading = others.seen + others.seenVelocity * ((tMs - others.tMs) / 1000.0);
+    return (found.measured() - heading).norm() + margin <= (other.measured() - heading).norm();
+}
+
+// A measurement's velocity is read from the measurement before only when
+// that was at most this far back [ms] (one or two frames at 15-30 fps):
+// across a longer miss the hand's path is unknown.
+constexpr double kSeenVelocityGapMs = 100.0;
+
 void hlHuman::rememberHands()
 {
     for (auto [hand, memory] : {std::pair{&rightHand_, &rightMemory_}, std::pair{&leftHand_, &leftMemory_}})
-        if (hand->status() == hlStatus::Ok)
-            *memory = HandMemory{true, hand->timeMs(), hand->location(), hand->velocity()};
+        if (hand->status() == hlStatus::Ok) {
+            const double dtMs = hand->timeMs() - memory->tMs;
+            const bool frameBefore = memory->valid && dtMs > 0.0 && dtMs <= kSeenVelocityGapMs;
+            const Eigen::Vector3d seenVelocity =
+                frameBefore ? Eigen::Vector3d((hand->measured() - memory->seen) * (1000.0 / dtMs)) : Eigen::Vector3d::Zero();
+            *memory = HandMemory{true, hand->timeMs(), hand->location(), hand->velocity(), hand->measured(), seenVelocity};
+        }
 }
 
 bool hlHuman::nearerOthersLastPlace(const Eigen::Vector3d &found, bool right, double tMs) const

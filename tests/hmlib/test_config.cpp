@@ -136,11 +136,13 @@ TEST(hlParamsLoad, ReadsTheHiddenHandKeys)
     hlParams params;
     std::string error;
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_hidden.yml", "human:\n  handHiddenBehindCm: 0\n"
-                                                        "  handHiddenBeforeFaceCm: 30\n"),
+                                                        "  handHiddenBeforeFaceCm: 30\n"
+                                                        "  handHiddenContinuityCm: 0\n"),
                              &params, nullptr, &error))
         << error;
     EXPECT_DOUBLE_EQ(params.handHiddenBehindCm, 0.0);      // default 10
     EXPECT_DOUBLE_EQ(params.handHiddenBeforeFaceCm, 30.0); // default 20
+    EXPECT_DOUBLE_EQ(params.handHiddenContinuityCm, 0.0);  // default 15
 }
 
 TEST(hlParamsLoad, ReadsTheArmLeadKey)

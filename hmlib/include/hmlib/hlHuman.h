@@ -81,6 +81,18 @@ struct hlParams {
     /// found hand takes the label the tracked one leaves).
     double handHiddenBehindCm = 10.0;
     double handHiddenBeforeFaceCm = 20.0;
+    /// The hidden hand found afresh beside the tracked one takes the other
+    /// label when it lies at least handHiddenContinuityCm [cm] nearer the
+    /// tracked hand's prediction (its last measurement moved on by its
+    /// velocity) than the tracked hand's own measurement does: the track
+    /// that holds both hands may jump onto the hidden one as they part,
+    /// against its velocity, and the hand it left is where it was heading
+    /// (crossing tilt at seed 5: the right hand's track jumped 15 px up onto
+    /// the left hand while the right one moved down, found by the left
+    /// label's search 7 cm from the right track's prediction, 4.6 cm on the
+    /// right of the head; a 3933 ms swap). Otherwise the head's sides
+    /// decide as above. handHiddenContinuityCm 0: the sides alone.
+    double handHiddenContinuityCm = 15.0;
 };
 
 /// A movement that ended in a frame, with the part that made it.
@@ -146,6 +158,9 @@ private:
         bool valid = false;
         double tMs = 0.0;
         Eigen::Vector3d at = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
+        // The undamped measurement, and its move since the measurement
+        // before when that was the frame before [cm/s] (zero otherwise).
+        Eigen::Vector3d seen = Eigen::Vector3d::Zero(), seenVelocity = Eigen::Vector3d::Zero();
     };
     void assignSides(double tMs);
     void rememberHands();
@@ -155,6 +170,11 @@ private:
     /// Whether the hand found afresh beside the tracked `other` lies on
     /// the sides of the head of swapped labels (the right one if `right`).
     bool onSwappedSides(const hlObject &found, const hlObject &other, bool right) const;
+    /// A hidden hand `found` afresh lies at the prediction of the tracked
+    /// `other` (whose memory `others` is from the frame before), which its
+    /// own measurement left (hlParams::handHiddenContinuityCm).
+    bool atOthersPrediction(const hlObject &found, const hlObject &other, const HandMemory &others, bool right,
+                            double tMs) const;
     /// The memory's predicted position at tMs, if recent enough.
     std::optional<Eigen::Vector3d> predicted(const HandMemory &memory, double tMs) const;
     /// Whether a hand found alone (the right one if `right`), both hands
