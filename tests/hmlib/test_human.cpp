@@ -269,6 +269,7 @@ TEST(hlHuman, CrossedHandFoundAloneFollowsItsPrediction)
 // hands' last places, not the side of the head, name it
 // (hlParams::handLoneMemoryMs): 17 cm from the right hand's, 38 cm from the
 // left one's (crossing jpeg at seed 2 and realLens at seed 3 the same way).
+// Off by default since the covered head is held: the rule is switched on.
 TEST(hlHuman, HandFoundAloneAfterTheHeadWasLostFollowsTheLastPlaces)
 {
     ScriptedTracker tracker;
@@ -291,7 +292,9 @@ TEST(hlHuman, HandFoundAloneAfterTheHeadWasLostFollowsTheLastPlaces)
         return std::pair{human.rightHand().status() == hlStatus::Ok ? human.rightHand().location().x() : NAN,
                          human.handSwaps()};
     };
-    const auto [rightX, swaps] = run(hlParams{});
+    hlParams lone;
+    lone.handLoneMemoryMs = 1000.0; // off by default since change 79
+    const auto [rightX, swaps] = run(lone);
     EXPECT_EQ(swaps, 1);
     EXPECT_NEAR(rightX, crossed.x(), 1e-9);
     // By the side of the head it is the left hand (8 cm past the midline).

@@ -62,8 +62,14 @@ struct hlParams {
     /// lies on the other hand's side, where its own search box does not
     /// reach (crossing jpeg at seed 2, realLens at seed 3). Across the
     /// image: a hand measured before the face reads the face's depth.
-    /// handLoneMemoryMs 0: off.
-    double handLoneMemoryMs = 1000.0;
+    /// handLoneMemoryMs 0: off, the default since the covered head is held
+    /// (hlModuleParams::headCoverSkinPct): those rows keep their labels
+    /// without it, and the hands dropped with the head may pass each other
+    /// before the face meanwhile (crossing realLens at seed 4: the head's
+    /// track slid onto the crossed left hand and was lost, the right hand
+    /// came down from the face to where the left one had been seen 667 ms
+    /// before, 10 cm from it, and took its label: a 3533 ms swap).
+    double handLoneMemoryMs = 0.0;
     /// A hand missed while its tracked place lay within handHiddenBehindCm
     /// [cm] of the other hand's measurement, across the image (x, y), and
     /// within handHiddenBeforeFaceCm [cm] of the head's centre, hid behind
