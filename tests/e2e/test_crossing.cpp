@@ -53,8 +53,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, CrossingAllE2E,
 // rig tilted, a hand's measured location moved more than 300 cm/s in one
 // frame (the rendered hands move at most 230) when the tracking window held
 // the other hand or the arm. Rejected, the hand is lost and located again.
-// Since change 60 the lone hand's relabelling (hlParams::handLoneMemoryMs)
-// also repairs seed 1's swap: without both rules the right hand carries the
+// Since change 60 the lone hand's relabelling (hlParams::handLoneMemoryMs,
+// off by default since change 82, as in the counterfactual below) also
+// repaired seed 1's swap: without both rules the right hand carries the
 // left one's label for 1600 ms (3800 ms before the jump rule,
 // hlModuleParams::handJumpOntoOtherCm), without either one alone for none.
 // At seed 3 the speed rule alone keeps the head: found in 92 of 92 visible
@@ -87,11 +88,19 @@ TEST(CrossingRule, TrackedHandDoesNotJump)
 // jumped 14.5 cm off its prediction onto the left hand, seen there the
 // frame before, and the left hand's search then took the right hand
 // (longest swap 3933 ms, left hand 28.2 cm median, both arms 20-41 deg);
-// with the rule every promise holds (no swap over 500 ms).
+// with the rule every promise holds (no swap over 500 ms). Since the
+// hidden hand is named by where the tracked one was heading
+// (hlParams::handHiddenContinuityCm, "What changed" 82) the left hand,
+// found afresh at the right track's prediction, mends that swap without
+// this rule (0 ms): the counterfactual turns it off too (4000 ms).
 TEST(CrossingRule, TrackJumpingOntoTheOtherHandIsAMiss)
 {
     const auto [with, without] = counterfactual(
-        "crossing", "tilt", 2, [](hot::eval::EvalOptions &o) { o.config.module.handJumpOntoOtherCm = 0.0; },
+        "crossing", "tilt", 2,
+        [](hot::eval::EvalOptions &o) {
+            o.config.module.handJumpOntoOtherCm = 0.0;
+            o.config.human.handHiddenContinuityCm = 0.0;
+        },
         {measure::longestSwap, measure::leftHand});
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
@@ -113,6 +122,43 @@ TEST(CrossingRule, HandHiddenBeforeTheFaceIsNamedByItsSide)
         {measure::longestSwap, measure::leftHand});
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.swaps.longestMs, 1000.0);
+}
+
+// The hidden hand found afresh beside the tracked one takes the other
+// label when it lies where the tracked hand was heading and the tracked
+// hand's measurement left that place (hlParams::handHiddenContinuityCm).
+// Scene seed 5, the rig tilted: the left hand hid behind the right one
+// before the face; as they parted the right hand's track jumped 15 px up
+// onto the left hand while the right one moved down, and the left label's
+// search found the right hand 1.5 cm from the track's prediction, 4.6 cm
+// on the right of the head, inside the sides' 5 cm margin (a 3933 ms
+// swap, the left hand 19.1 cm median). With the rule every promise holds.
+TEST(CrossingRule, HiddenHandFoundWhereTheTrackedOneWasHeading)
+{
+    const auto [with, without] = counterfactual(
+        "crossing", "tilt", 5, [](hot::eval::EvalOptions &o) { o.config.human.handHiddenContinuityCm = 0.0; },
+        {measure::longestSwap, measure::leftHand});
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.swaps.longestMs, 1000.0);
+    EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
+}
+
+// Hands found alone after the head was lost are named by the sides, not
+// by the hands' last places (hlParams::handLoneMemoryMs, off by default
+// since the covered head is held). Scene seed 4, the real lens: the head's
+// track slid onto the crossed left hand before the face and was lost with
+// both hands; the right hand, found again 667 ms later where the left one
+// had last been seen, took its label with the rule (a 3533 ms swap, the
+// right hand 19.3 cm median). Without it the side of the head names it.
+TEST(CrossingRule, HandsDroppedWithTheHeadAreNamedByTheirSides)
+{
+    const auto [with, without] = counterfactual(
+        "crossing", "realLens", 4, [](hot::eval::EvalOptions &o) { o.config.human.handLoneMemoryMs = 1000.0; },
+        {measure::longestSwap, measure::rightHand});
+    EXPECT_LE(with.swaps.longestMs, 500.0);
+    EXPECT_LE(with.rightHand.medianErrorCm, 4.0);
+    EXPECT_GT(without.swaps.longestMs, 1000.0);
+    EXPECT_GT(without.rightHand.medianErrorCm, 10.0);
 }
 
 // Crossed hands are named by where their arms lead

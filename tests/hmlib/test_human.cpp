@@ -293,7 +293,7 @@ TEST(hlHuman, HandFoundAloneAfterTheHeadWasLostFollowsTheLastPlaces)
                          human.handSwaps()};
     };
     hlParams lone;
-    lone.handLoneMemoryMs = 1000.0; // off by default since change 79
+    lone.handLoneMemoryMs = 1000.0; // off by default since change 82
     const auto [rightX, swaps] = run(lone);
     EXPECT_EQ(swaps, 1);
     EXPECT_NEAR(rightX, crossed.x(), 1e-9);
