@@ -123,3 +123,21 @@ TEST(WavingE2E, JpegSeedFourSurfaceBehindTheRaisedHandIsNotItsArm)
     EXPECT_LE(with.rightHand.medianErrorCm, 2.5);
     EXPECT_GT(without.rightHand.medianErrorCm, 15.0);
 }
+
+// The rolled rig (tilt) at scene seed 2: the resting left hand's blob is 8 x
+// 8 px, all skin, but measured at 19.2 px (the shirt's disparity beside it in
+// the 15 px stereo block; its skin reads 20.3) its box's pair correlation
+// read 0.37, and trackLib's locate refused it in every frame: never found.
+// Its central two thirds, 5 x 5 px, read 0.88, over the 0.8 a patch that
+// small must reach (locate.core_side, 8 px: the threshold times 8 over the
+// core's side). Bounds: every promise, the hand in every visible frame with
+// the rule and in none without it.
+TEST(WavingE2E, TiltSeedTwoSmallRestingHandJudgedOnItsCore)
+{
+    const auto [with, without] = counterfactual(
+        "waving", "tilt", 2, [](hot::eval::EvalOptions &o) { o.config.tracker.locateCoreSidePx = 0; },
+        {measure::leftHandFound, measure::leftHand});
+    hot::e2e::expectAllHold(with);
+    EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);
+    EXPECT_EQ(without.leftHand.detectedFrames, 0);
+}

@@ -99,6 +99,19 @@ TEST(Params, TheLocateSurfaceBandDefaultsToOnePixelAndCanBeSwitchedOff)
     EXPECT_EQ(params.locateSurfaceBandPx, 0.0);
 }
 
+// Not one of the seed's constants either: a blob failing its pair
+// correlation is judged again on its core at a threshold scaled by the
+// core's size (locate.cpp, _tlCoreCorrelates).
+TEST(Params, TheLocateCoreSideDefaultsToEightPixelsAndCanBeSwitchedOff)
+{
+    EXPECT_EQ(defaults().locateCoreSidePx, 8);
+    const std::string path = writeConfig("core.yml", "locate: { core_side: 0 }\n");
+    tlParams params = defaults();
+    char err[512] = "";
+    ASSERT_EQ(tlParamsLoad(path.c_str(), &params, err, sizeof err), TL_SUCCESS) << err;
+    EXPECT_EQ(params.locateCoreSidePx, 0);
+}
+
 TEST(Params, OtherLayersSectionsAreIgnored)
 {
     const std::string path = writeConfig("shared.yml",

@@ -96,6 +96,7 @@ void tlParamsDefault(tlParams *params)
     params->locateDispTolerance = 4.0;
     params->locateThreshold = 80.0;
     params->locateSurfaceBandPx = 1.0;
+    params->locateCoreSidePx = 8;
     params->trackErodeCoeff = 2;
     params->trackDilateCoeff = 4;
     params->trackHistThreshold = 0.66;
@@ -359,6 +360,7 @@ void tlObjectInit(const tlTracker *tracker, tlObject *object, tlObjectType type)
     object->locateThreshold = params->locateThreshold;
     object->locateDispTolerance = params->locateDispTolerance;
     object->locateSurfaceBandPx = params->locateSurfaceBandPx;
+    object->locateCoreSidePx = params->locateCoreSidePx;
     object->trackThreshold = params->trackThreshold;
     object->trackDispRange = params->trackDispRange;
     object->trackWinExtraCm = params->trackWinExtraCm;

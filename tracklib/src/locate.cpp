@@ -122,6 +122,32 @@ static bool _tlPeakSurfaceCorrelates(tlTracker *tracker, const tlDispImage *disp
     return true;
 }
 
+/* A hand of 8 px (a 5 cm hand at 1.8 m at 320x240) resting in front of
+ * the shirt fills its blob's box with its own skin, yet the box's pair
+ * correlation fails at its measured disparity (waving tilt at seed 2: 0.37,
+ * the blob read 19.2 px, the skin 20.3; the 15 px stereo block gives its
+ * skin the shirt's disparity beside it) while the box's central two thirds,
+ * the hand's inside, read 0.88: refused in every frame, the hand was never
+ * found. A patch of n pixels correlates by chance about 1 / sqrt(n) (a
+ * standard deviation), so a smaller patch must correlate better to say as
+ * much: the core is judged at _TL_MIN_PAIR_CORRELATION times `side` (the
+ * patch side at which the plain threshold is trusted, tlObject::
+ * locateCoreSidePx) over the core's geometric mean side, never under the
+ * plain threshold (a 5 x 5 core needs 0.8 at 8; a 4 x 4 one, 1.0, is never
+ * judged).
+ * RETURN whether it correlates. */
+static bool _tlCoreCorrelates(tlTracker *tracker, const tlPoint *found, int width, int height, int side)
+{
+    if (side <= 0)
+        return false;
+    const int coreWidth = width * 2 / 3, coreHeight = height * 2 / 3;
+    const double meanSide = std::sqrt(static_cast<double>(coreWidth) * coreHeight);
+    if (meanSide < 1.0)
+        return false;
+    const double needed = _TL_MIN_PAIR_CORRELATION * std::max(1.0, side / meanSide);
+    return needed < 1.0 && _tlPairCorrelation(tracker, found, coreWidth, coreHeight) >= needed;
+}
+
 int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject *object)
 {
     return tlLocateStdObjectExcluding(tracker, location, box, object, nullptr, 0, nullptr);
@@ -244,6 +270,7 @@ int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBo
             continue; /* d <= 0: not in front of the rig */
         /* a surface outside [minDisp, maxDisp] matched at a wrong shift */
         if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) < _TL_MIN_PAIR_CORRELATION &&
+            !_tlCoreCorrelates(tracker, &found, searchedWidth, searchedHeight, object->locateCoreSidePx) &&
             !_tlPeakSurfaceCorrelates(tracker, &disp, &binaryMask, foundExtent, peak.disparity,
                                       object->locateSurfaceBandPx, searchedWidth, searchedHeight, &found))
             continue;

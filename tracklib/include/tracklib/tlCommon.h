@@ -43,6 +43,11 @@ typedef struct tlParams {
     double locateSurfaceBandPx; /* a blob failing its pair correlation is
                                    judged again on its peak's own pixels
                                    within this of the peak; 0: off [px] (1.0) */
+    int locateCoreSidePx;       /* a blob failing its pair correlation is
+                                   judged again on its central two thirds,
+                                   at the threshold times this side over the
+                                   patch's (a smaller patch must correlate
+                                   better); 0: off [px] (8) */
 
     /* standard tracking (tlTrack.h) */
     int trackErodeCoeff;    /* TL_TRACK_ER_COEFF  2 */

@@ -124,6 +124,11 @@ typedef struct tlObject {
                              * correlation is judged again on the peak's own
                              * pixels within this of it; 0: off
                              * (tlParams::locateSurfaceBandPx)             */
+    int locateCoreSidePx;   /* a blob failing its pair correlation is judged
+                             * again on its central two thirds, at the
+                             * threshold times this side over the patch's
+                             * geometric mean side; 0: off
+                             * (tlParams::locateCoreSidePx)                */
 
     /* result of the last locate/track */
     tlPoint location;     /* where it is now                                 */
