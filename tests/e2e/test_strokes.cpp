@@ -193,12 +193,20 @@ TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
 // (hlMotionParams::startAtSpeedMinimum), here the hand's first fix, it
 // overlaps by 433 ms and every stroke is matched. The same mechanism holds
 // strokes clean, skinFurniture and noise at seed 5 (`hot_eval --seeds
-// 1,2,3,4,5 --scenarios strokes`, CHANGES.md "What changed" 70).
+// 1,2,3,4,5 --scenarios strokes`, CHANGES.md "What changed" 70). Since
+// change 79 (locate.core_side) a small blob 24 cm off the hand passes on its
+// core two frames before the hand's first fix, the speed rises from there
+// and every stroke is matched without the rule too: both runs keep the
+// situation the rule was made in, with the small blob's core not judged.
 TEST(StrokesSecondPersonE2E, SeedThreeAStrokeStartsAtTheSpeedsLastMinimum)
 {
-    const auto [with, without] = counterfactual(
-        "strokes", "secondPerson", 3,
-        [](hot::eval::EvalOptions &o) { o.config.human.motion.startAtSpeedMinimum = false; }, {measure::strokesF1});
+    hot::eval::EvalOptions options;
+    options.config.tracker.locateCoreSidePx = 0;
+    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "secondPerson", options, 3);
+    options.config.human.motion.startAtSpeedMinimum = false;
+    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "secondPerson", options, 3);
+    std::printf("strokes/secondPerson seed 3 (core not judged): F1 %.2f, %.2f without the rule\n", with.motion.f1,
+                without.motion.f1);
     hot::e2e::expectAllHold(with);
     EXPECT_LT(without.motion.f1, 0.9);
     EXPECT_EQ(without.motion.matched, without.motion.truthSegments - 1); // the first stroke unmatched

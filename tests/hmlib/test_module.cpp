@@ -50,14 +50,14 @@ struct RunErrors {
 };
 
 RunErrors runScene(const hot::scene::SceneOptions &options, const hlModuleParams &params = {},
-                   hlModule::Trace trace = {})
+                   hlModule::Trace trace = {}, const tlParams *trackerParams = nullptr)
 {
     hot::scene::SceneRenderer renderer(options);
     const auto &rig = renderer.calibration();
     tlCalib calib;
     tlCalibRectifiedPair(&calib, rig.width, rig.height, rig.rectFocalPx, rig.rectBaselineCm,
                          rig.cameraHeightCm, rig.cameraTiltDeg);
-    std::unique_ptr<tlTracker, decltype(&tlTrackerDestroy)> tracker(tlTrackerCreate(nullptr), tlTrackerDestroy);
+    std::unique_ptr<tlTracker, decltype(&tlTrackerDestroy)> tracker(tlTrackerCreate(trackerParams), tlTrackerDestroy);
     EXPECT_EQ(tlTrackerSetCalib(tracker.get(), &calib), 0);
     hlModule module(tracker.get(), params);
     EXPECT_EQ(module.status(), 0);
@@ -489,7 +489,14 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     report("walking, skin furniture, +- 4 px shape plane", whole);
     hlModuleParams noBehindRule = eightPx;
     noBehindRule.handBehindBlobMaxPx = 0.0;
-    const RunErrors anyHand = runScene(options, noBehindRule);
+    // Also without the small blob's core judged (locate.core_side), the
+    // situation the rule was made in: with it the right hand is found in 1
+    // of these frames, 10 without (not traced; docs/CHANGES.md, "What
+    // changed" 79).
+    tlParams noCore;
+    tlParamsDefault(&noCore);
+    noCore.locateCoreSidePx = 0;
+    const RunErrors anyHand = runScene(options, noBehindRule, {}, &noCore);
     report("walking, skin furniture, no hand-behind-blob rule", anyHand);
 
     std::printf("head within 5 cm: %ld of %d (banded), %ld (whole plane)\n", countWithin(banded.head, 5.0),
