@@ -194,7 +194,7 @@ TEST(StrokesJpegE2E, SeedTwoAHandHeldStillEndsItsStroke)
 // overlaps by 433 ms and every stroke is matched. The same mechanism holds
 // strokes clean, skinFurniture and noise at seed 5 (`hot_eval --seeds
 // 1,2,3,4,5 --scenarios strokes`, CHANGES.md "What changed" 70). Since
-// change 79 (locate.core_side) a small blob 24 cm off the hand passes on its
+// change 83 (locate.core_side) a small blob 24 cm off the hand passes on its
 // core two frames before the hand's first fix, the speed rises from there
 // and every stroke is matched without the rule too: both runs keep the
 // situation the rule was made in, with the small blob's core not judged.

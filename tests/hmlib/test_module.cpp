@@ -492,7 +492,7 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     // Also without the small blob's core judged (locate.core_side), the
     // situation the rule was made in: with it the right hand is found in 1
     // of these frames, 10 without (not traced; docs/CHANGES.md, "What
-    // changed" 79).
+    // changed" 83).
     tlParams noCore;
     tlParamsDefault(&noCore);
     noCore.locateCoreSidePx = 0;
