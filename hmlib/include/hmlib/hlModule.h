@@ -60,12 +60,16 @@ struct hlModuleParams {
     /// face is 15 px wide, as wide as the tracker's 15 px block, so every
     /// block on it holds the background at its edge, and the face read
     /// 0.3-0.8 px (8-20 cm) off for 5-15 frames at a time (walking
-    /// realLens, jpeg). The re-measure is taken only when it differs from
-    /// the tracker's by at least headFarMinShiftPx [px] (a smaller change
-    /// is the blocks' noise, and the hands keep the tracker's depth, so
-    /// that the arm's angle shares its error) and by less than
+    /// realLens, jpeg). The re-measure is taken when it differs from the
+    /// tracker's by at least headFarMinShiftPx [px] and by less than
     /// headFarMaxShiftPx (more is another surface). 0 (beyond): off.
-    /// docs/CHANGES.md "What changed" 40 has the sweep.
+    /// docs/CHANGES.md "What changed" 40 has the sweep. The min shift is 0:
+    /// the face's own blocks are the less noisy measure of its depth
+    /// (walking at seeds 2-4, against the truth's skin: sd 0.085-0.089 px
+    /// clean, 0.11-0.15 under JPEG, 0.12-0.14 with the real lens; the
+    /// tracker's 15 px blocks 0.13, 0.20 and 0.17-0.19), and a min shift
+    /// of 0.15 px kept the tracker's depth in 80-100 of 120 frames
+    /// ("What changed" 79).
     double headFarBeyondCm = 250.0;
     /// A face between this distance [cm] and headFarBeyondCm is matched
     /// on its skin as a far one is, and its skin's depth is taken only when
@@ -74,7 +78,7 @@ struct hlModuleParams {
     /// read the face 3-7 cm too deep for 8 frames (walking hard). 0: off.
     double headFarNearerBeyondCm = 200.0;
     int headFarBlockPx = 7;
-    double headFarMinShiftPx = 0.15;
+    double headFarMinShiftPx = 0.0;
     double headFarMaxShiftPx = 1.0;
     /// A far face (beyond headFarBeyondCm) tracked is placed again on its
     /// own depth: the tracked window's skin matched with headFarBlockPx
@@ -143,11 +147,12 @@ struct hlModuleParams {
     double headFarSkinRowsRatio = 2.0;
     /// The skin's mean row lies this far [cm] below the head's (the neck
     /// lowers it): walking clean at seeds 1-3, the far head's y -0.8 to
-    /// -0.9 cm median with the skin's rows. Over walking's 15 rows at
-    /// seeds 1-3: 0.3-0.8 break 13 promises, 1.2 14, 0 15; off by
-    /// default: 0.5 moves the hands' search windows and breaks walking
-    /// skinFurniture seed 2's right arm (9.1 deg), and two e2e tests.
-    double headFarSkinRowsAboveCm = 0.0;
+    /// -0.9 cm median with the skin's rows, -0.6 to -0.7 cm with the
+    /// face's depth (headFarMinShiftPx 0) at seeds 2-4 under JPEG and the
+    /// real lens too. With the tracker's depth kept (min shift 0.15) 0.5
+    /// broke walking skinFurniture seed 2's right arm; with the face's
+    /// depth it holds ("What changed" 79: 0.3-0.8 the same window).
+    double headFarSkinRowsAboveCm = 0.5;
     /// A far head whose track jumped (by half a head or a pixel of
     /// disparity) and was not placed within headFarPlaceBandPx is placed
     /// again within this band [px] around the face's last disparity before
