@@ -111,6 +111,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"trackHeadDispPx", &m.trackHeadDispPx}, {"trackHeadFillPct", &m.trackHeadFillPct},
           {"trackHandDispPx", &m.trackHandDispPx}, {"trackHandFillPct", &m.trackHandFillPct},
           {"headMaxShapeChangePct", &m.headMaxShapeChangePct}, {"headRegrowWhole", &m.headRegrowWhole},
+          {"headRegrowBoxShare", &m.headRegrowBoxShare},
           {"minSeparationCm", &m.minSeparationCm}, {"handJumpOntoOtherCm", &m.handJumpOntoOtherCm},
           {"handLocateBesideMeasuredOnly", &m.handLocateBesideMeasuredOnly}, {"handLocateEndOffOther", &m.handLocateEndOffOther},
           {"handArmLeadCm", &m.handArmLeadCm},

@@ -37,6 +37,25 @@ bool regrowsWhole(const hlModule::State &state, const tlObject &tracked, const t
     return tracked.areaPx <= (1.0 + state.params.headMaxShapeChangePct / 100.0) * state.headWholeAreaPx * scale * scale;
 }
 
+// Whether the tracked head's blob grew (`tracked` against `before`) and
+// stays within headRegrowBoxShare of the head's box (headWidthCm x
+// headHeightCm at its disparity): a head located on a blob smaller than its
+// face grows back towards it in the first frames it is tracked, whatever
+// the whole size remembered from that small blob (walking noise at seed 4:
+// located 14 x 18 px at 2.6 m, where the head's box is 18 x 23 px, and
+// refused twice as its size changed, frames 1-2).
+bool growsWithinBox(const hlModule::State &state, const tlTracker *tracker, const tlObject &tracked,
+                    const tlObject &before)
+{
+    tlRectified geometry;
+    if (state.params.headRegrowBoxShare <= 0.0 || tracked.areaPx <= before.areaPx || tracked.location.id <= 0.0 ||
+        tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS)
+        return false;
+    const double boxPx = tlScaleWorld2Image(&geometry, state.params.headWidthCm, tracked.location.id) *
+                         tlScaleWorld2Image(&geometry, state.params.headHeightCm, tracked.location.id);
+    return tracked.areaPx <= state.params.headRegrowBoxShare * boxPx;
+}
+
 // True when a tracked hand lies in front of the head's blob (in the image,
 // within the head's box grown by half a hand, and headCoverBelowCm more
 // below it, and nearer the camera): the face is then hidden, not gone. A
@@ -238,7 +257,7 @@ int trackHeadRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // judged: trackCoveredHeadFillPct).
     const bool hiding = covered && object->areaPx < before.areaPx;
     if (before.areaPx > 0.0 && object->shapeChange > state.params.headMaxShapeChangePct &&
-        !regrowsWhole(state, *object, before) && !hiding)
+        !regrowsWhole(state, *object, before) && !growsWithinBox(state, tracker, *object, before) && !hiding)
         return rejectTrack(state, object, before, "its size changed");
     hidden = false;
     // A head tracked onto something else (or located there when the person

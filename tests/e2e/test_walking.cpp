@@ -383,6 +383,24 @@ TEST(WalkingE2E, JpegFarHeadDepthFromItsFaceAndRowAboveTheNeck)
     EXPECT_LT(raised.head.medianErrorCm, low.head.medianErrorCm - 0.04);
 }
 
+// Walking noise at seed 4 (a seed no rule was fitted on): the head was
+// located on a blob 14 x 18 px at 2.6 m, where its box is 18 x 23 px, and
+// the tracked blob growing back to the face in frames 1 and 2 broke the
+// shape rule (headMaxShapeChangePct) twice, against the whole size that
+// small blob had left: lost, 116 of 120 frames. A blob growing within the
+// head's box at its disparity is the head (hlModuleParams::
+// headRegrowBoxShare): 119 of 120.
+TEST(WalkingE2E, NoiseSeed4HeadGrowsBackToItsBox)
+{
+    const hot::eval::Metrics box = runAtSeed("noise", 4);
+    const hot::eval::Metrics shape = runAtSeed("noise", 4, [](hlModuleParams &m) { m.headRegrowBoxShare = 0.0; });
+    std::printf("walking noise seed 4: head %d frames, %d without the box\n", box.head.detectedFrames,
+                shape.head.detectedFrames);
+    EXPECT_TRUE(hot::e2e::promiseHeld(box, "head detected >= 98%"));
+    EXPECT_FALSE(hot::e2e::promiseHeld(shape, "head detected >= 98%"));
+    EXPECT_LE(box.head.medianErrorCm, shape.head.medianErrorCm + 0.1);
+}
+
 // Walking skinFurniture at seed 2: at 1.33 s the far face itself (6 cm from
 // the head) was found by the search in front of the far person's shoulders
 // (refused as the face), its blob under the 1 px gate, its skin over it;

@@ -660,6 +660,13 @@ struct hlModuleParams {
     /// much it grew since the last frame: a face reappearing from behind a
     /// hand (false: every change is compared with the last frame's area).
     bool headRegrowWhole = true;
+    /// A tracked head's blob may also grow by more than
+    /// headMaxShapeChangePct while its area stays within this share of the
+    /// head's box (headWidthCm x headHeightCm at its disparity): a head
+    /// located on a blob smaller than its face grows back in its first
+    /// tracked frames (walking noise at seed 4: refused twice as its size
+    /// changed; 0: off).
+    double headRegrowBoxShare = 1.0;
     /// A head missed while a tracked hand covers it stays occluded (tracked
     /// at its last place) for up to this long since it was last seen [ms]
     /// instead of being lost (0: off). A hand crossing the face hides it for
