@@ -197,12 +197,15 @@ TEST(CrossingRule, CrossedHandsAreNamedByTheirArms)
 // (hlModuleParams::headCoverBelowCm, "What changed" 34) either rule keeps
 // realLens' head: the counterfactual turns both off. The head held covered
 // by the skin nearer than its face (headCoverSkinPct, "What changed" 72)
-// keeps both heads too, and is turned off with them.
+// keeps both heads too, and is turned off with them, and so is the blob
+// growing within the head's box (headRegrowBoxShare, "What changed" 80),
+// which also lets the face regrow from behind the hand.
 TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 {
     const auto [withRealLens, noRegrow] = counterfactual("crossing", "realLens",
                                                          [](hlModuleParams &m) {
                                                              m.headRegrowWhole = false;
+                                                             m.headRegrowBoxShare = 0.0;
                                                              m.headCoverBelowCm = 0.0;
                                                              m.headCoverSkinPct = 0.0;
                                                          },
