@@ -310,7 +310,12 @@ TEST(WalkingE2E, HardHeadAtSeed2NotKeptOnTheCabinet)
     EXPECT_LT(kept.head.p95ErrorCm, 15.0);
     const hot::eval::Metrics behind = runAtSeed("hard", 2, [](hlModuleParams &m) { m.headFarFallbackBehindPx = 0.0; });
     EXPECT_GT(behind.head.p95ErrorCm, 60.0);
-    const hot::eval::Metrics agreed = runAtSeed("hard", 2, [](hlModuleParams &m) { m.headFarFallbackAgreed = false; });
+    // The blob growing within the head's box ("What changed" 80) keeps
+    // the head found in all but one of those frames: turned off with it.
+    const hot::eval::Metrics agreed = runAtSeed("hard", 2, [](hlModuleParams &m) {
+        m.headFarFallbackAgreed = false;
+        m.headRegrowBoxShare = 0.0;
+    });
     EXPECT_FALSE(hot::e2e::promiseHeld(agreed, "head detected >= 98%"));
 }
 
