@@ -198,7 +198,7 @@ TEST(CrossingRule, CrossedHandsAreNamedByTheirArms)
 // realLens' head: the counterfactual turns both off. The head held covered
 // by the skin nearer than its face (headCoverSkinPct, "What changed" 72)
 // keeps both heads too, and is turned off with them, and so is the blob
-// growing within the head's box (headRegrowBoxShare, "What changed" 80),
+// growing within the head's box (headRegrowBoxShare, "What changed" 85),
 // which also lets the face regrow from behind the hand.
 TEST(CrossingRule, HalfVisibleHeadStaysTracked)
 {

@@ -68,7 +68,7 @@ TEST(WalkingE2E, HardHandsAndHeadFound)
 // (the head 2.8 -> 3.0 cm) and 5.9 without the arm's retry (the left hand
 // 3.3 -> 3.5 cm). Asserted: each rule's gain. Since the far face's depth
 // is its own blocks' in every frame and its row is raised for the neck
-// (headFarMinShiftPx 0, headFarSkinRowsAboveCm 0.5, "What changed" 79) the
+// (headFarMinShiftPx 0, headFarSkinRowsAboveCm 0.5, "What changed" 84) the
 // arm reads 6.0 deg with the retry and 5.7 without (the left hand still
 // 3.3 -> 3.6 cm): the retry's two runs keep the far head as it was made
 // in (min shift 0.15, no raise).
@@ -86,7 +86,7 @@ TEST(WalkingE2E, HardLeftArmNearerByTheFarFaceAndArmRules)
     hot::eval::EvalOptions noRetry = retry;
     noRetry.config.module.handEndArmDepthCm = 0.0;
     const hot::eval::Metrics noArmRetry = hot::e2e::runWith("walking", "hard", noRetry);
-    std::printf("walking/hard (far head as before 79): left arm hor %.2f deg, %.2f without the retry; left hand "
+    std::printf("walking/hard (far head as before 84): left arm hor %.2f deg, %.2f without the retry; left hand "
                 "%.2f cm, %.2f\n",
                 with2.pose.left.horDeg, noArmRetry.pose.left.horDeg, with2.leftHand.medianErrorCm,
                 noArmRetry.leftHand.medianErrorCm);
@@ -154,7 +154,7 @@ TEST(WalkingE2E, FarRightHandNotOnItsShoulder)
 // The arm alone holds without it too since the far hand's depth is the
 // mean of its region's and blocks' (change 45). Since the far face's depth
 // is its own blocks' in every frame and its row is raised for the neck
-// ("What changed" 79) the search no longer takes the neck without the rules
+// ("What changed" 84) the search no longer takes the neck without the rules
 // (p95 9.6 cm both ways, every promise held): both runs keep the far head
 // the rules were made with (headFarMinShiftPx 0.15, no raise).
 TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
@@ -168,7 +168,7 @@ TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
     noNeck.config.module.handNeckCm = 0.0;
     noNeck.config.module.handFarMinBelowHeadCm = 0.0;
     const hot::eval::Metrics without = hot::e2e::runWith("walking", "motionBlur", noNeck);
-    std::printf("walking/motionBlur (far head as before 79): right hand %.2f cm, p95 %.1f cm; without the rules p95 "
+    std::printf("walking/motionBlur (far head as before 84): right hand %.2f cm, p95 %.1f cm; without the rules p95 "
                 "%.1f cm\n",
                 with.rightHand.medianErrorCm, with.rightHand.p95ErrorCm, without.rightHand.p95ErrorCm);
     hot::e2e::expectAllHold(with);
@@ -310,7 +310,7 @@ TEST(WalkingE2E, HardHeadAtSeed2NotKeptOnTheCabinet)
     EXPECT_LT(kept.head.p95ErrorCm, 15.0);
     const hot::eval::Metrics behind = runAtSeed("hard", 2, [](hlModuleParams &m) { m.headFarFallbackBehindPx = 0.0; });
     EXPECT_GT(behind.head.p95ErrorCm, 60.0);
-    // The blob growing within the head's box ("What changed" 80) keeps
+    // The blob growing within the head's box ("What changed" 85) keeps
     // the head found in all but one of those frames: turned off with it.
     const hot::eval::Metrics agreed = runAtSeed("hard", 2, [](hlModuleParams &m) {
         m.headFarFallbackAgreed = false;

@@ -69,7 +69,7 @@ struct hlModuleParams {
     /// clean, 0.11-0.15 under JPEG, 0.12-0.14 with the real lens; the
     /// tracker's 15 px blocks 0.13, 0.20 and 0.17-0.19), and a min shift
     /// of 0.15 px kept the tracker's depth in 80-100 of 120 frames
-    /// ("What changed" 79).
+    /// ("What changed" 84).
     double headFarBeyondCm = 250.0;
     /// A face between this distance [cm] and headFarBeyondCm is matched
     /// on its skin as a far one is, and its skin's depth is taken only when
@@ -151,7 +151,7 @@ struct hlModuleParams {
     /// face's depth (headFarMinShiftPx 0) at seeds 2-4 under JPEG and the
     /// real lens too. With the tracker's depth kept (min shift 0.15) 0.5
     /// broke walking skinFurniture seed 2's right arm; with the face's
-    /// depth it holds ("What changed" 79: 0.3-0.8 the same window).
+    /// depth it holds ("What changed" 84: 0.3-0.8 the same window).
     double headFarSkinRowsAboveCm = 0.5;
     /// A far head whose track jumped (by half a head or a pixel of
     /// disparity) and was not placed within headFarPlaceBandPx is placed
