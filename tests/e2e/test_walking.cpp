@@ -7,6 +7,19 @@ using hot::e2e::counterfactual;
 using hot::e2e::runOnce;
 namespace measure = hot::e2e::measure;
 
+namespace {
+// The far head as it was measured before change 84 (the tracker's depth
+// kept under a 0.15 px shift, the skin row not raised for the neck): the
+// situation some rules below were made in.
+hot::eval::EvalOptions farHeadBefore84()
+{
+    hot::eval::EvalOptions options;
+    options.config.module.headFarMinShiftPx = 0.15;
+    options.config.module.headFarSkinRowsAboveCm = 0.0;
+    return options;
+}
+} // namespace
+
 // Walking is hand motion with body motion and no agitation: table 4.6
 // gives a low priority threshold, at the end of the run and in every frame
 // after the first short period (4 s) - also in the hard room.
@@ -79,9 +92,7 @@ TEST(WalkingE2E, HardLeftArmNearerByTheFarFaceAndArmRules)
                        {measure::leftArmHor, measure::headMedian});
     EXPECT_LT(with.pose.left.horDeg, noNearerFace.pose.left.horDeg - 0.5);
     EXPECT_LT(with.head.medianErrorCm, noNearerFace.head.medianErrorCm);
-    hot::eval::EvalOptions retry;
-    retry.config.module.headFarMinShiftPx = 0.15;
-    retry.config.module.headFarSkinRowsAboveCm = 0.0;
+    const hot::eval::EvalOptions retry = farHeadBefore84();
     const hot::eval::Metrics with2 = hot::e2e::runWith("walking", "hard", retry);
     hot::eval::EvalOptions noRetry = retry;
     noRetry.config.module.handEndArmDepthCm = 0.0;
@@ -160,9 +171,7 @@ TEST(WalkingE2E, FarRightHandNotOnItsShoulder)
 TEST(WalkingE2E, MotionBlurNeckIsNotTheRightHand)
 {
     hot::e2e::expectAllHold(runOnce("walking", "motionBlur"));
-    hot::eval::EvalOptions neck;
-    neck.config.module.headFarMinShiftPx = 0.15;
-    neck.config.module.headFarSkinRowsAboveCm = 0.0;
+    const hot::eval::EvalOptions neck = farHeadBefore84();
     const hot::eval::Metrics with = hot::e2e::runWith("walking", "motionBlur", neck);
     hot::eval::EvalOptions noNeck = neck;
     noNeck.config.module.handNeckCm = 0.0;
