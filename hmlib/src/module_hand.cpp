@@ -643,24 +643,18 @@ void measureHandShape(tlTracker *tracker, hlModule::State &state, tlObject &obje
     const double widthPx = 2.0 * tlScaleWorld2Image(&geometry, p.handWidthCm, location.id);
     const double heightPx = 2.0 * tlScaleWorld2Image(&geometry, p.handHeightCm, location.id);
     const tlWindow window = centredWindow(location.ix, location.iy, widthPx, heightPx, geometry.width, geometry.height);
-    tlImage colour;
-    if (window.width < 2 || window.height < 2 || !skinInWindow(tracker, state, window, object.color, geometry, colour))
-        return;
-    int pixels = 0;
-    for (int y = window.y; y < window.y + window.height; ++y) {
-        const unsigned char *skin = colour.data + static_cast<std::size_t>(y) * colour.stride;
-        for (int x = window.x; x < window.x + window.width; ++x)
-            pixels += skin[x] ? 1 : 0;
-    }
+    const int pixels =
+        window.width < 2 || window.height < 2 ? -1 : skinPixelsIn(tracker, state, window, object.color, geometry);
     if (pixels <= 0)
         return;
     const double pixelCm = tlScaleImage2World(&geometry, 1.0, location.id);
     const double areaCm2 = pixels * pixelCm * pixelCm;
     state.handShapeAreaCm2[index] = areaCm2;
     state.handShapeMs[index] = now;
-    // Measured against the hand's last tracked frame only: after a miss or
-    // a fresh location there is nothing to compare with.
-    if (lastMs < 0.0 || now - lastMs > p.handShapeMaxGapMs || lastAreaCm2 <= 0.0) {
+    // Measured against the hand's last tracked frame within
+    // handShapeMaxGapMs (at 15 Hz, across one missed frame); with none,
+    // there is nothing to compare with.
+    if (lastMs < 0.0 || now - lastMs > p.handShapeMaxGapMs) {
         object.shapeChange = 0.0;
         return;
     }

@@ -17,17 +17,10 @@ namespace {
 // window cannot be filtered).
 double skinShare(tlTracker *tracker, hlModule::State &state, const tlWindow &window, const tlRectified &geometry)
 {
-    tlImage colour;
-    if (window.width <= 0 || window.height <= 0 ||
-        !skinInWindow(tracker, state, window, tlTrackerParams(tracker)->skin, geometry, colour))
+    if (window.width <= 0 || window.height <= 0)
         return 0.0;
-    int skin = 0;
-    for (int y = window.y; y < window.y + window.height; ++y) {
-        const unsigned char *row = colour.data + static_cast<std::size_t>(y) * colour.stride;
-        for (int x = window.x; x < window.x + window.width; ++x)
-            skin += row[x] != 0;
-    }
-    return static_cast<double>(skin) / (static_cast<double>(window.width) * window.height);
+    const int skin = skinPixelsIn(tracker, state, window, tlTrackerParams(tracker)->skin, geometry);
+    return skin < 0 ? 0.0 : static_cast<double>(skin) / (static_cast<double>(window.width) * window.height);
 }
 
 // Whether a face at `disparityPx` lies beyond headFarBeyondCm (f B / d).

@@ -112,6 +112,10 @@ tlWindow centredWindow(double u, double v, double widthPx, double heightPx, int 
 // (only that window is rectified). RETURN false when trackLib refused.
 bool skinInWindow(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
                   const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour);
+/// How many pixels of `window` are skin (as skinInWindow): RETURN -1 when
+/// trackLib refused.
+int skinPixelsIn(tlTracker *tracker, hlModule::State &state, const tlWindow &window, const tlColorBounds &bounds,
+                 const tlRectified &geometry);
 /// The object's skin in `window` (as skinInWindow) and the tracker's
 /// full-range disparity there (cached per frame by trackLib).
 /// RETURN false when trackLib refused either.

@@ -44,6 +44,21 @@ bool skinInWindow(tlTracker *tracker, hlModule::State &state, const tlWindow &wi
            tlFilterColor(&left, &window, &bounds, &colour) == TL_SUCCESS;
 }
 
+int skinPixelsIn(tlTracker *tracker, hlModule::State &state, const tlWindow &window, const tlColorBounds &bounds,
+                 const tlRectified &geometry)
+{
+    tlImage colour;
+    if (!skinInWindow(tracker, state, window, bounds, geometry, colour))
+        return -1;
+    int skin = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *row = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = window.x; x < window.x + window.width; ++x)
+            skin += row[x] != 0;
+    }
+    return skin;
+}
+
 bool skinAndDisparity(tlTracker *tracker, hlModule::State &state, const tlWindow &window,
                       const tlColorBounds &bounds, const tlRectified &geometry, tlImage &colour, tlDispImage &disp)
 {
