@@ -135,7 +135,27 @@ TEST(WavingE2E, JpegSeedFourSurfaceBehindTheRaisedHandIsNotItsArm)
 TEST(WavingE2E, TiltSeedTwoSmallRestingHandJudgedOnItsCore)
 {
     const auto [with, without] = counterfactual(
-        "waving", "tilt", 2, [](hot::eval::EvalOptions &o) { o.config.tracker.locateCoreSidePx = 0; },
+        "waving", "tilt", 2,
+        [](hot::eval::EvalOptions &o) {
+            o.config.tracker.locateCoreSidePx = 0;
+            o.config.tracker.locateShiftPx = 0; // the box a pixel nearer passes too (locate.shift)
+        },
+        {measure::leftHandFound, measure::leftHand});
+    hot::e2e::expectAllHold(with);
+    EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);
+    EXPECT_EQ(without.leftHand.detectedFrames, 0);
+}
+
+// The same rolled rig at scene seed 8: the resting left hand's 8 x 8 px blob
+// reads 19.26 px (its skin 19.98), its box correlates 0.44 there and its
+// core 0.79, just under the 0.8 the core's size asks: never found. One
+// whole pixel nearer the box reads 0.54 (locate.shift, 1 px: a wrong shift,
+// an alias, is off by many pixels). Bounds: every promise, the hand in every
+// visible frame with the rule and in none without it.
+TEST(WavingE2E, TiltSeedEightSmallRestingHandJudgedAPixelNearer)
+{
+    const auto [with, without] = counterfactual(
+        "waving", "tilt", 8, [](hot::eval::EvalOptions &o) { o.config.tracker.locateShiftPx = 0; },
         {measure::leftHandFound, measure::leftHand});
     hot::e2e::expectAllHold(with);
     EXPECT_EQ(with.leftHand.detectedFrames, with.leftHand.visibleFrames);

@@ -112,6 +112,18 @@ TEST(Params, TheLocateCoreSideDefaultsToEightPixelsAndCanBeSwitchedOff)
     EXPECT_EQ(params.locateCoreSidePx, 0);
 }
 
+// Nor this: a blob failing its pair correlation is judged again with its
+// box a whole pixel nearer and farther (locate.cpp, _tlShiftedCorrelates).
+TEST(Params, TheLocateShiftDefaultsToOnePixelAndCanBeSwitchedOff)
+{
+    EXPECT_EQ(defaults().locateShiftPx, 1);
+    const std::string path = writeConfig("shift.yml", "locate: { shift: 0 }\n");
+    tlParams params = defaults();
+    char err[512] = "";
+    ASSERT_EQ(tlParamsLoad(path.c_str(), &params, err, sizeof err), TL_SUCCESS) << err;
+    EXPECT_EQ(params.locateShiftPx, 0);
+}
+
 TEST(Params, OtherLayersSectionsAreIgnored)
 {
     const std::string path = writeConfig("shared.yml",

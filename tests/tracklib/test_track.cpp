@@ -226,7 +226,8 @@ TEST(TrackStdObject, RejectsAnObjectNeverLocated)
 }
 
 // The trace (tlTrackerSetTrace) says what each search measured: the
-// prediction, range and histogram, then the blob kept (or why it missed);
+// locate's peak and its blob; then each track's prediction, range and
+// histogram, then the blob kept (or why it missed);
 // tracking with it set gives the same track as without, and cleared it
 // receives nothing.
 TEST(TrackStdObject, TraceSaysWhatEachSearchMeasured)
@@ -238,6 +239,12 @@ TEST(TrackStdObject, TraceSaysWhatEachSearchMeasured)
     tlTrackerSetTrace(traced.tracker.get(), collect, &lines);
     ASSERT_EQ(traced.locate(0), TL_OK);
     ASSERT_EQ(plain.locate(0), TL_OK);
+    EXPECT_EQ(traced.location.id, plain.location.id);
+    // the locate's one peak: the blob it gave and what judged it a surface
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_NE(lines[0].find("locate type "), std::string::npos) << lines[0];
+    EXPECT_NE(lines[0].find(": found on its box"), std::string::npos) << lines[0];
+    lines.clear();
     for (int frame = 1; frame <= 3; ++frame) {
         ASSERT_EQ(traced.track(frame), TL_OK);
         ASSERT_EQ(plain.track(frame), TL_OK);

@@ -97,6 +97,7 @@ void tlParamsDefault(tlParams *params)
     params->locateThreshold = 80.0;
     params->locateSurfaceBandPx = 1.0;
     params->locateCoreSidePx = 8;
+    params->locateShiftPx = 1;
     params->trackErodeCoeff = 2;
     params->trackDilateCoeff = 4;
     params->trackHistThreshold = 0.66;
@@ -361,6 +362,7 @@ void tlObjectInit(const tlTracker *tracker, tlObject *object, tlObjectType type)
     object->locateDispTolerance = params->locateDispTolerance;
     object->locateSurfaceBandPx = params->locateSurfaceBandPx;
     object->locateCoreSidePx = params->locateCoreSidePx;
+    object->locateShiftPx = params->locateShiftPx;
     object->trackThreshold = params->trackThreshold;
     object->trackDispRange = params->trackDispRange;
     object->trackWinExtraCm = params->trackWinExtraCm;

@@ -148,6 +148,33 @@ static bool _tlCoreCorrelates(tlTracker *tracker, const tlPoint *found, int widt
     return needed < 1.0 && _tlPairCorrelation(tracker, found, coreWidth, coreHeight) >= needed;
 }
 
+/* A hand of 8 px resting in front of the shirt is measured at the shirt's
+ * disparity (its 15 px stereo blocks reach past its outline), and its box
+ * fails the pair correlation there while it correlates a whole pixel nearer
+ * (waving tilt at seed 8: 0.44 at 19.26 px, 0.54 at 20.26; the skin at
+ * 19.98; the left hand was never found). A wrong shift, an alias, is off by
+ * many pixels; a blob whose box correlates within `shift` whole pixels of
+ * its measure is a surface there (tlObject::locateShiftPx). Only a blob
+ * that fills its box (kShiftMinFillPct) is judged so: a box partly of the
+ * shirt may correlate on the shirt's texture a pixel off (strokes jpeg at
+ * seed 2: a 61 % blob at the shirt's 19.4 px, the hand at 21.8, taken 7.8
+ * cm off and a stroke misclassified). Its measure is kept: the hand's
+ * depth is refined on its own skin by the caller.
+ * RETURN whether it correlates at one of those shifts. */
+static constexpr double kShiftMinFillPct = 90.0;
+
+static bool _tlShiftedCorrelates(tlTracker *tracker, const tlPoint *found, int width, int height, int shift)
+{
+    for (int k = 1; k <= shift; ++k)
+        for (const int sign : {1, -1}) {
+            tlPoint shifted = *found;
+            shifted.id = found->id + sign * k;
+            if (shifted.id > 0.0 && _tlPairCorrelation(tracker, &shifted, width, height) >= _TL_MIN_PAIR_CORRELATION)
+                return true;
+        }
+    return false;
+}
+
 int tlLocateStdObject(tlTracker *tracker, tlPoint *location, const tlBox *box, tlObject *object)
 {
     return tlLocateStdObjectExcluding(tracker, location, box, object, nullptr, 0, nullptr);
@@ -225,6 +252,7 @@ int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBo
      * no other pixel is ever read. */
     const cv::Rect colourBox = cv::boundingRect(tracker->scratchBinary(rect)) + rect.tl();
     if (colourBox.empty()) {
+        _tlTrace(tracker, "locate type %d: no pixel of its colour in the window", object->type);
         object->status = TL_LOST;
         return TL_LOST;
     }
@@ -252,27 +280,48 @@ int tlLocateStdObjectExcluding(tlTracker *tracker, tlPoint *location, const tlBo
         const int blobHeight = std::max(1, static_cast<int>(std::lround(
                                                tlScaleWorld2Image(&geometry, object->heightCm, peak.disparity))));
         const int minSide = object->locateMinSidePx > 0 ? object->locateMinSidePx : kMinBlobSidePx;
-        if (std::min(blobWidth, blobHeight) < minSide)
+        if (std::min(blobWidth, blobHeight) < minSide) {
+            _tlTrace(tracker, "locate type %d: peak d %.2f px (%d px): its %d x %d px blob is under %d px", object->type,
+                     peak.disparity, peak.count, blobWidth, blobHeight, minSide);
             continue;
+        }
         const int searchedWidth = std::min(blobWidth, window.width);
         const int searchedHeight = std::min(blobHeight, window.height);
         /* A surface with fewer pixels than the threshold asks of the blob
          * cannot hold it: skip it without searching. */
-        if (peak.count < object->locateThreshold / 100.0 * searchedWidth * searchedHeight)
+        if (peak.count < object->locateThreshold / 100.0 * searchedWidth * searchedHeight) {
+            _tlTrace(tracker, "locate type %d: peak d %.2f px (%d px): too few pixels for a %d x %d px blob",
+                     object->type, peak.disparity, peak.count, searchedWidth, searchedHeight);
             continue;
+        }
         tlPoint found = *location;
         double confidence = 0.0;
         tlWindow foundExtent{};
         if (_tlFindBlobExtent(&disp, &binaryMask, blobWidth, blobHeight, peak.disparity, tolerance,
-                              object->locateThreshold, &window, &found, &confidence, &foundExtent) != TL_SUCCESS)
+                              object->locateThreshold, &window, &found, &confidence, &foundExtent) != TL_SUCCESS) {
+            _tlTrace(tracker, "locate type %d: peak d %.2f px (%d px): no %d x %d px blob filled to %.0f %%",
+                     object->type, peak.disparity, peak.count, blobWidth, blobHeight, object->locateThreshold);
             continue;
+        }
         if (tlImage2World(tracker, &found, &found) != TL_SUCCESS)
             continue; /* d <= 0: not in front of the rig */
         /* a surface outside [minDisp, maxDisp] matched at a wrong shift */
-        if (_tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight) < _TL_MIN_PAIR_CORRELATION &&
-            !_tlCoreCorrelates(tracker, &found, searchedWidth, searchedHeight, object->locateCoreSidePx) &&
-            !_tlPeakSurfaceCorrelates(tracker, &disp, &binaryMask, foundExtent, peak.disparity,
-                                      object->locateSurfaceBandPx, searchedWidth, searchedHeight, &found))
+        const double correlation = _tlPairCorrelation(tracker, &found, searchedWidth, searchedHeight);
+        const char *judge = nullptr;
+        if (correlation >= _TL_MIN_PAIR_CORRELATION)
+            judge = "its box";
+        else if (_tlCoreCorrelates(tracker, &found, searchedWidth, searchedHeight, object->locateCoreSidePx))
+            judge = "its core";
+        else if (_tlPeakSurfaceCorrelates(tracker, &disp, &binaryMask, foundExtent, peak.disparity,
+                                          object->locateSurfaceBandPx, searchedWidth, searchedHeight, &found))
+            judge = "its peak's surface";
+        else if (confidence >= kShiftMinFillPct &&
+                 _tlShiftedCorrelates(tracker, &found, searchedWidth, searchedHeight, object->locateShiftPx))
+            judge = "its box a pixel off";
+        _tlTrace(tracker, "locate type %d: peak d %.2f px: blob (%.1f, %.1f) d %.2f px, %d x %d px filled %.0f %%, pair correlation %.2f: %s%s",
+                 object->type, peak.disparity, found.ix, found.iy, found.id, searchedWidth, searchedHeight, confidence,
+                 correlation, judge ? "found on " : "not a surface there", judge ? judge : "");
+        if (!judge)
             continue;
         *location = found;
         object->status = TL_OK;

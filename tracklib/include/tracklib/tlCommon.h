@@ -48,6 +48,10 @@ typedef struct tlParams {
                                    at the threshold times this side over the
                                    patch's (a smaller patch must correlate
                                    better); 0: off [px] (8) */
+    int locateShiftPx;          /* a blob failing its pair correlation is
+                                   judged again at up to this many whole
+                                   pixels nearer and farther (its blocks read
+                                   the surface beside it); 0: off [px] (1) */
 
     /* standard tracking (tlTrack.h) */
     int trackErodeCoeff;    /* TL_TRACK_ER_COEFF  2 */

@@ -129,6 +129,10 @@ typedef struct tlObject {
                              * threshold times this side over the patch's
                              * geometric mean side; 0: off
                              * (tlParams::locateCoreSidePx)                */
+    int locateShiftPx;      /* a blob failing its pair correlation is judged
+                             * again with its box this many whole pixels
+                             * nearer and farther; 0: off
+                             * (tlParams::locateShiftPx)                   */
 
     /* result of the last locate/track */
     tlPoint location;     /* where it is now                                 */
