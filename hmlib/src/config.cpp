@@ -77,7 +77,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"handContinuityCm", &p.handContinuityCm}, {"handSideMarginCm", &p.handSideMarginCm},
           {"handLoneMemoryMs", &p.handLoneMemoryMs}, {"handHiddenBehindCm", &p.handHiddenBehindCm},
           {"handHiddenBeforeFaceCm", &p.handHiddenBeforeFaceCm},
-          {"handHiddenContinuityCm", &p.handHiddenContinuityCm}}},
+          {"handHiddenContinuityCm", &p.handHiddenContinuityCm}, {"handReclaimCm", &p.handReclaimCm}}},
         {"module",
          {{"headWidthCm", &m.headWidthCm}, {"headHeightCm", &m.headHeightCm},
           {"torsoWidthCm", &m.torsoWidthCm}, {"torsoHeightCm", &m.torsoHeightCm},

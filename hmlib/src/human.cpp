@@ -14,6 +14,15 @@ std::string_view hlObjectName(tlObjectType type)
     }
 }
 
+namespace {
+
+bool samePoint(const tlPoint &a, const tlPoint &b)
+{
+    return a.ix == b.ix && a.iy == b.iy && a.id == b.id;
+}
+
+} // namespace
+
 hlHuman::hlHuman(hlTrackerBackend &backend, const hlParams &params)
     : backend_(backend), params_(params), timer_(params.timer),
       head_(TL_HL_HEAD, params.object, params.motion),
@@ -63,6 +72,7 @@ int hlHuman::update(double tMs)
     if (!head_.present())
         headLostMs_ = tMs;
     const bool wasPresent[2] = {rightHand_.present(), leftHand_.present()};
+    const tlPoint trackedBefore[2] = {rightHand_.trackLocation(), leftHand_.trackLocation()};
     for (hlObject *hand : {&rightHand_, &leftHand_}) {
         // No hands without a head: a hand is searched for only next to a
         // head found in this frame, and tracked only while the head is seen.
@@ -76,7 +86,12 @@ int hlHuman::update(double tMs)
         }
     }
     noteHiddenHands(wasPresent);
-    assignSides(tMs);
+    // Relabelled by continuity, the hands need no other naming this frame.
+    // A track that found a blob wrote its place; one trackLib missed left it.
+    const bool foundBlob[2] = {!samePoint(rightHand_.trackLocation(), trackedBefore[0]),
+                               !samePoint(leftHand_.trackLocation(), trackedBefore[1])};
+    if (!reclaimTakenHand(wasPresent, foundBlob, tMs))
+        assignSides(tMs);
     // Measured again (found afresh or tracked on), a hidden hand has come
     // out: its label is settled.
     hiddenBehind_[0] = hiddenBehind_[0] && rightHand_.status() != hlStatus::Ok;
@@ -175,6 +190,46 @@ void hlHuman::noteHiddenHands(const bool wasPresent[2])
             (missedAt - head_.location()).head<2>().norm() < params_.handHiddenBeforeFaceCm)
             hiddenBehind_[i] = true;
     }
+}
+
+bool hlHuman::reclaimTakenHand(const bool wasPresent[2], const bool foundBlob[2], double tMs)
+{
+    const double margin = params_.handReclaimCm;
+    if (margin <= 0.0)
+        return false;
+    hlObject *hands[2] = {&rightHand_, &leftHand_};
+    const HandMemory *memories[2] = {&rightMemory_, &leftMemory_};
+    for (int i = 0; i < 2; ++i) {
+        const hlObject &missed = *hands[i], &taker = *hands[1 - i];
+        // Tracked this frame and missed on the blob the other label measured
+        // (refused as on the other hand).
+        if (!wasPresent[i] || !foundBlob[i] || missed.status() == hlStatus::Ok || taker.status() != hlStatus::Ok)
+            continue;
+        // Before the face the hands hide behind each other, and the hidden
+        // hand's rules name them (noteHiddenHands).
+        const Eigen::Vector2d blob = taker.measured().head<2>();
+        if ((hlWorld(missed.trackLocation()).head<2>() - blob).norm() >= params_.handHiddenBehindCm ||
+            (blob - head_.location().head<2>()).norm() < params_.handHiddenBeforeFaceCm)
+            continue;
+        const std::optional<Eigen::Vector2d> own = heading(*memories[i], tMs), takers = heading(*memories[1 - i], tMs);
+        // The blob continues the missed hand (as a hand found afresh near
+        // a prediction, hlParams::handContinuityCm), and the taker's hand
+        // clearly less.
+        if (!own || (blob - *own).norm() > params_.handContinuityCm ||
+            (takers && (blob - *own).norm() + margin > (blob - *takers).norm()))
+            continue;
+        rightHand_.swapState(leftHand_);
+        ++handSwaps_;
+        return true;
+    }
+    return false;
+}
+
+std::optional<Eigen::Vector2d> hlHuman::heading(const HandMemory &memory, double tMs) const
+{
+    if (!memory.valid || tMs - memory.tMs > params_.handMemoryMs)
+        return std::nullopt;
+    return Eigen::Vector2d((memory.seen + memory.seenVelocity * ((tMs - memory.tMs) / 1000.0)).head<2>());
 }
 
 bool hlHuman::onSwappedSides(const hlObject &found, const hlObject &other, bool right) const

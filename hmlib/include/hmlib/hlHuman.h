@@ -99,6 +99,21 @@ struct hlParams {
     /// right of the head; a 3933 ms swap). Otherwise the head's sides
     /// decide as above. handHiddenContinuityCm 0: the sides alone.
     double handHiddenContinuityCm = 15.0;
+    /// A hand missed this frame whose track reached the blob the other
+    /// label measured (its refused place within handHiddenBehindCm [cm] of
+    /// that measurement, across the image) takes that measurement, and the
+    /// other label the miss, when the blob lies at least handReclaimCm [cm]
+    /// nearer where the missed hand was heading (its last measurement moved
+    /// on by its velocity) than where the other label's hand was, across
+    /// the image; a label with no memory within handMemoryMs is nowhere.
+    /// Both labels' tracks or searches may reach one blob: the first
+    /// decided keeps it, and continuity then keeps the wrong labels
+    /// (crossing motionBlur at seeds 4, 8 and 9: the left hand's track,
+    /// refused twice by motion blur's depth, lost the crossing left hand to
+    /// the right label's search or its track jumping 40 px off its
+    /// prediction, and the right hand was then found as the left; swaps of
+    /// 1267-1333 ms). handReclaimCm 0: off (the first decided keeps it).
+    double handReclaimCm = 15.0;
 };
 
 /// A movement that ended in a frame, with the part that made it.
@@ -173,6 +188,14 @@ private:
     /// Marks the hands missed this frame on the other's place; `wasPresent`
     /// before the frame's update (right, left).
     void noteHiddenHands(const bool wasPresent[2]);
+    /// Gives the measurement of one label to the other when the other's
+    /// track reached it and it continues that hand (hlParams::handReclaimCm);
+    /// `foundBlob`: whose track found a blob this frame (right, left).
+    /// RETURN whether the labels were exchanged.
+    bool reclaimTakenHand(const bool wasPresent[2], const bool foundBlob[2], double tMs);
+    /// Where the remembered hand was heading at tMs across the image, if
+    /// remembered within handMemoryMs.
+    std::optional<Eigen::Vector2d> heading(const HandMemory &memory, double tMs) const;
     /// Whether the hand found afresh beside the tracked `other` lies on
     /// the sides of the head of swapped labels (the right one if `right`).
     bool onSwappedSides(const hlObject &found, const hlObject &other, bool right) const;
