@@ -143,6 +143,24 @@ TEST(CrossingRule, HiddenHandFoundWhereTheTrackedOneWasHeading)
     EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
 }
 
+// A hand whose track reached the blob the other label took this frame
+// reclaims it when the blob continues it (hlParams::handReclaimCm). Scene
+// seed 4, motion blur: where the hands cross at the chest the left hand's
+// track was refused twice as faster than a hand (motion blur's depth, 20-22
+// cm in z), and in frame 21 the right label's search, the right hand lost
+// since the face, took the left hand 45 cm below the head; the left track,
+// on the same blob 11 cm from where its hand was heading, was refused as on
+// the other hand, and the right hand was found next frame as the left (a
+// 1333 ms swap). With the rule every promise holds.
+TEST(CrossingRule, TrackReachingTheOtherLabelsBlobReclaimsIt)
+{
+    const auto [with, without] = counterfactual(
+        "crossing", "motionBlur", 4, [](hot::eval::EvalOptions &o) { o.config.human.handReclaimCm = 0.0; },
+        {measure::longestSwap});
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.swaps.longestMs, 1000.0);
+}
+
 // Hands found alone after the head was lost are named by the sides, not
 // by the hands' last places (hlParams::handLoneMemoryMs, off by default
 // since the covered head is held). Scene seed 4, the real lens: the head's

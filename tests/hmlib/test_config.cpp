@@ -137,12 +137,14 @@ TEST(hlParamsLoad, ReadsTheHiddenHandKeys)
     std::string error;
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_hidden.yml", "human:\n  handHiddenBehindCm: 0\n"
                                                         "  handHiddenBeforeFaceCm: 30\n"
-                                                        "  handHiddenContinuityCm: 0\n"),
+                                                        "  handHiddenContinuityCm: 0\n"
+                                                        "  handReclaimCm: 25\n"),
                              &params, nullptr, &error))
         << error;
     EXPECT_DOUBLE_EQ(params.handHiddenBehindCm, 0.0);      // default 10
     EXPECT_DOUBLE_EQ(params.handHiddenBeforeFaceCm, 30.0); // default 20
     EXPECT_DOUBLE_EQ(params.handHiddenContinuityCm, 0.0);  // default 15
+    EXPECT_DOUBLE_EQ(params.handReclaimCm, 25.0);          // default 15
 }
 
 TEST(hlParamsLoad, ReadsTheArmLeadKey)

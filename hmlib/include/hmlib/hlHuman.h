@@ -101,11 +101,14 @@ struct hlParams {
     double handHiddenContinuityCm = 15.0;
     /// A hand missed this frame whose track reached the blob the other
     /// label measured (its refused place within handHiddenBehindCm [cm] of
-    /// that measurement, across the image) takes that measurement, and the
-    /// other label the miss, when the blob lies at least handReclaimCm [cm]
-    /// nearer where the missed hand was heading (its last measurement moved
-    /// on by its velocity) than where the other label's hand was, across
-    /// the image; a label with no memory within handMemoryMs is nowhere.
+    /// that measurement, across the image), away from the face (farther
+    /// than handHiddenBeforeFaceCm from the head's centre: before it the
+    /// hidden hand's rules name them), takes that measurement, and the
+    /// other label the miss, when the blob lies within handContinuityCm of
+    /// where the missed hand was heading (its last measurement moved on by
+    /// its velocity) and at least handReclaimCm [cm] nearer it than where
+    /// the other label's hand was heading, across the image; a label with
+    /// no memory within handMemoryMs is nowhere.
     /// Both labels' tracks or searches may reach one blob: the first
     /// decided keeps it, and continuity then keeps the wrong labels
     /// (crossing motionBlur at seeds 4, 8 and 9: the left hand's track,
