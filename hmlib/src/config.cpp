@@ -143,7 +143,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"shoulderOffsetXCm", &m.shoulderOffsetXCm},
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
           {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift},
-          {"handSkinMaxShiftNg", &m.handSkinMaxShiftNg},
+          {"handSkinMaxShiftNg", &m.handSkinMaxShiftNg}, {"handSkinMaxShiftDown", &m.handSkinMaxShiftDown},
           {"handFaceColourMinPct", &m.handFaceColourMinPct},
           {"handFaceColourRadius", &m.handFaceColourRadius},
           {"handLocateArmEnd", &m.handLocateArmEnd},

@@ -398,7 +398,10 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
         return;
     const tlColorBounds &seed = tlTrackerParams(tracker)->skin;
     const double seedR = (seed.nrMin + seed.nrMax) / 2.0, seedG = (seed.ngMin + seed.ngMax) / 2.0;
-    const double shiftR = std::clamp(sumR / count - seedR, -p.handSkinMaxShift, p.handSkinMaxShift);
+    // Up with a warm light, which carries the grey desk into the fixed box
+    // from below; down only handSkinMaxShiftDown, which would bring the
+    // grey in where a cool light left it (hlModuleParams::handSkinMaxShiftDown).
+    const double shiftR = std::clamp(sumR / count - seedR, -p.handSkinMaxShiftDown, p.handSkinMaxShift);
     const double shiftG = std::clamp(sumG / count - seedG, -p.handSkinMaxShiftNg, p.handSkinMaxShiftNg);
     const int dr = static_cast<int>(std::lround(shiftR)), dg = static_cast<int>(std::lround(shiftG));
     state.handColour = tlColorBounds{seed.nrMin + dr, seed.nrMax + dr, seed.ngMin + dg, seed.ngMax + dg};

@@ -229,3 +229,17 @@ TEST(StrokesCleanE2E, SeedFiveTheRestingHandIsLocatedOnItsOwnSurface)
     hot::e2e::expectAllHold(with);
     EXPECT_GE(with.rightHand.detectedFrames, without.rightHand.detectedFrames + 15);
 }
+
+// The hands' box follows the face's nr up with a warm light
+// (handSkinFromFace), not down with a cool one (handSkinMaxShiftDown 0):
+// moved down it takes in the grey the light cooled, which joins the small
+// blended hand. Seed 3's hard right hand, measured: 3.8 cm with the box
+// moving up only, 4.1 cm (over the promise's 4) moving both ways by 8.
+TEST(StrokesHardE2E, SeedThreeTheSkinBoxMovesUpOnly)
+{
+    const auto [with, without] = counterfactual(
+        "strokes", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handSkinMaxShiftDown = 8.0; },
+        {measure::rightHand, measure::strokesF1});
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.2);
+}

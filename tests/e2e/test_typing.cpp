@@ -52,17 +52,20 @@ hot::eval::Metrics lightingAtSeed(std::uint64_t seed, const std::function<void(h
 // the fixed skin box's nr range while the light is warm, and at seed 2 the
 // right hand was located on the desk 30-39 cm beside it and kept there for
 // frames 0-56. With the hands' box following the face's nr
-// (handSkinFromFace, off by default: docs/CHANGES.md "What changed" 58)
-// every promise holds. Asserted at seed 2: all hold with the option, the
-// right hand more than 10 cm off without it and without the face's colour
-// rule (handFaceColourMinPct, below; 35 cm measured).
+// (handSkinFromFace, docs/CHANGES.md "What changed" 58; on by default
+// since 86) every promise holds. Asserted at seed 2: all hold with the
+// option, the right hand more than 10 cm off without it and without the
+// face's colour rule (handFaceColourMinPct, below; 35 cm measured).
 TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)
 {
     const hot::eval::Metrics with = lightingAtSeed(2, [](hlModuleParams &m) {
         m.handSkinFromFace = true;
         m.handFaceColourMinPct = 0.0;
     });
-    const hot::eval::Metrics without = lightingAtSeed(2, [](hlModuleParams &m) { m.handFaceColourMinPct = 0.0; });
+    const hot::eval::Metrics without = lightingAtSeed(2, [](hlModuleParams &m) {
+        m.handSkinFromFace = false;
+        m.handFaceColourMinPct = 0.0;
+    });
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.rightHand.medianErrorCm, 10.0);
 }
@@ -73,15 +76,45 @@ TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)
 // "What changed" 66): the desk pieces the warm light carried into the box
 // hold none (14-16 units off the face) and are refused, located or
 // tracked. At seed 3 both hands were located on the desk and tracked onto
-// each other's places (42.5 / 31.1 cm, swap 2267 ms). Asserted: every
-// promise with the rule (the default), both hands over 10 cm off and a
-// swap over 500 ms without.
+// each other's places (42.5 / 31.1 cm, swap 2267 ms). Asserted with the box
+// fixed (handSkinFromFace off, as when the rule was made): every promise
+// with the rule, both hands over 10 cm off and a swap over 500 ms without.
 TEST(TypingE2E, FaceColourKeepsTheDeskOutAtSeed3)
 {
-    const hot::eval::Metrics with = lightingAtSeed(3, [](hlModuleParams &) {});
-    const hot::eval::Metrics without = lightingAtSeed(3, [](hlModuleParams &m) { m.handFaceColourMinPct = 0.0; });
+    const hot::eval::Metrics with = lightingAtSeed(3, [](hlModuleParams &m) { m.handSkinFromFace = false; });
+    const hot::eval::Metrics without = lightingAtSeed(3, [](hlModuleParams &m) {
+        m.handSkinFromFace = false;
+        m.handFaceColourMinPct = 0.0;
+    });
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.rightHand.medianErrorCm, 10.0);
     EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
     EXPECT_GT(without.swaps.longestMs, 500.0);
+}
+
+// In the hard room the warm light carries the grey desk (nr 84-92, ng
+// 81-88 beside the hands) to the fixed box's lower corner (nr 85, ng 83),
+// its noise half inside it: the speckled desk joined the typing hands'
+// skin. At seed 7 (hot_eval --seed 7 --scenarios typing --variants hard
+// --trace) the right hand was refused as furniture-sized in frames 0-15
+// and tracked on its bare forearm 9-27 cm off; the left hand's candidate
+// was refused as leading to the other shoulder (the desk joined the
+// hands) and a blob on the skin-coloured cabinet's lower edge, at the
+// desk's depth, 30 cm beside the hand, was accepted and tracked 81 % of
+// the run; at seed 9 both hands were tracked on their forearms' elbow
+// ends 10-25 cm off while the light was warm (frames 1-58), the end too
+// wide to be a hand. With the hands' box following the face's nr up
+// (handSkinFromFace, handSkinMaxShiftDown 0) the desk stays out. Asserted
+// at seeds 7 and 9: every promise holds; without the option both hands
+// are over 10 cm off.
+TEST(TypingE2E, HardDeskKeptOutByTheFacesLightAtSeeds7And9)
+{
+    for (const std::uint64_t seed : {7u, 9u}) {
+        const hot::e2e::Counterfactual run = hot::e2e::counterfactual(
+            "typing", "hard", seed, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFromFace = false; },
+            {hot::e2e::measure::rightHand, hot::e2e::measure::leftHand, hot::e2e::measure::longestSwap});
+        hot::e2e::expectAllHold(run.with);
+        EXPECT_GT(run.without.rightHand.medianErrorCm, 10.0);
+        EXPECT_GT(run.without.leftHand.medianErrorCm, 10.0);
+    }
 }

@@ -417,14 +417,19 @@ struct hlModuleParams {
     /// option typing lightingChanges holds every promise at seeds 1-5. JPEG's
     /// chroma blur moves the face's ng by +0.8 (nr by -0.1), and a box moved
     /// 1 in ng lost the resting left hand (waving jpeg 100 % -> 0 %), hence
-    /// handSkinMaxShiftNg 0. Off by default: the hard room's hands under
-    /// JPEG and motion blur lose their blended edge pixels that the warm
-    /// light lifted into the fixed box, and still, strokes and crossing
-    /// hard break at seed 1 as they do without the lighting drift
-    /// (docs/CHANGES.md "What changed" 58).
-    bool handSkinFromFace = false;
+    /// handSkinMaxShiftNg 0. Off until change 86 (docs/CHANGES.md "What
+    /// changed" 58): the hard room's hands under JPEG and motion blur lost
+    /// their blended edge pixels that the warm light lifted into the fixed
+    /// box. On since: in the hard room the warm desk, its noise half inside
+    /// the fixed box, joined the typing hands (seeds 7 and 9: hands 13-31
+    /// cm off), and the later rules keep the blended hands. The box moves
+    /// down (a cool light) at most handSkinMaxShiftDown: moved down it takes
+    /// in the grey the light cooled (walking hard's far right hand 3.8 ->
+    /// 5.6 cm at seed 3, strokes hard's right hand 3.6 -> 4.1 cm).
+    bool handSkinFromFace = true;
     double handSkinMaxShift = 8.0;
     double handSkinMaxShiftNg = 0.0;
+    double handSkinMaxShiftDown = 0.0;
     /// A hand keeps the face's skin colour: a hand candidate (located, or
     /// tracked) with fewer than handFaceColourMinPct % of a hand's area
     /// [px, at its depth] of skin pixels within handFaceColourRadius (nr,
