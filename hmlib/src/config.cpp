@@ -144,6 +144,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"shoulderBelowHeadCm", &m.shoulderBelowHeadCm},
           {"handSkinFromFace", &m.handSkinFromFace}, {"handSkinMaxShift", &m.handSkinMaxShift},
           {"handSkinMaxShiftNg", &m.handSkinMaxShiftNg}, {"handSkinMaxShiftDown", &m.handSkinMaxShiftDown},
+          {"handSkinFaceMaxCm", &m.handSkinFaceMaxCm},
           {"handFaceColourMinPct", &m.handFaceColourMinPct},
           {"handFaceColourRadius", &m.handFaceColourRadius},
           {"handLocateArmEnd", &m.handLocateArmEnd},

@@ -401,8 +401,17 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
     // Up with a warm light, which carries the grey desk into the fixed box
     // from below; down only handSkinMaxShiftDown, which would bring the
     // grey in where a cool light left it (hlModuleParams::handSkinMaxShiftDown).
-    const double shiftR = std::clamp(sumR / count - seedR, -p.handSkinMaxShiftDown, p.handSkinMaxShift);
-    const double shiftG = std::clamp(sumG / count - seedG, -p.handSkinMaxShiftNg, p.handSkinMaxShiftNg);
+    // A far person's hands keep the seed's box (handSkinFaceMaxCm): their
+    // few pixels are mostly edge blended with the shirt, which the warm
+    // light lifted into the box and a moved box loses (walking hard's right
+    // hand 3.8 -> 5.0 cm at seed 3), and no desk lies under them.
+    tlRectified geometry;
+    const bool far = p.handSkinFaceMaxCm > 0.0 && tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS &&
+                     beyondCm(geometry, location.id, p.handSkinFaceMaxCm);
+    const double up = far ? 0.0 : p.handSkinMaxShift, down = far ? 0.0 : p.handSkinMaxShiftDown;
+    const double ng = far ? 0.0 : p.handSkinMaxShiftNg;
+    const double shiftR = std::clamp(sumR / count - seedR, -down, up);
+    const double shiftG = std::clamp(sumG / count - seedG, -ng, ng);
     const int dr = static_cast<int>(std::lround(shiftR)), dg = static_cast<int>(std::lround(shiftG));
     state.handColour = tlColorBounds{seed.nrMin + dr, seed.nrMax + dr, seed.ngMin + dg, seed.ngMax + dg};
     state.haveFaceColour = true;

@@ -481,3 +481,18 @@ TEST(WalkingE2E, BeigeShirtSeed9HandsAtTheFacesDepthFoundBesideTheFace)
     EXPECT_LE(beside.swaps.longestMs, 500.0);
     EXPECT_GT(inFrontOnly.rightHand.medianErrorCm, 20.0);
 }
+
+// A far person's hands keep the seed's skin box (handSkinFaceMaxCm 210):
+// the box that follows the face's warm light up (handSkinFromFace, change
+// 86) loses the far hands' edge pixels blended with the shirt, which are
+// most of their few pixels. Walking hard at seed 3, measured: right hand
+// 3.8 cm with the fixed box for the far person, 5.0 cm (over the promise's
+// 4) with the box moving at any distance.
+TEST(WalkingE2E, HardSeed3FarHandsKeepTheSeedsSkinBox)
+{
+    const auto [with, without] = hot::e2e::counterfactual(
+        "walking", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFaceMaxCm = 0.0; },
+        {hot::e2e::measure::rightHand, hot::e2e::measure::leftHand});
+    EXPECT_LE(with.rightHand.medianErrorCm, 4.0);
+    EXPECT_GT(without.rightHand.medianErrorCm, 4.5);
+}

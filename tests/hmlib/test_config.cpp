@@ -229,7 +229,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     hlModuleParams module;
     std::string error;
     ASSERT_TRUE(hlParamsLoad(writeYaml("hl_on.yml", "module:\n  handSkinFromFace: 0\n  handBlockPx: 9\n"
-                                                    "  handSkinMaxShiftNg: 2\n  handSkinMaxShiftDown: 8\n"
+                                                    "  handSkinMaxShiftNg: 2\n  handSkinMaxShiftDown: 8\n  handSkinFaceMaxCm: 0\n"
                                                     "  handFaceColourMinPct: 0\n  handFaceColourRadius: 5\n"
                                                     "  headCentreBehindFaceCm: 3\n  furnitureMinAreaCm2: 1200\n"
                                                     "  handPastFaceMinGapPx: -1\n  handPastFaceSkinMaxGapPx: 0\n  headRegrowWhole: 0\n"
@@ -247,6 +247,7 @@ TEST(hlParamsLoad, ModuleSwitchesAreZeroOrOne)
     EXPECT_FALSE(module.handSkinFromFace); // default on
     EXPECT_DOUBLE_EQ(module.handSkinMaxShiftNg, 2.0); // default 0: nr only
     EXPECT_DOUBLE_EQ(module.handSkinMaxShiftDown, 8.0); // default 0: up only
+    EXPECT_DOUBLE_EQ(module.handSkinFaceMaxCm, 0.0); // default 210
     EXPECT_DOUBLE_EQ(module.handFaceColourMinPct, 0.0); // default 10
     EXPECT_DOUBLE_EQ(module.handFaceColourRadius, 5.0); // default 7
     EXPECT_EQ(module.handBlockPx, 9);

@@ -430,6 +430,10 @@ struct hlModuleParams {
     double handSkinMaxShift = 8.0;
     double handSkinMaxShiftNg = 0.0;
     double handSkinMaxShiftDown = 0.0;
+    /// A face beyond this distance [cm] leaves its hands the seed's box
+    /// (its few-pixel hands are mostly edge blended with the shirt, which a
+    /// moved box loses; no desk lies under them). 0: any face moves it.
+    double handSkinFaceMaxCm = 210.0;
     /// A hand keeps the face's skin colour: a hand candidate (located, or
     /// tracked) with fewer than handFaceColourMinPct % of a hand's area
     /// [px, at its depth] of skin pixels within handFaceColourRadius (nr,
