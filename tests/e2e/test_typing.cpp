@@ -53,7 +53,7 @@ hot::eval::Metrics lightingAtSeed(std::uint64_t seed, const std::function<void(h
 // right hand was located on the desk 30-39 cm beside it and kept there for
 // frames 0-56. With the hands' box following the face's nr
 // (handSkinFromFace, docs/CHANGES.md "What changed" 58; on by default
-// since 86) every promise holds. Asserted at seed 2: all hold with the
+// since 89) every promise holds. Asserted at seed 2: all hold with the
 // option, the right hand more than 10 cm off without it and without the
 // face's colour rule (handFaceColourMinPct, below; 35 cm measured).
 TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)

@@ -484,7 +484,7 @@ TEST(WalkingE2E, BeigeShirtSeed9HandsAtTheFacesDepthFoundBesideTheFace)
 
 // A far person's hands keep the seed's skin box (handSkinFaceMaxCm 210):
 // the box that follows the face's warm light up (handSkinFromFace, change
-// 86) loses the far hands' edge pixels blended with the shirt, which are
+// 89) loses the far hands' edge pixels blended with the shirt, which are
 // most of their few pixels. Walking hard at seed 3, measured: right hand
 // 3.8 cm with the fixed box for the far person, 5.0 cm (over the promise's
 // 4) with the box moving at any distance.

@@ -417,7 +417,7 @@ struct hlModuleParams {
     /// option typing lightingChanges holds every promise at seeds 1-5. JPEG's
     /// chroma blur moves the face's ng by +0.8 (nr by -0.1), and a box moved
     /// 1 in ng lost the resting left hand (waving jpeg 100 % -> 0 %), hence
-    /// handSkinMaxShiftNg 0. Off until change 86 (docs/CHANGES.md "What
+    /// handSkinMaxShiftNg 0. Off until change 89 (docs/CHANGES.md "What
     /// changed" 58): the hard room's hands under JPEG and motion blur lost
     /// their blended edge pixels that the warm light lifted into the fixed
     /// box. On since: in the hard room the warm desk, its noise half inside
