@@ -12,6 +12,7 @@ add_library(hmLib
   src/module.cpp
   src/module_locate.cpp
   src/module_rules.cpp
+  src/module_far_depth.cpp
   src/module_track_hand.cpp
   src/module_track_head.cpp
   src/module_window.cpp

@@ -67,6 +67,13 @@ struct hlModule::State {
     // The frames in a row a far head missed by trackLib was placed on its
     // face's depth instead (placeMissedFarHead).
     int headFarMissPlaced = 0;
+    // Each part's filtered distance along its viewing ray [cm], its rate
+    // [cm/s] and when [ms] it was last filtered (filterFarDepth; timeMs < 0:
+    // none), indexed by farDepthSlot.
+    struct FarDepth {
+        double rangeCm = 0.0, rateCmPerS = 0.0, timeMs = -1.0;
+    };
+    FarDepth farDepth[3];
     // The hands' colour bounds centred on the face's chromaticity
     // (hlModuleParams::handSkinFromFace), once a face has been measured.
     // The furniture volumes each hand's search found (index 0 left, 1

@@ -32,6 +32,11 @@ const tlPoint *measuredHand(const hlObject &hand);
 void correctLocation(hlModule::State &state, tlTracker *tracker, tlObject *object, tlPoint *location,
                      const tlPoint *head = nullptr, const tlPoint *otherHand = nullptr);
 
+// Filters a tracked part's reported distance along its viewing ray beyond
+// farDepthFromCm (hlModuleParams::farDepthNoisePx): `location`'s world
+// members only; the tracker's object keeps its measurement.
+void filterFarDepth(hlModule::State &state, tlTracker *tracker, const tlObject &object, tlPoint &location);
+
 // The traced name of a tracked part.
 const char *partName(const tlObject &object);
 

@@ -279,5 +279,7 @@ int hlmodule::trackHand(tlTracker *tracker, tlPoint *location, tlObject *object,
     tlRectified geometry;
     if (status == TL_OK && tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS)
         measureHandShape(tracker, state, *object, object->location, geometry);
+    if (status == TL_OK)
+        filterFarDepth(state, tracker, *object, *location);
     return status;
 }

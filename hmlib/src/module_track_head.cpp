@@ -412,6 +412,8 @@ int hlmodule::trackHead(tlTracker *tracker, tlPoint *location, tlObject *object,
     // disparity range).
     if (status == TL_OK && covered)
         object->areaPx = std::max(object->areaPx, before.areaPx);
+    if (status == TL_OK)
+        filterFarDepth(state, tracker, *object, *location);
     if (status == TL_OK || !hidden)
         return status;
     return holdMissedHead(tracker, state, covered, object, before, status, location, lastReported);

@@ -53,6 +53,29 @@ struct hlModuleParams {
     /// 1-3 under 2 cm; 4.0 has the smallest worst case (1.6 cm).
     double headCentreAboveFaceCm = 3.0;
     double headCentreBehindFaceCm = 4.0;
+    /// A far part's reported distance along its viewing ray is filtered
+    /// over its tracked frames, as its stereo noise demands: the depth's
+    /// scatter from a disparity noise of farDepthNoisePx [px] grows as the
+    /// distance squared (z^2 / (f B) per px: 2.5 cm at 3 m for 0.1 px,
+    /// ten times its sideways scatter), so an alpha-beta filter on the
+    /// range (a constant-velocity prediction) weighs the measurement by
+    /// alpha = m^2 / (m^2 + sigma^2), m the part's own depth movement off
+    /// that prediction in a frame [cm] (farDepthHeadMoveCm for the head,
+    /// which walks smoothly; farDepthMoveCm for a hand, which swings) and sigma the
+    /// stereo scatter at its distance; the rate's gain is alpha^2 / (2 -
+    /// alpha). Only for a part beyond farDepthFromCm [cm] from the rig
+    /// along its ray (the near scenes' standing person's head is 203-208 cm
+    /// away along it, 234 at most in pointing hard: untouched, cell for
+    /// cell; at 200 their p95s moved); a measurement farDepthGateCm [cm] off
+    /// the prediction, or after farDepthMaxGapMs [ms] untracked, restarts
+    /// it. Walking hard: the far hands' depth scatters 3-4 cm frame to
+    /// frame, the head's 2-3 cm (CHANGES 86). farDepthNoisePx 0: off.
+    double farDepthNoisePx = 0.1;
+    double farDepthMoveCm = 4.0;
+    double farDepthHeadMoveCm = 8.0;
+    double farDepthFromCm = 215.0;
+    double farDepthGateCm = 15.0;
+    double farDepthMaxGapMs = 100.0;
     /// A far face's depth is re-measured on its own skin pixels (the
     /// tracked blob's box) with a block of headFarBlockPx [px] over its
     /// disparity +- (headFarMaxShiftPx + 0.5) px, the median taken, when
