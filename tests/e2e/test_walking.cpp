@@ -496,3 +496,29 @@ TEST(WalkingE2E, HardSeed3FarHandsKeepTheSeedsSkinBox)
     EXPECT_LE(with.rightHand.medianErrorCm, 4.0);
     EXPECT_GT(without.rightHand.medianErrorCm, 4.5);
 }
+
+// The far parts' depth filtered by its stereo scatter (hlModuleParams::
+// farDepthNoisePx, docs/CHANGES.md "What changed" 86): beyond 2 m a tenth
+// of a pixel of disparity is 1-3 cm of depth, and the walking hands' and
+// head's depth scattered 2-4 cm frame to frame, ten times their sideways
+// scatter; each cm of a hand's or the head's depth is about 2.3 deg of an
+// arm's horizontal angle at 3 m. Walking skinFurniture at seed 3: the
+// right arm's horizontal median 5.1 deg unfiltered (the promise broken),
+// under 5 filtered; walking hard at seed 1, where the arms stay broken,
+// both arms' medians fall.
+TEST(WalkingE2E, SkinFurnitureSeed3ArmFromTheFilteredFarDepth)
+{
+    const auto unfiltered = [](hlModuleParams &m) { m.farDepthNoisePx = 0.0; };
+    hot::e2e::expectHolds(runAtSeed("skinFurniture", 3), {"right arm angles median <= 5 deg"});
+    EXPECT_FALSE(hot::e2e::promiseHeld(runAtSeed("skinFurniture", 3, unfiltered), "right arm angles median <= 5 deg"));
+}
+
+TEST(WalkingE2E, HardArmsFromTheFilteredFarDepth)
+{
+    const hot::e2e::Counterfactual run = counterfactual(
+        "walking", "hard", [](hlModuleParams &m) { m.farDepthNoisePx = 0.0; },
+        {measure::rightArmHor, measure::leftArmHor, measure::headMedian});
+    EXPECT_LT(run.with.pose.right.horDeg, run.without.pose.right.horDeg - 0.3);
+    EXPECT_LT(run.with.pose.left.horDeg, run.without.pose.left.horDeg - 0.3);
+    EXPECT_LT(run.with.head.medianErrorCm, run.without.head.medianErrorCm);
+}
