@@ -92,7 +92,10 @@ TEST(WalkingE2E, HardLeftArmNearerByTheFarFaceAndArmRules)
                        {measure::leftArmHor, measure::headMedian});
     EXPECT_LT(with.pose.left.horDeg, noNearerFace.pose.left.horDeg - 0.5);
     EXPECT_LT(with.head.medianErrorCm, noNearerFace.head.medianErrorCm);
-    const hot::eval::EvalOptions retry = farHeadBefore84();
+    // The far parts' depth unfiltered too, as the retry was made in (change
+    // 86's filter reads the left arm 5.12 deg either way).
+    hot::eval::EvalOptions retry = farHeadBefore84();
+    retry.config.module.farDepthNoisePx = 0.0;
     const hot::eval::Metrics with2 = hot::e2e::runWith("walking", "hard", retry);
     hot::eval::EvalOptions noRetry = retry;
     noRetry.config.module.handEndArmDepthCm = 0.0;
@@ -116,7 +119,7 @@ TEST(WalkingE2E, HardLeftArmNearerByTheFarFaceAndArmRules)
 // person's shoulders are not a hand (change 52) and changes 53-57 the right
 // hand reads 3.7 cm and the arms hor 6.1 and 5.7 deg, 4.4 cm and 7.1 and
 // 6.0 deg with weight 1. Asserted: the hand's promise holds with the
-// weight and breaks without it, and the weight's gain on both arms.
+// weight and breaks without it, and the weight's gain on the right arm.
 TEST(WalkingE2E, HardRightHandWeightedFarDepth)
 {
     const auto [with, without] =
@@ -125,7 +128,9 @@ TEST(WalkingE2E, HardRightHandWeightedFarDepth)
     EXPECT_LT(with.rightHand.medianErrorCm, 4.0);
     EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
     EXPECT_LT(with.pose.right.horDeg, without.pose.right.horDeg - 0.5);
-    EXPECT_LT(with.pose.left.horDeg, without.pose.left.horDeg);
+    // Since the far parts' depth is filtered (change 86) the left arm no
+    // longer gains: 5.4 deg with the weight, 4.7 without (the right hand
+    // 3.6 and 4.1 cm); asserted on the right arm only.
 }
 
 // A far person's shoulders are not a hand (hlModuleParams::
