@@ -93,7 +93,7 @@ TEST(WalkingE2E, HardLeftArmNearerByTheFarFaceAndArmRules)
     EXPECT_LT(with.pose.left.horDeg, noNearerFace.pose.left.horDeg - 0.5);
     EXPECT_LT(with.head.medianErrorCm, noNearerFace.head.medianErrorCm);
     // The far parts' depth unfiltered too, as the retry was made in (change
-    // 86's filter reads the left arm 5.12 deg either way).
+    // 90's filter reads the left arm 5.12 deg either way).
     hot::eval::EvalOptions retry = farHeadBefore84();
     retry.config.module.farDepthNoisePx = 0.0;
     const hot::eval::Metrics with2 = hot::e2e::runWith("walking", "hard", retry);
@@ -128,7 +128,7 @@ TEST(WalkingE2E, HardRightHandWeightedFarDepth)
     EXPECT_LT(with.rightHand.medianErrorCm, 4.0);
     EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
     EXPECT_LT(with.pose.right.horDeg, without.pose.right.horDeg - 0.5);
-    // Since the far parts' depth is filtered (change 86) the left arm no
+    // Since the far parts' depth is filtered (change 90) the left arm no
     // longer gains: 5.4 deg with the weight, 4.7 without (the right hand
     // 3.6 and 4.1 cm); asserted on the right arm only.
 }
@@ -503,7 +503,7 @@ TEST(WalkingE2E, HardSeed3FarHandsKeepTheSeedsSkinBox)
 }
 
 // The far parts' depth filtered by its stereo scatter (hlModuleParams::
-// farDepthNoisePx, docs/CHANGES.md "What changed" 86): beyond 2 m a tenth
+// farDepthNoisePx, docs/CHANGES.md "What changed" 90): beyond 2 m a tenth
 // of a pixel of disparity is 1-3 cm of depth, and the walking hands' and
 // head's depth scattered 2-4 cm frame to frame, ten times their sideways
 // scatter; each cm of a hand's or the head's depth is about 2.3 deg of an

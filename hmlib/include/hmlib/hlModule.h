@@ -69,7 +69,7 @@ struct hlModuleParams {
     /// cell; at 200 their p95s moved); a measurement farDepthGateCm [cm] off
     /// the prediction, or after farDepthMaxGapMs [ms] untracked, restarts
     /// it. Walking hard: the far hands' depth scatters 3-4 cm frame to
-    /// frame, the head's 2-3 cm (CHANGES 86). farDepthNoisePx 0: off.
+    /// frame, the head's 2-3 cm (CHANGES 90). farDepthNoisePx 0: off.
     double farDepthNoisePx = 0.1;
     double farDepthMoveCm = 4.0;
     double farDepthHeadMoveCm = 8.0;
