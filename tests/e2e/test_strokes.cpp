@@ -230,16 +230,21 @@ TEST(StrokesCleanE2E, SeedFiveTheRestingHandIsLocatedOnItsOwnSurface)
     EXPECT_GE(with.rightHand.detectedFrames, without.rightHand.detectedFrames + 15);
 }
 
-// The hands' box follows the face's nr up with a warm light
-// (handSkinFromFace), not down with a cool one (handSkinMaxShiftDown 0):
-// moved down it takes in the grey the light cooled, which joins the small
-// blended hand. Seed 3's hard right hand, measured: 3.8 cm with the box
-// moving up only, 4.1 cm (over the promise's 4) moving both ways by 8.
+// The hands' box, when it follows the face (handSkinFromFace, off by
+// default), follows its nr up with a warm light, not down with a cool one
+// (handSkinMaxShiftDown 0): moved down it takes in the grey the light
+// cooled, which joins the small blended hand. Seed 3's hard right hand,
+// measured: 3.8 cm with the box moving up only, 4.1 cm (over the promise's
+// 4) moving both ways by 8.
 TEST(StrokesHardE2E, SeedThreeTheSkinBoxMovesUpOnly)
 {
-    const auto [with, without] = counterfactual(
-        "strokes", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handSkinMaxShiftDown = 8.0; },
-        {measure::rightHand, measure::strokesF1});
+    hot::eval::EvalOptions upOnly, bothWays;
+    upOnly.config.module.handSkinFromFace = bothWays.config.module.handSkinFromFace = true;
+    bothWays.config.module.handSkinMaxShiftDown = 8.0;
+    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "hard", upOnly, 3);
+    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "hard", bothWays, 3);
+    std::printf("strokes/hard/seed 3: right hand %.2f cm up only, %.2f cm both ways\n", with.rightHand.medianErrorCm,
+                without.rightHand.medianErrorCm);
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.2);
 }
