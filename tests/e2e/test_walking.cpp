@@ -492,7 +492,8 @@ TEST(WalkingE2E, BeigeShirtSeed9HandsAtTheFacesDepthFoundBesideTheFace)
 // 89) loses the far hands' edge pixels blended with the shirt, which are
 // most of their few pixels. Walking hard at seed 3, measured: right hand
 // 3.8 cm with the fixed box for the far person, 5.0 cm (over the promise's
-// 4) with the box moving at any distance.
+// 4) with the box moving at any distance; with the far depth filter
+// (change 90) 3.7 and 4.2 cm.
 TEST(WalkingE2E, HardSeed3FarHandsKeepTheSeedsSkinBox)
 {
     hot::eval::EvalOptions nearOnly, anyDistance;
@@ -503,7 +504,7 @@ TEST(WalkingE2E, HardSeed3FarHandsKeepTheSeedsSkinBox)
     std::printf("walking/hard/seed 3: right hand %.2f cm near faces only, %.2f cm at any distance\n",
                 with.rightHand.medianErrorCm, without.rightHand.medianErrorCm);
     EXPECT_LE(with.rightHand.medianErrorCm, 4.0);
-    EXPECT_GT(without.rightHand.medianErrorCm, 4.5);
+    EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
 }
 
 // The far parts' depth filtered by its stereo scatter (hlModuleParams::

@@ -489,13 +489,14 @@ TEST(hlModule, FarHeadBeforeSkinColouredCabinet)
     report("walking, skin furniture, +- 4 px shape plane", whole);
     hlModuleParams noBehindRule = eightPx;
     noBehindRule.handBehindBlobMaxPx = 0.0;
-    // Also without the small blob's core judged (locate.core_side), the
-    // situation the rule was made in: with it the right hand is found in 1
-    // of these frames, 10 without (not traced; docs/CHANGES.md, "What
-    // changed" 83).
+    // Also without the small blob's core judged (locate.core_side) nor its
+    // box a pixel off (locate.shift), the situation the rule was made in:
+    // with them the right hand is found in 1 of these frames, 10 without
+    // (not traced; docs/CHANGES.md, "What changed" 83 and 86).
     tlParams noCore;
     tlParamsDefault(&noCore);
     noCore.locateCoreSidePx = 0;
+    noCore.locateShiftPx = 0;
     const RunErrors anyHand = runScene(options, noBehindRule, {}, &noCore);
     report("walking, skin furniture, no hand-behind-blob rule", anyHand);
 
