@@ -211,12 +211,12 @@ bool hlHuman::reclaimTakenHand(const bool wasPresent[2], const bool foundBlob[2]
         if ((hlWorld(missed.trackLocation()).head<2>() - blob).norm() >= params_.handHiddenBehindCm ||
             (blob - head_.location().head<2>()).norm() < params_.handHiddenBeforeFaceCm)
             continue;
-        const std::optional<Eigen::Vector2d> own = heading(*memories[i], tMs), takers = heading(*memories[1 - i], tMs);
+        const std::optional<Eigen::Vector3d> own = heading(*memories[i], tMs), takers = heading(*memories[1 - i], tMs);
         // The blob continues the missed hand (as a hand found afresh near
         // a prediction, hlParams::handContinuityCm), and the taker's hand
-        // clearly less.
-        if (!own || (blob - *own).norm() > params_.handContinuityCm ||
-            (takers && (blob - *own).norm() + margin > (blob - *takers).norm()))
+        // clearly less; across the image.
+        if (!own || (blob - own->head<2>()).norm() > params_.handContinuityCm ||
+            (takers && (blob - own->head<2>()).norm() + margin > (blob - takers->head<2>()).norm()))
             continue;
         rightHand_.swapState(leftHand_);
         ++handSwaps_;
@@ -225,11 +225,11 @@ bool hlHuman::reclaimTakenHand(const bool wasPresent[2], const bool foundBlob[2]
     return false;
 }
 
-std::optional<Eigen::Vector2d> hlHuman::heading(const HandMemory &memory, double tMs) const
+std::optional<Eigen::Vector3d> hlHuman::heading(const HandMemory &memory, double tMs) const
 {
     if (!memory.valid || tMs - memory.tMs > params_.handMemoryMs)
         return std::nullopt;
-    return Eigen::Vector2d((memory.seen + memory.seenVelocity * ((tMs - memory.tMs) / 1000.0)).head<2>());
+    return Eigen::Vector3d(memory.seen + memory.seenVelocity * ((tMs - memory.tMs) / 1000.0));
 }
 
 bool hlHuman::onSwappedSides(const hlObject &found, const hlObject &other, bool right) const
@@ -244,7 +244,10 @@ bool hlHuman::atOthersPrediction(const hlObject &found, const hlObject &other, c
                                  double tMs) const
 {
     const double margin = params_.handHiddenContinuityCm;
-    if (margin <= 0.0 || !others.valid || other.status() != hlStatus::Ok || tMs - others.tMs > params_.handMemoryMs)
+    if (margin <= 0.0 || other.status() != hlStatus::Ok)
+        return false;
+    const std::optional<Eigen::Vector3d> predicted = heading(others, tMs);
+    if (!predicted)
         return false;
     // The hands in the order the exchange gives them: the found one on the
     // other label's side of the tracked one (the right hand towards -X). A
@@ -253,8 +256,7 @@ bool hlHuman::atOthersPrediction(const hlObject &found, const hlObject &other, c
     const double foundSide = right ? 1.0 : -1.0;
     if (foundSide * (found.measured().x() - other.measured().x()) <= 0.0)
         return false;
-    const Eigen::Vector3d heading = others.seen + others.seenVelocity * ((tMs - others.tMs) / 1000.0);
-    return (found.measured() - heading).norm() + margin <= (other.measured() - heading).norm();
+    return (found.measured() - *predicted).norm() + margin <= (other.measured() - *predicted).norm();
 }
 
 // A measurement's velocity is read from the measurement before only when

@@ -137,6 +137,23 @@ struct Counterfactual {
     hot::eval::Metrics without;
 };
 
+// Prints each of `measures` on a run with a rule and one without it.
+inline void printMeasures(const std::string &scenario, const std::string &variant, std::uint64_t seed,
+                          const hot::eval::Metrics &with, const hot::eval::Metrics &without,
+                          const std::vector<Measure> &measures)
+{
+    std::printf("%s/%s", scenario.c_str(), variant.c_str());
+    if (seed != 1)
+        std::printf("/seed %llu", static_cast<unsigned long long>(seed));
+    std::printf(":");
+    for (const Measure &m : measures) {
+        const std::string unit = *m.unit ? std::string(" ") + m.unit : "";
+        std::printf(" %s %.4g%s, %.4g%s without the rule;", m.name, m.of(with), unit.c_str(), m.of(without),
+                    unit.c_str());
+    }
+    std::printf("\n");
+}
+
 // The counterfactual of `scenario` with scene `variant` at scene `seed`:
 // `change` sets the options of the run without the rule, from the defaults
 // (e.g. [](hot::eval::EvalOptions &o) { o.config.human.handPredictMs = 0.0; }).
@@ -148,16 +165,27 @@ inline Counterfactual counterfactual(const std::string &scenario, const std::str
     hot::eval::EvalOptions options;
     change(options);
     Counterfactual run{runOnce(scenario, variant, seed), runWith(scenario, variant, options, seed)};
-    std::printf("%s/%s", scenario.c_str(), variant.c_str());
-    if (seed != 1)
-        std::printf("/seed %llu", static_cast<unsigned long long>(seed));
-    std::printf(":");
-    for (const Measure &m : measures) {
-        const std::string unit = *m.unit ? std::string(" ") + m.unit : "";
-        std::printf(" %s %.4g%s, %.4g%s without the rule;", m.name, m.of(run.with), unit.c_str(), m.of(run.without),
-                    unit.c_str());
-    }
-    std::printf("\n");
+    printMeasures(scenario, variant, seed, run.with, run.without, measures);
+    return run;
+}
+
+// Two runs of a rule that is off by default (asked for what it does):
+// `on` sets the options of both from the defaults, `off` those of the run
+// without the rule on top of them. Prints each of `measures` on both.
+struct Compared {
+    hot::eval::Metrics with, without;
+};
+inline Compared compareOptions(const std::string &scenario, const std::string &variant, std::uint64_t seed,
+                               const std::function<void(hot::eval::EvalOptions &)> &on,
+                               const std::function<void(hot::eval::EvalOptions &)> &off,
+                               const std::vector<Measure> &measures)
+{
+    hot::eval::EvalOptions withOptions;
+    on(withOptions);
+    hot::eval::EvalOptions withoutOptions = withOptions;
+    off(withoutOptions);
+    Compared run{runWith(scenario, variant, withOptions, seed), runWith(scenario, variant, withoutOptions, seed)};
+    printMeasures(scenario, variant, seed, run.with, run.without, measures);
     return run;
 }
 

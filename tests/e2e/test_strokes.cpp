@@ -238,13 +238,10 @@ TEST(StrokesCleanE2E, SeedFiveTheRestingHandIsLocatedOnItsOwnSurface)
 // 4) moving both ways by 8.
 TEST(StrokesHardE2E, SeedThreeTheSkinBoxMovesUpOnly)
 {
-    hot::eval::EvalOptions upOnly, bothWays;
-    upOnly.config.module.handSkinFromFace = bothWays.config.module.handSkinFromFace = true;
-    bothWays.config.module.handSkinMaxShiftDown = 8.0;
-    const hot::eval::Metrics with = hot::e2e::runWith("strokes", "hard", upOnly, 3);
-    const hot::eval::Metrics without = hot::e2e::runWith("strokes", "hard", bothWays, 3);
-    std::printf("strokes/hard/seed 3: right hand %.2f cm up only, %.2f cm both ways\n", with.rightHand.medianErrorCm,
-                without.rightHand.medianErrorCm);
+    const auto [with, without] = hot::e2e::compareOptions(
+        "strokes", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFromFace = true; },
+        [](hot::eval::EvalOptions &o) { o.config.module.handSkinMaxShiftDown = 8.0; },
+        {measure::rightHand, measure::strokesF1});
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.2);
 }

@@ -496,13 +496,10 @@ TEST(WalkingE2E, BeigeShirtSeed9HandsAtTheFacesDepthFoundBesideTheFace)
 // (change 90) 3.7 and 4.2 cm.
 TEST(WalkingE2E, HardSeed3FarHandsKeepTheSeedsSkinBox)
 {
-    hot::eval::EvalOptions nearOnly, anyDistance;
-    nearOnly.config.module.handSkinFromFace = anyDistance.config.module.handSkinFromFace = true;
-    anyDistance.config.module.handSkinFaceMaxCm = 0.0;
-    const hot::eval::Metrics with = hot::e2e::runWith("walking", "hard", nearOnly, 3);
-    const hot::eval::Metrics without = hot::e2e::runWith("walking", "hard", anyDistance, 3);
-    std::printf("walking/hard/seed 3: right hand %.2f cm near faces only, %.2f cm at any distance\n",
-                with.rightHand.medianErrorCm, without.rightHand.medianErrorCm);
+    const auto [with, without] = hot::e2e::compareOptions(
+        "walking", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFromFace = true; },
+        [](hot::eval::EvalOptions &o) { o.config.module.handSkinFaceMaxCm = 0.0; },
+        {hot::e2e::measure::rightHand, hot::e2e::measure::leftHand});
     EXPECT_LE(with.rightHand.medianErrorCm, 4.0);
     EXPECT_GT(without.rightHand.medianErrorCm, 4.0);
 }

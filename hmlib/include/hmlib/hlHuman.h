@@ -196,9 +196,9 @@ private:
     /// `foundBlob`: whose track found a blob this frame (right, left).
     /// RETURN whether the labels were exchanged.
     bool reclaimTakenHand(const bool wasPresent[2], const bool foundBlob[2], double tMs);
-    /// Where the remembered hand was heading at tMs across the image, if
-    /// remembered within handMemoryMs.
-    std::optional<Eigen::Vector2d> heading(const HandMemory &memory, double tMs) const;
+    /// Where the remembered hand was heading at tMs (its last measurement
+    /// moved on by its velocity), if remembered within handMemoryMs.
+    std::optional<Eigen::Vector3d> heading(const HandMemory &memory, double tMs) const;
     /// Whether the hand found afresh beside the tracked `other` lies on
     /// the sides of the head of swapped labels (the right one if `right`).
     bool onSwappedSides(const hlObject &found, const hlObject &other, bool right) const;
