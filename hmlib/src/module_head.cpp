@@ -417,4 +417,75 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
     state.haveFaceColour = true;
 }
 
+void chooseHandColour(tlTracker *tracker, hlModule::State &state, tlObject &object, bool locating)
+{
+    const hlModuleParams &p = state.params;
+    if (!p.handSkinFromFace || !state.haveFaceColour)
+        return;
+    const int hand = object.type == TL_HL_R_HAND ? 1 : 0;
+    if (locating)
+        state.handShiftCuts[hand] = true;
+    object.color = state.handShiftCuts[hand] ? state.handColour : tlTrackerParams(tracker)->skin;
+}
+
+namespace {
+
+// Beside the hand (a handSkinCutWindowCm square around `at`), the pixels
+// within handSkinCutDepthCm of its depth that the seed's box takes and the
+// moved box does not (`cut`), and those the moved box takes (`kept`).
+// RETURN false when the window cannot be matched.
+bool cutBesideHand(tlTracker *tracker, hlModule::State &state, const tlPoint &at, const tlRectified &geometry,
+                   int &cut, int &kept)
+{
+    const hlModuleParams &p = state.params;
+    const double side = tlScaleWorld2Image(&geometry, p.handSkinCutWindowCm, at.id);
+    const tlWindow window = centredWindow(at.ix, at.iy, side, side, geometry.width, geometry.height);
+    const tlColorBounds &seed = tlTrackerParams(tracker)->skin;
+    tlImage colour;
+    tlDispImage disp;
+    if (window.width <= 0 || window.height <= 0 || !skinAndDisparity(tracker, state, window, seed, geometry, colour, disp))
+        return false;
+    std::vector<unsigned char> seedMask;
+    seedMask.reserve(static_cast<std::size_t>(window.width) * window.height);
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const unsigned char *row = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        seedMask.insert(seedMask.end(), row + window.x, row + window.x + window.width);
+    }
+    if (!skinInWindow(tracker, state, window, state.handColour, geometry, colour))
+        return false;
+    // The disparity band of handSkinCutDepthCm at the hand's depth: d^2 dz / (f B).
+    const double band = at.id * at.id * p.handSkinCutDepthCm / (geometry.focalPx * geometry.baselineCm);
+    cut = kept = 0;
+    std::size_t i = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+        const float *row = reinterpret_cast<const float *>(reinterpret_cast<const unsigned char *>(disp.data) +
+                                                           static_cast<std::size_t>(y) * disp.stride);
+        const unsigned char *moved = colour.data + static_cast<std::size_t>(y) * colour.stride;
+        for (int x = window.x; x < window.x + window.width; ++x, ++i) {
+            if (row[x] == TL_DISP_INVALID || std::abs(row[x] - at.id) > band)
+                continue;
+            kept += moved[x] != 0;
+            cut += seedMask[i] != 0 && !moved[x];
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+void judgeHandColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &at)
+{
+    const hlModuleParams &p = state.params;
+    if (!p.handSkinFromFace || !state.haveFaceColour || p.handSkinCutPct <= 0.0)
+        return;
+    const int hand = object.type == TL_HL_R_HAND ? 1 : 0;
+    tlRectified geometry;
+    int cut = 0, kept = 0;
+    if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS || !cutBesideHand(tracker, state, at, geometry, cut, kept))
+        return;
+    state.handShiftCuts[hand] = kept > 0 && 100.0 * cut >= p.handSkinCutPct * kept;
+    traceLine(state, "hand colour %s: the face's box cuts %d of %d px beside it: %s", hand ? "right" : "left", cut,
+              kept, state.handShiftCuts[hand] ? "moved box" : "seed's box");
+}
+
 } // namespace hlmodule

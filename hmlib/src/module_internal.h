@@ -81,6 +81,10 @@ struct hlModule::State {
     std::vector<std::pair<tlBox, double>> furniture[2];
     bool haveFaceColour = false;
     tlColorBounds handColour{};
+    // Whether each hand (index 0 left, 1 right) takes handColour: while it
+    // is tracked, only while the moved box cuts a surface at its depth
+    // beside it (hlModuleParams::handSkinCutPct, judgeHandColour).
+    bool handShiftCuts[2] = {true, true};
     // The face's mean chromaticity (nr, ng, 0-255) over its skin pixels,
     // measured when it was last located or tracked (measureFaceColour, for
     // hlModuleParams::handFaceColourMinPct), and when [ms] (-1: none yet).
@@ -262,6 +266,13 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
 // default (hlModuleParams::handSkinFromFace says why). The mean itself is
 // kept for the face's colour rule (hlModuleParams::handFaceColourMinPct).
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location);
+// The hand's colour bounds for this frame's search: the face's moved box
+// (handSkinFromFace) while it cuts a surface beside the hand or the hand
+// is searched for (`locating`), else the seed's box.
+void chooseHandColour(tlTracker *tracker, hlModule::State &state, tlObject &object, bool locating);
+// Whether the moved box cuts a surface at the hand's depth beside `at`
+// (hlModuleParams::handSkinCutPct), kept for the hand's next track.
+void judgeHandColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &at);
 // The shares [%] of the head's box at its tracked place holding skin at
 // the head's depth (within its tracked disparity range: the face) and skin
 // at least headCoverNearerPx nearer (what is before the face), from the

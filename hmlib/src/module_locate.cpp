@@ -452,8 +452,7 @@ int hlmodule::locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, t
     if (int status = tlTrackerGeometry(tracker, &geometry); status != TL_SUCCESS)
         return status;
     const bool right = object->type == TL_HL_R_HAND;
-    if (p.handSkinFromFace && state.haveFaceColour)
-        object->color = state.handColour;
+    chooseHandColour(tracker, state, *object, true);
     const hlObject &other = right ? human->leftHand() : human->rightHand();
     // Within arm's reach, on the hand's side of the head (the person faces
     // the camera: the right hand towards -X), from behind the head's plane
@@ -555,6 +554,7 @@ int hlmodule::locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, t
             return TL_LOST;
         }
         traceLine(state, "locate %s: located at (%.1f, %.1f) d %.2f px", name, location->ix, location->iy, location->id);
+        judgeHandColour(tracker, state, *object, *location);
     }
     return status;
 }

@@ -261,8 +261,7 @@ int hlmodule::trackHand(tlTracker *tracker, tlPoint *location, tlObject *object,
     auto &state = *static_cast<hlModule::State *>(moduleData);
     const hlModuleParams &p = state.params;
     const auto *human = static_cast<const hlHuman *>(objectParam);
-    if (p.handSkinFromFace && state.haveFaceColour)
-        object->color = state.handColour;
+    chooseHandColour(tracker, state, *object, false);
     const tlObject before = *object;
     bool elsewhere = false;
     int status = trackHandRules(tracker, location, object, state, human, elsewhere);
@@ -279,7 +278,9 @@ int hlmodule::trackHand(tlTracker *tracker, tlPoint *location, tlObject *object,
     tlRectified geometry;
     if (status == TL_OK && tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS)
         measureHandShape(tracker, state, *object, object->location, geometry);
-    if (status == TL_OK)
+    if (status == TL_OK) {
+        judgeHandColour(tracker, state, *object, *location);
         filterFarDepth(state, tracker, *object, *location);
+    }
     return status;
 }

@@ -459,6 +459,18 @@ struct hlModuleParams {
     /// (its few-pixel hands are mostly edge blended with the shirt, which a
     /// moved box loses; no desk lies under them). 0: any face moves it.
     double handSkinFaceMaxCm = 210.0;
+    /// A tracked hand keeps the moved box only while it cuts a surface at
+    /// the hand's depth beside it: in a handSkinCutWindowCm square around
+    /// the hand, of the pixels within handSkinCutDepthCm [cm] of its
+    /// depth, those the seed's box takes and the moved box does not are at
+    /// least handSkinCutPct % of those the moved box takes (typing's warm
+    /// desk: 30-60 %); otherwise the hand is tracked with the seed's box
+    /// (what the moved box cut there was the hand's own edge, blended with
+    /// the shirt: crossing's and strokes' hands, 5-15 %). A lost hand is
+    /// searched for with the moved box. 0: every hand takes the moved box.
+    double handSkinCutPct = 15.0;
+    double handSkinCutWindowCm = 20.0;
+    double handSkinCutDepthCm = 10.0;
     /// A hand keeps the face's skin colour: a hand candidate (located, or
     /// tracked) with fewer than handFaceColourMinPct % of a hand's area
     /// [px, at its depth] of skin pixels within handFaceColourRadius (nr,
