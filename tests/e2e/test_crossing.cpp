@@ -300,17 +300,21 @@ TEST(CrossingRule, HandRaisedBeforeFaceKeepsHeadHeld)
 // 34 and 38). Since the raised forearm's hand is found at its top
 // (handEndRaisedBandCm, "What changed" 48) it covers the head, and either
 // rule keeps the head (91 of 92, p95 4.6 cm without the jump bound): the
-// counterfactual turns both off.
+// counterfactual turns both off. Both runs keep the hands' seed box
+// (handSkinFromFace off), as when the rules were made: with the box that
+// follows the face (change 91) the run without them keeps the head on the
+// face (p95 4.8 cm either way).
 TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 {
-    const auto [with, without] = counterfactual("crossing", "hard",
-                                                [](hlModuleParams &m) {
-                                                    m.headMissedMaxJumpCm = 0.0;
-                                                    m.handEndRaisedBandCm = 0.0;
-                                                    // the recheck catches the jump at once, as before change 51
-                                                    m.headRecheckGraceDispPx = 0.0;
-                                                },
-                                                {measure::headDetected, measure::headP95});
+    const auto [with, without] = hot::e2e::compareOptions(
+        "crossing", "hard", 1, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFromFace = false; },
+        [](hot::eval::EvalOptions &o) {
+            o.config.module.headMissedMaxJumpCm = 0.0;
+            o.config.module.handEndRaisedBandCm = 0.0;
+            // the recheck catches the jump at once, as before change 51
+            o.config.module.headRecheckGraceDispPx = 0.0;
+        },
+        {measure::headDetected, measure::headP95});
     hot::e2e::expectHolds(with, {"head median <= 2 cm", "left hand median <= 4 cm", "left arm angles median <= 5 deg",
                                  "no swap > 500 ms"});
     EXPECT_GE(with.head.detectedFrames, 89);
@@ -331,15 +335,19 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 // (headCoverSkinPct, "What changed" 72: it holds the head without the hand
 // measured there). Since the merge of changes 70-74 the run without the
 // rule no longer crosses the promises (right hand 3.3 -> 3.95 cm, head 92
-// -> 91 of its 92 frames without it), so the test asserts the gain.
+// -> 91 of its 92 frames without it), so the test asserts the gain. Both
+// runs keep the hands' seed box (handSkinFromFace off), as when the rule
+// was made: with the box that follows the face (change 91) the run without
+// it reads 3.3 cm and 92 frames, against 3.1 and 92 with it.
 TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 {
-    const auto [with, without] = counterfactual("crossing", "hard",
-                                                [](hlModuleParams &m) {
-                                                    m.handEndRaisedBandCm = 0.0;
-                                                    m.headCoverSkinPct = 0.0;
-                                                },
-                                                {measure::rightHand, measure::headDetected});
+    const auto [with, without] = hot::e2e::compareOptions(
+        "crossing", "hard", 1, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFromFace = false; },
+        [](hot::eval::EvalOptions &o) {
+            o.config.module.handEndRaisedBandCm = 0.0;
+            o.config.module.headCoverSkinPct = 0.0;
+        },
+        {measure::rightHand, measure::headDetected});
     hot::e2e::expectHolds(with, {"right hand median <= 4 cm", "head detected >= 98%", "head median <= 2 cm"});
     EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.4);
     EXPECT_LT(without.head.detectedFrames, with.head.detectedFrames);
@@ -369,4 +377,23 @@ TEST(CrossingRule, HeadCoveredByALostHandIsHeld)
     EXPECT_LE(with.head.medianErrorCm, without.head.medianErrorCm + 0.1); // the held frames do not move it
     EXPECT_LT(without.head.detectionRate, 0.98);
     EXPECT_LT(occluded.head.detectionRate, 0.98);
+}
+
+// The face's moved skin box (hlModuleParams::handSkinFromFace) is kept for
+// a tracked hand only while it cuts a surface at the hand's depth beside
+// it (handSkinCutPct): in the hard room the warm light lifts the face's nr
+// 3-4 above the seed's centre, and the box moved up cut the crossing hands'
+// own edge pixels blended with the shirt (the right hand 8 % of its pixels
+// in the first frames), nothing else at their depth. Scene seed 4, hard:
+// every promise holds; with the moved box for every hand the hands swap
+// 1467 ms and both are 7-21 cm off (the labels part at frame 2, the left
+// one on its forearm's elbow end beside the skin-coloured cabinet).
+TEST(CrossingRule, HardSeed4HandsKeepTheSeedsBoxBesideNoSurfaceItCuts)
+{
+    const auto [with, without] = counterfactual(
+        "crossing", "hard", 4, [](hot::eval::EvalOptions &o) { o.config.module.handSkinCutPct = 0.0; },
+        {measure::rightHand, measure::leftHand, measure::longestSwap});
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
+    EXPECT_GT(without.swaps.longestMs, 1000.0);
 }

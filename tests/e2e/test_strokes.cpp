@@ -230,16 +230,22 @@ TEST(StrokesCleanE2E, SeedFiveTheRestingHandIsLocatedOnItsOwnSurface)
     EXPECT_GE(with.rightHand.detectedFrames, without.rightHand.detectedFrames + 15);
 }
 
-// The hands' box, when it follows the face (handSkinFromFace, off by
-// default), follows its nr up with a warm light, not down with a cool one
-// (handSkinMaxShiftDown 0): moved down it takes in the grey the light
-// cooled, which joins the small blended hand. Seed 3's hard right hand,
-// measured: 3.8 cm with the box moving up only, 4.1 cm (over the promise's
-// 4) moving both ways by 8.
+// The hands' box, when it follows the face (handSkinFromFace), follows its
+// nr up with a warm light, not down with a cool one (handSkinMaxShiftDown
+// 0): moved down it takes in the grey the light cooled, which joins the
+// small blended hand. Seed 3's hard right hand, measured with the moved
+// box for every hand (handSkinCutPct 0, as when the rule was made): 3.8 cm
+// with the box moving up only, 4.1 cm (over the promise's 4) moving both
+// ways by 8. With handSkinCutPct's default the tracked hand takes the
+// seed's box (nothing beside it that the moved box cuts): 3.9 cm either way.
 TEST(StrokesHardE2E, SeedThreeTheSkinBoxMovesUpOnly)
 {
     const auto [with, without] = hot::e2e::compareOptions(
-        "strokes", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFromFace = true; },
+        "strokes", "hard", 3,
+        [](hot::eval::EvalOptions &o) {
+            o.config.module.handSkinFromFace = true;
+            o.config.module.handSkinCutPct = 0.0;
+        },
         [](hot::eval::EvalOptions &o) { o.config.module.handSkinMaxShiftDown = 8.0; },
         {measure::rightHand, measure::strokesF1});
     hot::e2e::expectAllHold(with);

@@ -52,8 +52,8 @@ hot::eval::Metrics lightingAtSeed(std::uint64_t seed, const std::function<void(h
 // the fixed skin box's nr range while the light is warm, and at seed 2 the
 // right hand was located on the desk 30-39 cm beside it and kept there for
 // frames 0-56. With the hands' box following the face's nr
-// (handSkinFromFace, docs/CHANGES.md "What changed" 58 and 89; off by
-// default) every promise holds. Asserted at seed 2: all hold with the
+// (handSkinFromFace, docs/CHANGES.md "What changed" 58, 89 and 91) every
+// promise holds. Asserted at seed 2: all hold with the
 // option, the right hand more than 10 cm off without it and without the
 // face's colour rule (handFaceColourMinPct, below; 35 cm measured).
 TEST(TypingE2E, HandSkinFromFaceKeepsTheDeskOutAtSeed2)
@@ -104,17 +104,17 @@ TEST(TypingE2E, FaceColourKeepsTheDeskOutAtSeed3)
 // the run; at seed 9 both hands were tracked on their forearms' elbow
 // ends 10-25 cm off while the light was warm (frames 1-58), the end too
 // wide to be a hand. With the hands' box following the face's nr up
-// (handSkinFromFace, handSkinMaxShiftDown 0) the desk stays out. The
-// option is off by default (it breaks crossing hard at seeds 4, 5 and 7):
-// asserted at seeds 7 and 9, every promise holds with it, and by default
-// (without it) both hands are over 10 cm off.
+// (handSkinFromFace, handSkinMaxShiftDown 0) the desk stays out; the
+// tracked hands keep the moved box, since it cuts the desk beside them
+// (handSkinCutPct). Asserted at seeds 7 and 9: every promise holds by
+// default, and with the fixed box both hands are over 10 cm off.
 TEST(TypingE2E, HardDeskKeptOutByTheFacesLightAtSeeds7And9)
 {
-    hot::eval::EvalOptions faceLight;
-    faceLight.config.module.handSkinFromFace = true;
+    hot::eval::EvalOptions fixedBox;
+    fixedBox.config.module.handSkinFromFace = false;
     for (const std::uint64_t seed : {7u, 9u}) {
-        const hot::eval::Metrics with = hot::e2e::runWith("typing", "hard", faceLight, seed);
-        const hot::eval::Metrics &without = hot::e2e::runOnce("typing", "hard", seed);
+        const hot::eval::Metrics &with = hot::e2e::runOnce("typing", "hard", seed);
+        const hot::eval::Metrics without = hot::e2e::runWith("typing", "hard", fixedBox, seed);
         hot::e2e::expectAllHold(with);
         EXPECT_GT(without.rightHand.medianErrorCm, 10.0);
         EXPECT_GT(without.leftHand.medianErrorCm, 10.0);

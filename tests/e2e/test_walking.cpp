@@ -497,7 +497,11 @@ TEST(WalkingE2E, BeigeShirtSeed9HandsAtTheFacesDepthFoundBesideTheFace)
 TEST(WalkingE2E, HardSeed3FarHandsKeepTheSeedsSkinBox)
 {
     const auto [with, without] = hot::e2e::compareOptions(
-        "walking", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handSkinFromFace = true; },
+        "walking", "hard", 3,
+        [](hot::eval::EvalOptions &o) {
+            o.config.module.handSkinFromFace = true;
+            o.config.module.handSkinCutPct = 0.0; // the moved box for every near hand, as when it was made
+        },
         [](hot::eval::EvalOptions &o) { o.config.module.handSkinFaceMaxCm = 0.0; },
         {hot::e2e::measure::rightHand, hot::e2e::measure::leftHand});
     EXPECT_LE(with.rightHand.medianErrorCm, 4.0);

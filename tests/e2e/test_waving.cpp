@@ -43,6 +43,9 @@ TEST(WavingE2E, JpegHandSkinFromFaceNotMovedInNg)
     hot::eval::EvalOptions nrOnly, withNg;
     nrOnly.config.module.handSkinFromFace = true;
     withNg.config.module.handSkinFromFace = true;
+    // the moved box for every hand, as when the rule was made
+    nrOnly.config.module.handSkinCutPct = 0.0;
+    withNg.config.module.handSkinCutPct = 0.0;
     withNg.config.module.handSkinMaxShiftNg = 8.0;
     const hot::eval::Metrics with = hot::e2e::runWith("waving", "jpeg", nrOnly);
     const hot::eval::Metrics moved = hot::e2e::runWith("waving", "jpeg", withNg);

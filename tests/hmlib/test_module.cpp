@@ -420,14 +420,18 @@ TEST(hlModule, HeadBesideSkinColouredCabinetIsFound)
 // its depth is 38-61 cm wide, over the hand size rule's 30 cm
 // (hlModuleParams::handMaxExtentCm): refused (the hand, joined to the
 // desk, is then not found in these 15 frames; found in 40 of 90 in
-// hot_eval, 1.7 cm median).
+// hot_eval, 1.7 cm median). With the box fixed (handSkinFromFace off), as
+// when the rule was made: the box that follows the face keeps the desk out
+// of the skin, and the left hand is found on its own skin (1.3 cm).
 TEST(hlModule, DeskSliceInFrontOfTheFaceIsNoHand)
 {
     hot::scene::SceneOptions options;
     options.scenario = "typing";
     options.lightingChanges = true;
     options.seconds = 1.0;
-    const RunErrors sized = runScene(options);
+    hlModuleParams fixedBox;
+    fixedBox.handSkinFromFace = false;
+    const RunErrors sized = runScene(options, fixedBox);
     report("typing, lighting changes", sized);
     for (double error : sized.leftHand) // never on the desk's slice
         EXPECT_LT(error, 10.0);
@@ -435,7 +439,7 @@ TEST(hlModule, DeskSliceInFrontOfTheFaceIsNoHand)
     // Neither rule: the slice is the left hand. The face's colour rule
     // (hlModuleParams::handFaceColourMinPct) refuses it as well: none of
     // the desk's pixels lies near the face's colour.
-    hlModuleParams unsized;
+    hlModuleParams unsized = fixedBox;
     unsized.handMaxExtentCm = 0.0;
     hlModuleParams neither = unsized;
     neither.handFaceColourMinPct = 0.0;

@@ -451,7 +451,7 @@ struct hlModuleParams {
     /// down (a cool light) at most handSkinMaxShiftDown: moved down it takes
     /// in the grey the light cooled (walking hard's far right hand 3.8 ->
     /// 5.6 cm at seed 3, strokes hard's right hand 3.6 -> 4.1 cm).
-    bool handSkinFromFace = false;
+    bool handSkinFromFace = true;
     double handSkinMaxShift = 8.0;
     double handSkinMaxShiftNg = 0.0;
     double handSkinMaxShiftDown = 0.0;
