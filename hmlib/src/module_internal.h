@@ -262,8 +262,9 @@ bool headShapeOk(tlTracker *tracker, hlModule::State &state, const tlObject &obj
 // tlColorBounds) over its blob's skin pixels gives the hands' bounds: the
 // seed's box, moved to be centred there, at most handSkinMaxShift from
 // the seed's centre. Under a gain drift the desk entered the fixed box
-// (typing hands 22-35 cm off); skin stays where the face is. Off by
-// default (hlModuleParams::handSkinFromFace says why). The mean itself is
+// (typing hands 22-35 cm off); skin stays where the face is
+// (hlModuleParams::handSkinFromFace; a tracked hand takes it only beside a
+// surface it cuts, chooseHandColour). The mean itself is
 // kept for the face's colour rule (hlModuleParams::handFaceColourMinPct).
 void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObject &head, const tlPoint &location);
 // The hand's colour bounds for this frame's search: the face's moved box

@@ -440,14 +440,15 @@ struct hlModuleParams {
     /// option typing lightingChanges holds every promise at seeds 1-5. JPEG's
     /// chroma blur moves the face's ng by +0.8 (nr by -0.1), and a box moved
     /// 1 in ng lost the resting left hand (waving jpeg 100 % -> 0 %), hence
-    /// handSkinMaxShiftNg 0. Off (docs/CHANGES.md "What changed" 58 and
-    /// 89): the hard room's hands under JPEG and motion blur lose their
+    /// handSkinMaxShiftNg 0. It was off (docs/CHANGES.md "What changed" 58
+    /// and 89): the hard room's hands under JPEG and motion blur lose their
     /// blended edge pixels that the warm light lifted into the fixed box.
     /// On, the warm desk, its noise half inside the fixed box, stays out of
     /// the typing hands in the hard room (seeds 5, 7 and 9 hold, hands
-    /// 13-31 cm off without), but crossing hard breaks at seeds 4, 5 and 7
-    /// and strokes hard at 5 and 6: over seeds 1-9 two promises more
-    /// broken, the same rows holding, one more broken at seeds 1-3. The box moves
+    /// 13-31 cm off without); with the moved box for every hand crossing
+    /// hard broke at seeds 4, 5 and 7 and strokes hard at 5 and 6 (the box
+    /// cut those hands' own edges), so a tracked hand keeps it only beside
+    /// a surface it cuts (handSkinCutPct), and it is on (change 91). The box moves
     /// down (a cool light) at most handSkinMaxShiftDown: moved down it takes
     /// in the grey the light cooled (walking hard's far right hand 3.8 ->
     /// 5.6 cm at seed 3, strokes hard's right hand 3.6 -> 4.1 cm).
