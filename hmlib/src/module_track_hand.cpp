@@ -133,6 +133,33 @@ bool jumpedOntoOther(const hlModule::State &state, tlTracker *tracker, const tlO
     return offCm > p.handJumpOntoOtherCm;
 }
 
+// Whether a tracked hand whose blob lies on the other hand's blob is on
+// that hand: not when its end (`location`, its measured point) and the
+// other hand's lie each more than handOnOtherOwnSideCm on its own side of
+// the head's centre. A blob is where trackLib's window found skin, a
+// hand's measured point where its arm ends; with bare forearms both blobs
+// may lie on the forearms meeting before the body while the hands stay on
+// their sides (crossing hard, seed 5: the right hand's blob on its forearm
+// 30 px from its end, the hands' ends 27-33 cm apart; the left hand's
+// track refused on it and lost, and the left label's search took the
+// right hand raised to the face: a 600 ms swap). Crossed, the blobs slide
+// along the crossed forearms, and the blob decides (crossing bareForearms,
+// seed 7: the right track onto the left forearm, a 600 ms swap).
+bool onOtherHand(const hlModule::State &state, const tlObject &object, const tlPoint &location, const tlPoint &other,
+                 const tlPoint *headAt)
+{
+    const double marginCm = state.params.handOnOtherOwnSideCm;
+    if (marginCm <= 0.0 || !headAt)
+        return true;
+    // The right hand lies towards +X in the tracker's frame (the image's
+    // right), as the arm lead traces it.
+    const double side = object.type == TL_HL_R_HAND ? 1.0 : -1.0;
+    const double ownCm = side * (location.wx - headAt->wx), otherOwnCm = -side * (other.wx - headAt->wx);
+    traceLine(state, "track %s: on the other hand's blob, the ends %.1f and %.1f cm on their own sides",
+              partName(object), ownCm, otherOwnCm);
+    return ownCm <= marginCm || otherOwnCm <= marginCm;
+}
+
 // A hand does not jump: a measured location farther from the last one
 // than handMaxSpeedCmS allows in the frame's time is another surface the
 // tracking window holds (crossing tilt: the right hand carried the left
@@ -217,8 +244,9 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
     // match of the hand's skin to each tracked frame.
     if (p.handBehindBlobAfterMiss && before.status != TL_OK && handBehindBlob(tracker, state, *object, *location, geometry))
         return rejectTrack(state, object, before, "found again, its skin behind the blob");
-    if (other.present() && other.trackerObject().status == TL_OK &&
-        imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm)
+    const bool onOtherBlob = other.present() && other.trackerObject().status == TL_OK &&
+                             imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm;
+    if (onOtherBlob && p.handOnOtherOwnSideCm <= 0.0)
         return rejectTrack(state, object, before, "on the other hand");
     // A hand keeps the face's skin colour: a blob off it is a surface the
     // light carried into the box, which the track slid onto.
@@ -231,6 +259,10 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         return rejectTrack(state, object, before, "jumped onto where the other hand was seen");
     correctLocation(state, tracker, object, location, head.present() ? &head.trackerObject().location : nullptr,
                     measuredHand(other));
+    // Judged on the ends, once this hand's is found.
+    if (onOtherBlob && onOtherHand(state, *object, *location, other.trackerObject().location,
+                                   head.present() ? &head.trackerObject().location : nullptr))
+        return rejectTrack(state, object, before, "on the other hand");
     if (fasterThanAHand(state, before, *object, geometry)) {
         elsewhere = true;
         return rejectTrack(state, object, before, "faster than a hand");
