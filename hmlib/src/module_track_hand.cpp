@@ -135,29 +135,29 @@ bool jumpedOntoOther(const hlModule::State &state, tlTracker *tracker, const tlO
 
 // Whether a tracked hand whose blob lies on the other hand's blob is on
 // that hand: not when its end (`location`, its measured point) and the
-// other hand's lie each more than handOnOtherOwnSideCm on its own side of
-// the head's centre. A blob is where trackLib's window found skin, a
-// hand's measured point where its arm ends; with bare forearms both blobs
-// may lie on the forearms meeting before the body while the hands stay on
-// their sides (crossing hard, seed 5: the right hand's blob on its forearm
-// 30 px from its end, the hands' ends 27-33 cm apart; the left hand's
-// track refused on it and lost, and the left label's search took the
-// right hand raised to the face: a 600 ms swap). Crossed, the blobs slide
-// along the crossed forearms, and the blob decides (crossing bareForearms,
-// seed 7: the right track onto the left forearm, a 600 ms swap).
+// other hand's lie crossed, each more than handOnOtherCrossedCm on the
+// other hand's side of the head's centre. Crossed before the body, each
+// forearm runs across it from its own shoulder, and with bare forearms
+// trackLib's blobs may lie on the forearms where they pass each other
+// while the ends found are the hands, far apart (crossing hard, seed 5:
+// the right hand's blob on its forearm 30 px from its end, the ends 27-33
+// cm apart; the left hand's track refused on the right one's blob and
+// lost, and the left label's search took the right hand raised to the
+// face: a 600 ms swap). Not crossed, two blobs that meet are one hand.
 bool onOtherHand(const hlModule::State &state, const tlObject &object, const tlPoint &location, const tlPoint &other,
                  const tlPoint *headAt)
 {
-    const double marginCm = state.params.handOnOtherOwnSideCm;
+    const double marginCm = state.params.handOnOtherCrossedCm;
     if (marginCm <= 0.0 || !headAt)
         return true;
-    // The right hand lies towards +X in the tracker's frame (the image's
-    // right), as the arm lead traces it.
-    const double side = object.type == TL_HL_R_HAND ? 1.0 : -1.0;
-    const double ownCm = side * (location.wx - headAt->wx), otherOwnCm = -side * (other.wx - headAt->wx);
-    traceLine(state, "track %s: on the other hand's blob, the ends %.1f and %.1f cm on their own sides",
-              partName(object), ownCm, otherOwnCm);
-    return ownCm <= marginCm || otherOwnCm <= marginCm;
+    // The right hand belongs towards -X (CONTRACTS.md): crossed, it lies
+    // towards +X.
+    const double crossedSide = object.type == TL_HL_R_HAND ? 1.0 : -1.0;
+    const double crossedCm = crossedSide * (location.wx - headAt->wx);
+    const double otherCrossedCm = -crossedSide * (other.wx - headAt->wx);
+    traceLine(state, "track %s: on the other hand's blob, the ends crossed by %.1f and %.1f cm", partName(object),
+              crossedCm, otherCrossedCm);
+    return crossedCm <= marginCm || otherCrossedCm <= marginCm;
 }
 
 // A hand does not jump: a measured location farther from the last one
@@ -246,7 +246,7 @@ int trackHandRules(tlTracker *tracker, tlPoint *location, tlObject *object, hlMo
         return rejectTrack(state, object, before, "found again, its skin behind the blob");
     const bool onOtherBlob = other.present() && other.trackerObject().status == TL_OK &&
                              imageSeparationCm(geometry, *location, other.trackerObject().location) < p.minSeparationCm;
-    if (onOtherBlob && p.handOnOtherOwnSideCm <= 0.0)
+    if (onOtherBlob && p.handOnOtherCrossedCm <= 0.0)
         return rejectTrack(state, object, before, "on the other hand");
     // A hand keeps the face's skin colour: a blob off it is a surface the
     // light carried into the box, which the track slid onto.

@@ -794,13 +794,13 @@ struct hlModuleParams {
     /// A tracked hand whose blob lies within minSeparationCm of the other
     /// hand's blob (across the image) is refused as on the other hand,
     /// except when its end (its measured point) and the other hand's lie
-    /// each more than this [cm] on its own side of the head's centre (0:
-    /// refused on the blobs alone). With bare forearms a blob may lie on
-    /// the forearm while the end found is the hand (crossing hard, seed 5:
-    /// the right hand's blob 30 px from its end, the left hand's track
-    /// refused on it and lost: a 600 ms swap); crossed, the blobs slide
-    /// along the forearms, and the blobs decide.
-    double handOnOtherOwnSideCm = 5.0;
+    /// crossed, each more than this [cm] on the other hand's side of the
+    /// head's centre (0: refused on the blobs alone). Crossed before the
+    /// body the forearms pass each other, and with bare forearms the
+    /// tracked blobs may lie there while the ends found are the hands
+    /// (crossing hard, seed 5: the right hand's blob 30 px from its end,
+    /// the left hand's track refused on it and lost: a 600 ms swap).
+    double handOnOtherCrossedCm = 5.0;
     /// A located hand lying between the shoulders (or up to 5 cm beyond
     /// either) whose arm's skin leads at least handArmLeadCm [cm] across
     /// the image (along the world's X) towards the other hand's shoulder
