@@ -161,6 +161,24 @@ TEST(CrossingRule, TrackReachingTheOtherLabelsBlobReclaimsIt)
     EXPECT_GT(without.swaps.longestMs, 1000.0);
 }
 
+// A tracked hand on the other hand's blob is kept while the two ends lie
+// crossed (hlModuleParams::handOnOtherCrossedCm). Scene seed 9, bare
+// forearms: as the crossed right hand rises to the face its track's blob
+// lies on its forearm, 10 cm from the left hand's blob, while its end is
+// the hand (the ends crossed by 7.4 and 11.7 cm); refused on the blobs, the
+// right hand was lost there with the head covered, found again on its
+// forearm and then named as the left (a 2267 ms swap, the right hand 6.4
+// cm median). With the rule every promise holds.
+TEST(CrossingRule, CrossedHandsOnEachOthersForearmAreJudgedByTheirEnds)
+{
+    const auto [with, without] = counterfactual(
+        "crossing", "bareForearms", 9, [](hot::eval::EvalOptions &o) { o.config.module.handOnOtherCrossedCm = 0.0; },
+        {measure::longestSwap, measure::rightHand});
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.swaps.longestMs, 1000.0);
+    EXPECT_GT(without.rightHand.medianErrorCm, 5.0);
+}
+
 // Hands found alone after the head was lost are named by the sides, not
 // by the hands' last places (hlParams::handLoneMemoryMs, off by default
 // since the covered head is held). Scene seed 4, the real lens: the head's

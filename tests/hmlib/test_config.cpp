@@ -156,6 +156,16 @@ TEST(hlParamsLoad, ReadsTheArmLeadKey)
     EXPECT_DOUBLE_EQ(module.handArmLeadCm, 0.0); // default 10
 }
 
+TEST(hlParamsLoad, ReadsTheCrossedEndsKey)
+{
+    hlModuleParams module;
+    std::string error;
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_crossed_ends.yml", "module:\n  handOnOtherCrossedCm: 0\n"), nullptr, &module,
+                             &error))
+        << error;
+    EXPECT_DOUBLE_EQ(module.handOnOtherCrossedCm, 0.0); // default 5
+}
+
 TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)
 {
     hlModuleParams module;
