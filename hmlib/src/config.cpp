@@ -118,7 +118,7 @@ std::map<std::string, Section> fields(hlParams &p, hlModuleParams &m)
           {"headRegrowBoxShare", &m.headRegrowBoxShare},
           {"minSeparationCm", &m.minSeparationCm}, {"handJumpOntoOtherCm", &m.handJumpOntoOtherCm},
           {"handLocateBesideMeasuredOnly", &m.handLocateBesideMeasuredOnly}, {"handLocateEndOffOther", &m.handLocateEndOffOther},
-          {"handOnOtherCrossedCm", &m.handOnOtherCrossedCm},
+          {"handOnOtherCrossedCm", &m.handOnOtherCrossedCm}, {"handBlobAtFarEndCm", &m.handBlobAtFarEndCm},
           {"handArmLeadCm", &m.handArmLeadCm},
           {"headMaxDistanceCm", &m.headMaxDistanceCm}, {"headRecheckMs", &m.headRecheckMs}, {"headRecheckGraceDispPx", &m.headRecheckGraceDispPx},
           {"torsoSearchDispPx", &m.torsoSearchDispPx}, {"torsoMinValidPct", &m.torsoMinValidPct},

@@ -363,6 +363,44 @@ bool endsOnOtherHand(const hlModule::State &state, const hlObject &other, const 
 // its arm leading 20 cm back towards the left shoulder).
 constexpr double kArmLeadBeyondShoulderCm = 5.0;
 
+// Whether a located hand's blob is the far end of its skin, and the skin
+// leads from it towards the other hand's shoulder
+// (hlModuleParams::handBlobAtFarEndCm): the arm's far end (State::armLead)
+// lies within that of the blob, and the blob lies between the shoulders (or
+// up to kArmLeadBeyondShoulderCm beyond either), its skin leading at least
+// handArmLeadCm across the image towards the other one, no steeper upwards
+// than across. findHandEnd reads the skin from the label's own shoulder:
+// the crossed other hand taken by this label's search is then ended where
+// its forearm passes this side, and the lead read from that end runs back
+// to the blob, towards this label's shoulder (crossing hard, seed 3: the
+// right label's search took the crossed left hand at (137.0, 113.6) px,
+// ended at the forearms' crossing (158.6, 121.9), its lead 16.5 cm towards
+// the right shoulder: a 533 ms swap). A hand located on its own forearm's
+// blob is ended beyond the blob, not at its far end.
+bool blobLeadsToOtherShoulder(const hlModule::State &state, const tlObject &object, const tlPoint &head,
+                              const tlPoint &location, const tlRectified &geometry)
+{
+    const hlModuleParams &p = state.params;
+    if (!(p.handBlobAtFarEndCm > 0.0))
+        return false;
+    tlPoint blob = location; // the image members are the blob's
+    tlImage2WorldGeom(&geometry, &location, &blob);
+    const ArmLead &lead = *state.armLead;
+    const double atBlobCm = std::hypot(location.wx + lead.dxCm - blob.wx, location.wy + lead.dyCm - blob.wy);
+    const double movedCm = std::hypot(location.wx - blob.wx, location.wy - blob.wy);
+    const double ownSide = object.type == TL_HL_R_HAND ? -1.0 : 1.0; // the right hand's shoulder towards -X
+    const double outwards = ownSide * (blob.wx - head.wx);
+    // From the blob the skin leads the other way: -lead.
+    if (atBlobCm >= p.handBlobAtFarEndCm || movedCm <= p.handArmLeadCm ||
+        outwards <= -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm ||
+        outwards >= p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm || ownSide * lead.dxCm < p.handArmLeadCm ||
+        -lead.dyCm > std::abs(lead.dxCm))
+        return false;
+    traceLine(state, "locate %s: its blob the skin's far end, %.1f cm from its end, leading %.1f cm towards the other shoulder: refused",
+              partName(object), movedCm, std::abs(lead.dxCm));
+    return true;
+}
+
 // Whether a located hand's arm (State::armLead, as findHandEnd measured it)
 // leads to the other hand's shoulder (hlModuleParams::handArmLeadCm): the
 // hand lies between the shoulders (or up to kArmLeadBeyondShoulderCm
@@ -375,7 +413,7 @@ constexpr double kArmLeadBeyondShoulderCm = 5.0;
 // hand (strokes bareForearms, seed 1: the right forearm's blob below the
 // hand, its far end the hand itself 11 cm inwards and 16 cm up).
 bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &object, const hlObject &other,
-                             const tlPoint &head, const tlPoint &location)
+                             const tlPoint &head, const tlPoint &location, const tlRectified &geometry)
 {
     const hlModuleParams &p = state.params;
     // Not beside a hand located afresh itself, as endsOnOtherHand: the skin
@@ -387,6 +425,8 @@ bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &objec
     const double ownSide = object.type == TL_HL_R_HAND ? -1.0 : 1.0; // the right hand's shoulder towards -X
     const double outwards = ownSide * (location.wx - head.wx);      // towards its own shoulder [cm]
     const ArmLead &lead = *state.armLead;
+    if (blobLeadsToOtherShoulder(state, object, head, location, geometry))
+        return true;
     if (outwards <= -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm ||
         outwards >= p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm || -ownSide * lead.dxCm < p.handArmLeadCm ||
         lead.dyCm > std::abs(lead.dxCm))
@@ -549,7 +589,7 @@ int hlmodule::locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, t
             memory.push_back({volume, now});
     if (status == TL_OK) {
         correctLocation(state, tracker, object, location, &head, measuredHand(other));
-        if (endsOnOtherHand(state, other, *location) || armLeadsToOtherShoulder(state, *object, other, head, *location)) {
+        if (endsOnOtherHand(state, other, *location) || armLeadsToOtherShoulder(state, *object, other, head, *location, geometry)) {
             *object = unlocated;
             object->status = TL_LOST;
             return TL_LOST;

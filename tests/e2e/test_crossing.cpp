@@ -179,6 +179,22 @@ TEST(CrossingRule, CrossedHandsOnEachOthersForearmAreJudgedByTheirEnds)
     EXPECT_GT(without.rightHand.medianErrorCm, 5.0);
 }
 
+// A located hand whose blob is its skin's far end is judged by the lead
+// from the blob (hlModuleParams::handBlobAtFarEndCm). Scene seed 3, the
+// hard mix: the right label's search took the crossed left hand, which
+// findHandEnd, reading the skin from the right shoulder, ended at the
+// forearms' crossing; the lead from there ran back to the blob, towards
+// the right shoulder, and the hand was kept (a 533 ms swap). With the rule
+// every promise holds.
+TEST(CrossingRule, CrossedHandAtItsSkinsFarEndIsJudgedFromItsBlob)
+{
+    const auto [with, without] = counterfactual(
+        "crossing", "hard", 3, [](hot::eval::EvalOptions &o) { o.config.module.handBlobAtFarEndCm = 0.0; },
+        {measure::longestSwap});
+    hot::e2e::expectAllHold(with);
+    EXPECT_GT(without.swaps.longestMs, 500.0);
+}
+
 // Hands found alone after the head was lost are named by the sides, not
 // by the hands' last places (hlParams::handLoneMemoryMs, off by default
 // since the covered head is held). Scene seed 4, the real lens: the head's

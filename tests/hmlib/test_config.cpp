@@ -164,6 +164,10 @@ TEST(hlParamsLoad, ReadsTheCrossedEndsKey)
                              &error))
         << error;
     EXPECT_DOUBLE_EQ(module.handOnOtherCrossedCm, 0.0); // default 5
+    ASSERT_TRUE(hlParamsLoad(writeYaml("hl_blob_far_end.yml", "module:\n  handBlobAtFarEndCm: 0\n"), nullptr, &module,
+                             &error))
+        << error;
+    EXPECT_DOUBLE_EQ(module.handBlobAtFarEndCm, 0.0); // default 5
 }
 
 TEST(hlParamsLoad, ReadsTheFarHeadKeysAndTrueFalseSwitches)

@@ -801,6 +801,15 @@ struct hlModuleParams {
     /// (crossing hard, seed 5: the right hand's blob 30 px from its end,
     /// the left hand's track refused on it and lost: a 600 ms swap).
     double handOnOtherCrossedCm = 5.0;
+    /// A located hand whose blob lies within this [cm] of its skin's far
+    /// end (the arm lead's, findHandEnd reading the skin from the label's
+    /// own shoulder), its end moved more than handArmLeadCm from it, is
+    /// judged by the lead from the blob: refused when that leads
+    /// handArmLeadCm across towards the other hand's shoulder, as
+    /// handArmLeadCm's rule (crossing hard, seed 3: the right label's
+    /// search took the crossed left hand, ended where its forearm crosses
+    /// the right one, its lead from there running back to the blob). 0: off.
+    double handBlobAtFarEndCm = 5.0;
     /// A located hand lying between the shoulders (or up to 5 cm beyond
     /// either) whose arm's skin leads at least handArmLeadCm [cm] across
     /// the image (along the world's X) towards the other hand's shoulder
