@@ -804,6 +804,25 @@ struct hlModuleParams {
     /// minSeparationCm of the other hand's measured point is refused: its
     /// blob was the other hand's forearm (false: judged on the blob alone).
     bool handLocateEndOffOther = true;
+    /// A tracked hand whose blob lies within minSeparationCm of the other
+    /// hand's blob (across the image) is refused as on the other hand,
+    /// except when its end (its measured point) and the other hand's lie
+    /// crossed, each more than this [cm] on the other hand's side of the
+    /// head's centre (0: refused on the blobs alone). Crossed before the
+    /// body the forearms pass each other, and with bare forearms the
+    /// tracked blobs may lie there while the ends found are the hands
+    /// (crossing hard, seed 5: the right hand's blob 30 px from its end,
+    /// the left hand's track refused on it and lost: a 600 ms swap).
+    double handOnOtherCrossedCm = 5.0;
+    /// A located hand whose blob lies within this [cm] of its skin's far
+    /// end (the arm lead's, findHandEnd reading the skin from the label's
+    /// own shoulder), its end moved more than handArmLeadCm from it, is
+    /// judged by the lead from the blob: refused when that leads
+    /// handArmLeadCm across towards the other hand's shoulder, as
+    /// handArmLeadCm's rule (crossing hard, seed 3: the right label's
+    /// search took the crossed left hand, ended where its forearm crosses
+    /// the right one, its lead from there running back to the blob). 0: off.
+    double handBlobAtFarEndCm = 5.0;
     /// A located hand lying between the shoulders (or up to 5 cm beyond
     /// either) whose arm's skin leads at least handArmLeadCm [cm] across
     /// the image (along the world's X) towards the other hand's shoulder
