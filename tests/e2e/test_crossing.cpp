@@ -372,7 +372,9 @@ TEST(CrossingRule, CoveredHeadDoesNotJumpOntoTheForearm)
 // -> 91 of its 92 frames without it), so the test asserts the gain. Both
 // runs keep the hands' seed box (handSkinFromFace off), as when the rule
 // was made: with the box that follows the face (change 91) the run without
-// it reads 3.3 cm and 92 frames, against 3.1 and 92 with it.
+// it reads 3.3 cm and 92 frames, against 3.1 and 92 with it. Since
+// change 93's crossed-hands rules the run without it reads 3.47 cm and 91
+// frames, against 3.10 and 92 with it (the bound 0.4 -> 0.3 cm).
 TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
 {
     const auto [with, without] = hot::e2e::compareOptions(
@@ -383,7 +385,7 @@ TEST(CrossingRule, RaisedForearmEndsInItsTopHand)
         },
         {measure::rightHand, measure::headDetected});
     hot::e2e::expectHolds(with, {"right hand median <= 4 cm", "head detected >= 98%", "head median <= 2 cm"});
-    EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.4);
+    EXPECT_GT(without.rightHand.medianErrorCm, with.rightHand.medianErrorCm + 0.3);
     EXPECT_LT(without.head.detectedFrames, with.head.detectedFrames);
 }
 
@@ -421,11 +423,20 @@ TEST(CrossingRule, HeadCoveredByALostHandIsHeld)
 // in the first frames), nothing else at their depth. Scene seed 4, hard:
 // every promise holds; with the moved box for every hand the hands swap
 // 1467 ms and both are 7-21 cm off (the labels part at frame 2, the left
-// one on its forearm's elbow end beside the skin-coloured cabinet).
+// one on its forearm's elbow end beside the skin-coloured cabinet). Both
+// runs turn off change 93's crossed-hands rules (handOnOtherCrossedCm,
+// handBlobAtFarEndCm), as when the rule was made: with them the moved box
+// for every hand no longer parts the labels here (left hand 2.2 cm,
+// longest swap 200 ms).
 TEST(CrossingRule, HardSeed4HandsKeepTheSeedsBoxBesideNoSurfaceItCuts)
 {
-    const auto [with, without] = counterfactual(
-        "crossing", "hard", 4, [](hot::eval::EvalOptions &o) { o.config.module.handSkinCutPct = 0.0; },
+    const auto [with, without] = hot::e2e::compareOptions(
+        "crossing", "hard", 4,
+        [](hot::eval::EvalOptions &o) {
+            o.config.module.handOnOtherCrossedCm = 0.0;
+            o.config.module.handBlobAtFarEndCm = 0.0;
+        },
+        [](hot::eval::EvalOptions &o) { o.config.module.handSkinCutPct = 0.0; },
         {measure::rightHand, measure::leftHand, measure::longestSwap});
     hot::e2e::expectAllHold(with);
     EXPECT_GT(without.leftHand.medianErrorCm, 10.0);
