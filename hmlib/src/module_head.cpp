@@ -492,15 +492,15 @@ bool cutBesideHand(tlTracker *tracker, hlModule::State &state, const tlPoint &at
 
 } // namespace
 
-void judgeHandColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &at)
+void judgeHandColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &at,
+                     const tlRectified &geometry)
 {
     const hlModuleParams &p = state.params;
     if (!p.handSkinFromFace || !state.haveFaceColour || p.handSkinCutPct <= 0.0)
         return;
     const int hand = object.type == TL_HL_R_HAND ? 1 : 0;
-    tlRectified geometry;
     int cut = 0, kept = 0;
-    if (tlTrackerGeometry(tracker, &geometry) != TL_SUCCESS || !cutBesideHand(tracker, state, at, geometry, cut, kept))
+    if (!cutBesideHand(tracker, state, at, geometry, cut, kept))
         return;
     state.handShiftCuts[hand] = kept > 0 && 100.0 * cut >= p.handSkinCutPct * kept;
     traceLine(state, "hand colour %s: the face's box cuts %d of %d px beside it: %s", hand ? "right" : "left", cut,

@@ -273,7 +273,8 @@ void measureFaceColour(tlTracker *tracker, hlModule::State &state, const tlObjec
 void chooseHandColour(tlTracker *tracker, hlModule::State &state, tlObject &object, bool locating);
 // Whether the moved box cuts a surface at the hand's depth beside `at`
 // (hlModuleParams::handSkinCutPct), kept for the hand's next track.
-void judgeHandColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &at);
+void judgeHandColour(tlTracker *tracker, hlModule::State &state, const tlObject &object, const tlPoint &at,
+                     const tlRectified &geometry);
 // The shares [%] of the head's box at its tracked place holding skin at
 // the head's depth (within its tracked disparity range: the face) and skin
 // at least headCoverNearerPx nearer (what is before the face), from the

@@ -363,6 +363,15 @@ bool endsOnOtherHand(const hlModule::State &state, const hlObject &other, const 
 // its arm leading 20 cm back towards the left shoulder).
 constexpr double kArmLeadBeyondShoulderCm = 5.0;
 
+// Whether a point `outwards` [cm] from the head towards a hand's own
+// shoulder lies between the shoulders, or up to kArmLeadBeyondShoulderCm
+// beyond either.
+bool betweenShoulders(const hlModuleParams &p, double outwards)
+{
+    return outwards > -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm &&
+           outwards < p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm;
+}
+
 // Whether a located hand's blob is the far end of its skin, and the skin
 // leads from it towards the other hand's shoulder
 // (hlModuleParams::handBlobAtFarEndCm): the arm's far end (State::armLead)
@@ -391,10 +400,8 @@ bool blobLeadsToOtherShoulder(const hlModule::State &state, const tlObject &obje
     const double ownSide = object.type == TL_HL_R_HAND ? -1.0 : 1.0; // the right hand's shoulder towards -X
     const double outwards = ownSide * (blob.wx - head.wx);
     // From the blob the skin leads the other way: -lead.
-    if (atBlobCm >= p.handBlobAtFarEndCm || movedCm <= p.handArmLeadCm ||
-        outwards <= -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm ||
-        outwards >= p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm || ownSide * lead.dxCm < p.handArmLeadCm ||
-        -lead.dyCm > std::abs(lead.dxCm))
+    if (atBlobCm >= p.handBlobAtFarEndCm || movedCm <= p.handArmLeadCm || !betweenShoulders(p, outwards) ||
+        ownSide * lead.dxCm < p.handArmLeadCm || -lead.dyCm > std::abs(lead.dxCm))
         return false;
     traceLine(state, "locate %s: its blob the skin's far end, %.1f cm from its end, leading %.1f cm towards the other shoulder: refused",
               partName(object), movedCm, std::abs(lead.dxCm));
@@ -427,9 +434,7 @@ bool armLeadsToOtherShoulder(const hlModule::State &state, const tlObject &objec
     const ArmLead &lead = *state.armLead;
     if (blobLeadsToOtherShoulder(state, object, head, location, geometry))
         return true;
-    if (outwards <= -p.shoulderOffsetXCm - kArmLeadBeyondShoulderCm ||
-        outwards >= p.shoulderOffsetXCm + kArmLeadBeyondShoulderCm || -ownSide * lead.dxCm < p.handArmLeadCm ||
-        lead.dyCm > std::abs(lead.dxCm))
+    if (!betweenShoulders(p, outwards) || -ownSide * lead.dxCm < p.handArmLeadCm || lead.dyCm > std::abs(lead.dxCm))
         return false;
     traceLine(state, "locate %s: its arm leads %.1f cm towards the other shoulder: refused",
               object.type == TL_HL_R_HAND ? "right" : "left", std::abs(lead.dxCm));
@@ -594,7 +599,7 @@ int hlmodule::locateHand(tlTracker *tracker, tlPoint *location, const tlBox *, t
             return TL_LOST;
         }
         traceLine(state, "locate %s: located at (%.1f, %.1f) d %.2f px", name, location->ix, location->iy, location->id);
-        judgeHandColour(tracker, state, *object, *location);
+        judgeHandColour(tracker, state, *object, *location, geometry);
     }
     return status;
 }

@@ -308,11 +308,11 @@ int hlmodule::trackHand(tlTracker *tracker, tlPoint *location, tlObject *object,
             status = TL_OK;
     }
     tlRectified geometry;
-    if (status == TL_OK && tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS)
+    if (status == TL_OK && tlTrackerGeometry(tracker, &geometry) == TL_SUCCESS) {
         measureHandShape(tracker, state, *object, object->location, geometry);
-    if (status == TL_OK) {
-        judgeHandColour(tracker, state, *object, *location);
-        filterFarDepth(state, tracker, *object, *location);
+        judgeHandColour(tracker, state, *object, *location, geometry);
     }
+    if (status == TL_OK)
+        filterFarDepth(state, tracker, *object, *location);
     return status;
 }
